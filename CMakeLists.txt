@@ -1,0 +1,50 @@
+cmake_minimum_required(VERSION 3.25)
+project(hri_motion VERSION 0.1.0 LANGUAGES C CXX)
+
+# --- what to build ---------------------------------------------------------------------------
+# The host stack (planner, perception, prediction, CLI) needs Linux and Debian libraries; the
+# firmware core and common/ build everywhere, down to a bare-metal Cortex-M.
+option(HRI_BUILD_HOST "Build the host planner, perception, prediction and the hri CLI" ON)
+option(HRI_BUILD_LINUX_PORTS "Build the Linux firmware port and hil programs" ON)
+option(HRI_BUILD_TESTS "Build unit tests" ON)
+option(HRI_BUILD_BENCHMARKS "Build Google Benchmark programs" ON)
+set(HRI_SANITIZE "" CACHE STRING "Sanitizers for host builds, e.g. address,undefined")
+set(HRI_MARCH "" CACHE STRING "Value for -march= on host builds (empty: compiler default)")
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+
+# Every target of ours links hri_warnings; third-party code is not built with -Werror.
+add_library(hri_warnings INTERFACE)
+target_compile_options(hri_warnings INTERFACE -Wall -Wextra -Werror)
+
+if(HRI_SANITIZE)
+  add_compile_options(-fsanitize=${HRI_SANITIZE} -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=${HRI_SANITIZE})
+  add_compile_definitions(HRI_SANITIZED=1)
+endif()
+if(HRI_MARCH)
+  add_compile_options(-march=${HRI_MARCH})
+endif()
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+
+if(HRI_BUILD_TESTS)
+  enable_testing()
+endif()
+
+add_subdirectory(common)
+add_subdirectory(firmware)
+add_subdirectory(hil)
+if(HRI_BUILD_HOST)
+  add_subdirectory(host)
+endif()
+if(HRI_BUILD_TESTS)
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,55 @@
+#!/usr/bin/env bash
+# hri-motion developer entry point: one script sets up a fresh Debian 12 machine and runs things.
+#   ./dev.sh deps    install the Debian packages the project needs (needs root or sudo)
+#   ./dev.sh demo    deps + release build + the main job (closed-loop simulation, see README)
+#   ./dev.sh test    deps + every test stage: release (unit+bench smoke), ASan/UBSan, ...
+set -euo pipefail
+cd "$(dirname "$0")"
+
+# One list for everything: host, firmware, cross builds and HIL. Keep it in sync with docs/dependencies.md.
+PACKAGES=(
+  build-essential cmake ninja-build pkg-config git
+  libeigen3-dev libgtest-dev libgmock-dev libbenchmark-dev
+  libcli11-dev nlohmann-json3-dev libyaml-cpp-dev
+  libccd-dev liburdfdom-dev libtinyxml2-dev
+  libopencv-dev libopencv-contrib-dev
+  clang libclang-rt-14-dev clang-format
+)
+
+as_root() { if [ "$(id -u)" -eq 0 ]; then "$@"; else sudo "$@"; fi; }
+
+deps() {
+  local missing=()
+  for p in "${PACKAGES[@]}"; do
+    dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+  done
+  if [ ${#missing[@]} -eq 0 ]; then echo "[deps] all ${#PACKAGES[@]} packages present"; return; fi
+  echo "[deps] installing: ${missing[*]}"
+  as_root apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive as_root apt-get install -y -qq --no-install-recommends "${missing[@]}"
+}
+
+demo() {
+  deps
+  cmake --preset release >/dev/null
+  cmake --build --preset release
+  mkdir -p out
+  ./build/release/bin/hri qp solve tests/data/qp/mpc-n70 --warm
+}
+
+test_all() {
+  deps
+  local t0=$SECONDS
+  echo "=== stage 1/2: release build, unit tests and benchmark smoke runs ==="
+  cmake --workflow --preset release
+  echo "=== stage 2/2: AddressSanitizer + UndefinedBehaviorSanitizer ==="
+  cmake --workflow --preset asan
+  echo "=== all test stages passed in $((SECONDS - t0)) s ==="
+}
+
+case "${1:-}" in
+  deps) deps ;;
+  demo) demo ;;
+  test) test_all ;;
+  *) echo "usage: $0 deps|demo|test" >&2; exit 2 ;;
+esac

@@ -1,0 +1,1 @@
+# firmware/: the joint-velocity executor (portable core) and its ports.

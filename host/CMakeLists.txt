@@ -1,0 +1,4 @@
+# host/: camera -> hand position -> prediction -> planes -> MPC -> plan. Include root is host/.
+# Libraries first (in data-flow order), the hri CLI last.
+add_library(hri_host_includes INTERFACE)
+target_include_directories(hri_host_includes INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})

@@ -1,0 +1,119 @@
+#pragma once
+// ActiveSetSolver: a dual active-set method (Goldfarb-Idnani family, written in the
+// least-distance form used by DAQP) for dense strictly convex QPs. See docs/qp.md.
+//
+// Workspace is allocated once, in the constructor, for the largest problem it will see; solve()
+// then allocates nothing. The Hessian is factorised by factorizeHessian() (or by solve() when the
+// view carries H) and reused across solves, since the MPC and the plane QPs keep H fixed.
+#include <Eigen/Core>
+#include <cstdint>
+#include <vector>
+
+#include "planning/qp/active_set.hpp"
+#include "planning/qp/qp_problem.hpp"
+
+namespace hri::qp {
+
+enum class QpStatus : std::uint8_t {
+  kOptimal,
+  kInfeasible,        // primal infeasible: violated_constraint names a row/bound that cannot hold
+  kIterationLimit,
+  kNumericalFailure,  // the result failed our own feasibility / optimality check
+  kInvalidInput,      // sizes beyond capacity, NaN/inf data, H not factorised, ...
+  kNotConvex,         // H not positive definite and regularisation is off
+};
+const char* toString(QpStatus s);
+
+struct QpSettings {
+  int max_iterations = 0;             // 0: 5·(n+m) + 100
+  double primal_tolerance = 1e-9;     // on |aᵀx - b| / ‖a‖, relative to max(1, |b|/‖a‖)
+  double dual_tolerance = 1e-12;      // sign tolerance on multipliers
+  double dependency_tolerance = 1e-11;  // relative pivot below which a normal is dependent
+  // Semidefinite H: factorise H + δI with δ = regularisation·max(1, max Hᵢᵢ) and iterate the
+  // proximal point method to the solution of the original problem. 0 disables (kNotConvex).
+  double regularisation = 1e-9;
+  int max_proximal_iterations = 50;
+  int stall_iterations = 20;  // zero-progress iterations before switching to Bland's rule
+};
+
+struct QpResult {
+  QpStatus status = QpStatus::kInvalidInput;
+  int iterations = 0;
+  double objective = 0.0;
+  double max_violation = 0.0;    // max scaled primal violation of the returned x
+  int violated_constraint = -1;  // for kInfeasible / kNumericalFailure (index convention above)
+  int active_count = 0;
+  bool regularised = false;
+};
+
+enum class WarmStart : std::uint8_t { kCold, kPrevious };
+
+class ActiveSetSolver {
+ public:
+  ActiveSetSolver(int max_variables, int max_rows, QpSettings settings = {});
+
+  // Cholesky of H (n×n, symmetric). Call once per Hessian; solve() with view.H == nullptr reuses it.
+  QpStatus factorizeHessian(const double* H, int n);
+
+  // Solve with a cold start or from the previous solve's active set.
+  QpResult solve(const QpView& problem, WarmStart warm = WarmStart::kCold);
+  // Solve from a given active set (e.g. the previous one shifted by one MPC step). Entries that
+  // do not fit the problem (out of range, infinite side, dependent) are skipped.
+  QpResult solve(const QpView& problem, ActiveSetView guess);
+
+  // Solution of the last solve (n entries) and its multipliers: for each active constraint, the
+  // signed multiplier y with H x + g + Σ yᵢ aᵢ = 0 (y ≤ 0 on a lower side, ≥ 0 on an upper side).
+  Eigen::Ref<const Eigen::VectorXd> x() const { return x_.head(n_); }
+  ActiveSetView activeSet() const { return {active_.data(), q_}; }
+  double multiplier(int k) const { return y_[k]; }  // k-th entry of activeSet()
+  // Full multiplier vectors in index convention (bounds then rows), zeros where inactive.
+  void multipliers(Eigen::Ref<Eigen::VectorXd> bound_y, Eigen::Ref<Eigen::VectorXd> row_y) const;
+
+  int maxVariables() const { return nmax_; }
+  int maxRows() const { return mmax_; }
+  const QpSettings& settings() const { return settings_; }
+  QpSettings& settings() { return settings_; }
+
+ private:
+  QpResult solveFrom(const QpView& p, const ActiveConstraint* guess, int guess_count);
+  QpResult solveOnce(const QpView& p, const double* g, const ActiveConstraint* guess,
+                     int guess_count);
+  bool validate(const QpView& p, QpResult& r) const;
+  // Normal of constraint `idx` mapped by L⁻¹ into mapped_ (n entries).
+  void mapNormal(const QpView& p, int idx);
+  double bound(const QpView& p, int idx, ConstraintSide side) const;
+  double constraintValue(const QpView& p, int idx) const;  // aᵀx for the current x_
+  // Appends constraint idx using mapped_. Returns false if dependent (then coef_ holds p with
+  // mapped ≈ M_W p).
+  bool appendActive(int idx, ConstraintSide side, double y0);
+  void removeActive(int k);
+  void refactorize(const QpView& p);
+  void computeDualCandidate(const QpView& p);  // ystar_ for the current working set
+  void computePrimal(const double* g);         // x_ from y_
+  // Most violated inactive constraint (scaled); returns index or -1 and its side and violation.
+  int mostViolated(const QpView& p, bool bland, ConstraintSide& side, double& violation);
+  double maxViolation(const QpView& p, int& worst) const;
+
+  QpSettings settings_;
+  int nmax_, mmax_;
+  int n_ = 0;           // size of the current factorisation
+  bool factorized_ = false;
+  bool regularised_ = false;
+  double delta_ = 0.0;  // regularisation added to H
+
+  Eigen::MatrixXd H_;     // copy of H (for the objective and proximal iterations)
+  Eigen::MatrixXd Linv_;  // L⁻¹, lower triangular, H (+δI) = L Lᵀ
+  Eigen::MatrixXd Q_;     // orthonormal basis of the mapped active normals (n × q)
+  Eigen::MatrixXd R_;     // upper triangular, [L⁻¹ a_W] = Q R
+  Eigen::VectorXd v_;     // L⁻¹ g
+  Eigen::VectorXd x_, ax_, row_scale_, y_, ystar_, rhs_, coef_, mapped_, work_n_, work_n2_;
+  Eigen::VectorXd g_prox_, x_prev_;
+  std::vector<ActiveConstraint> active_;       // working set, q_ entries used
+  std::vector<ActiveConstraint> previous_;     // active set saved for WarmStart::kPrevious
+  std::vector<ActiveConstraint> guess_copy_;   // scratch for warm starts
+  std::vector<ConstraintSide> side_of_;        // per constraint index
+  int q_ = 0;
+  int previous_count_ = 0;
+};
+
+}  // namespace hri::qp
