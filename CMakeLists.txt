@@ -23,6 +23,13 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 # Every target of ours links hri_warnings; third-party code is not built with -Werror.
 add_library(hri_warnings INTERFACE)
 target_compile_options(hri_warnings INTERFACE -Wall -Wextra -Werror)
+# GCC 12 reports array-bounds, maybe-uninitialized and use-after-free inside Eigen 3.4's inlined
+# vector code at -O2/-O3 (known false positives: the packet loads of Vector3d, realloc in
+# Memory.h). They are not errors of ours; AddressSanitizer/UBSan cover these classes at run time.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+  target_compile_options(hri_warnings INTERFACE -Wno-array-bounds -Wno-maybe-uninitialized
+                                                -Wno-use-after-free)
+endif()
 
 if(HRI_SANITIZE)
   add_compile_options(-fsanitize=${HRI_SANITIZE} -fno-omit-frame-pointer -fno-sanitize-recover=all)

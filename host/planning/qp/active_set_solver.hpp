@@ -31,7 +31,7 @@ struct QpSettings {
   double dependency_tolerance = 1e-11;  // relative pivot below which a normal is dependent
   // Semidefinite H: factorise H + δI with δ = regularisation·max(1, max Hᵢᵢ) and iterate the
   // proximal point method to the solution of the original problem. 0 disables (kNotConvex).
-  double regularisation = 1e-9;
+  double regularisation = 1e-6;
   int max_proximal_iterations = 50;
   int stall_iterations = 20;  // zero-progress iterations before switching to Bland's rule
 };

@@ -1,0 +1,41 @@
+// hri: the host command-line tool. `hri <command> --help` for each command's flags.
+#include <cstdio>
+#include <cstring>
+#include <string>
+
+#include "app/command.hpp"
+
+namespace hri::app {
+// One line per subcommand, defined in <name>_command.cpp.
+int runQp(int argc, char** argv);
+}  // namespace hri::app
+
+namespace {
+using hri::app::Command;
+constexpr Command kCommands[] = {
+    {"qp", "solve QP files with our active-set solver (hri qp solve PATH... [--warm])",
+     hri::app::runQp},
+};
+
+void usage(std::FILE* out) {
+  std::fprintf(out, "usage: hri <command> [flags]\n\ncommands:\n");
+  for (const Command& c : kCommands) std::fprintf(out, "  %-14s %s\n", c.name, c.summary);
+}
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc < 2 || std::strcmp(argv[1], "--help") == 0 || std::strcmp(argv[1], "-h") == 0) {
+    usage(argc < 2 ? stderr : stdout);
+    return argc < 2 ? hri::app::kExitBadInput : hri::app::kExitOk;
+  }
+  for (const Command& c : kCommands) {
+    if (std::strcmp(argv[1], c.name) == 0) {
+      std::string name = std::string("hri ") + c.name;
+      argv[1] = name.data();
+      return c.run(argc - 1, argv + 1);
+    }
+  }
+  std::fprintf(stderr, "hri: error: unknown command '%s'\n", argv[1]);
+  usage(stderr);
+  return hri::app::kExitBadInput;
+}

@@ -1,0 +1,89 @@
+// hri qp solve PATH... [--warm] [--tol X]: solve QP files (docs/qp.md) and time each solve.
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "app/cli_parse.hpp"
+#include "planning/qp/active_set_solver.hpp"
+#include "planning/qp/qp_file.hpp"
+
+namespace hri::app {
+
+int runQp(int argc, char** argv) {
+  CLI::App cli{"Solve QP files with hri-motion's active-set solver", "hri qp"};
+  cli.require_subcommand(1);
+  auto* solve = cli.add_subcommand("solve", "solve one file or folders of qp-*.json in order");
+  std::vector<std::string> paths;
+  bool warm = false;
+  double tol = 1e-9;
+  solve->add_option("PATH", paths, "QP file or folder of qp-NNNNNN.json files")->required();
+  solve->add_flag("--warm", warm, "warm-start each problem from the previous result's active set");
+  solve->add_option("--tol", tol, "primal feasibility tolerance")->check(CLI::PositiveNumber);
+  if (auto code = parseOrExit(cli, argc, argv)) return *code;
+
+  std::vector<std::string> files;
+  for (const std::string& p : paths) {
+    std::string err;
+    const auto found = qp::listQpFiles(p, err);
+    if (!err.empty()) {
+      std::fprintf(stderr, "hri qp: error: %s\n", err.c_str());
+      return kExitBadInput;
+    }
+    files.insert(files.end(), found.begin(), found.end());
+  }
+  // Load everything first: a broken file is reported before any solve, and timing excludes I/O.
+  std::vector<qp::QpProblem> problems;
+  int nmax = 1, mmax = 0;
+  for (const std::string& f : files) {
+    qp::QpFileResult r = qp::readQpFile(f);
+    if (!r.problem) {
+      std::fprintf(stderr, "hri qp: error: %s\n", r.error.c_str());
+      return kExitBadInput;
+    }
+    nmax = std::max(nmax, r.problem->n());
+    mmax = std::max(mmax, r.problem->m());
+    problems.push_back(std::move(*r.problem));
+  }
+  qp::QpSettings settings;
+  settings.primal_tolerance = tol;
+  qp::ActiveSetSolver solver(nmax, mmax, settings);
+  std::vector<double> times;
+  int not_optimal = 0;
+  std::printf("%-40s %-18s %16s %6s %6s %10s\n", "problem", "status", "objective", "iter",
+              "active", "time_us");
+  for (std::size_t i = 0; i < problems.size(); ++i) {
+    const qp::QpProblem& p = problems[i];
+    qp::QpView v = p.view();
+    // Reuse the factorisation when H is the same as the previous problem's (an MPC sequence).
+    const bool same_h = i > 0 && problems[i - 1].n() == p.n() && problems[i - 1].H == p.H;
+    if (same_h) v.H = nullptr;
+    const auto t0 = std::chrono::steady_clock::now();
+    const qp::QpResult r = solver.solve(v, warm && i > 0 ? qp::WarmStart::kPrevious : qp::WarmStart::kCold);
+    const auto t1 = std::chrono::steady_clock::now();
+    const double us = std::chrono::duration<double, std::micro>(t1 - t0).count();
+    times.push_back(us);
+    std::string name = files[i];
+    if (name.size() > 40) name = "..." + name.substr(name.size() - 37);
+    std::printf("%-40s %-18s %16.9g %6d %6d %10.1f", name.c_str(), qp::toString(r.status),
+                r.objective, r.iterations, r.active_count, us);
+    if (r.status != qp::QpStatus::kOptimal) {
+      ++not_optimal;
+      std::printf("  (constraint %d%s)", r.violated_constraint,
+                  r.violated_constraint >= 0 && r.violated_constraint < p.n() ? ", a bound" : "");
+    }
+    std::printf("\n");
+  }
+  std::vector<double> sorted = times;
+  std::sort(sorted.begin(), sorted.end());
+  const auto pct = [&](double q) {
+    return sorted[std::min(sorted.size() - 1, static_cast<std::size_t>(q * sorted.size()))];
+  };
+  std::printf("summary: %zu problems, %d not optimal, median %.1f us, p99 %.1f us, max %.1f us%s\n",
+              sorted.size(), not_optimal, pct(0.5), pct(0.99), sorted.back(),
+              warm ? " (warm-started)" : "");
+  return not_optimal == 0 ? kExitOk : kExitFailed;
+}
+
+}  // namespace hri::app

@@ -1,0 +1,620 @@
+#include "planning/qp/active_set_solver.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace hri::qp {
+
+namespace {
+
+bool isFiniteBound(double b) { return std::abs(b) < kInfinity; }
+
+// A two-sided constraint is an equality when its bounds coincide.
+bool boundsEqual(double lo, double hi) {
+  return isFiniteBound(lo) && isFiniteBound(hi) && hi - lo <= 1e-14 * std::max(1.0, std::abs(lo));
+}
+
+using RowMap = Eigen::Map<const RowMatrixXd>;
+using VecMap = Eigen::Map<const Eigen::VectorXd>;
+
+}  // namespace
+
+const char* toString(QpStatus s) {
+  switch (s) {
+    case QpStatus::kOptimal: return "optimal";
+    case QpStatus::kInfeasible: return "infeasible";
+    case QpStatus::kIterationLimit: return "iteration-limit";
+    case QpStatus::kNumericalFailure: return "numerical-failure";
+    case QpStatus::kInvalidInput: return "invalid-input";
+    case QpStatus::kNotConvex: return "not-convex";
+  }
+  return "unknown";
+}
+
+ActiveSetSolver::ActiveSetSolver(int max_variables, int max_rows, QpSettings settings)
+    : settings_(settings),
+      nmax_(std::max(1, max_variables)),
+      mmax_(std::max(0, max_rows)),
+      H_(nmax_, nmax_),
+      Linv_(nmax_, nmax_),
+      Q_(nmax_, nmax_),
+      R_(nmax_, nmax_),
+      v_(nmax_),
+      x_(nmax_),
+      ax_(std::max(1, mmax_)),
+      row_scale_(std::max(1, mmax_)),
+      y_(nmax_),
+      ystar_(nmax_),
+      rhs_(nmax_),
+      coef_(nmax_),
+      mapped_(nmax_),
+      work_n_(nmax_),
+      work_n2_(nmax_),
+      g_prox_(nmax_),
+      x_prev_(nmax_),
+      active_(nmax_),
+      previous_(nmax_),
+      guess_copy_(nmax_ + mmax_),
+      side_of_(nmax_ + mmax_, ConstraintSide::kInactive) {
+  x_.setZero();
+  y_.setZero();
+}
+
+QpStatus ActiveSetSolver::factorizeHessian(const double* H, int n) {
+  factorized_ = false;
+  if (H == nullptr || n <= 0 || n > nmax_) return QpStatus::kInvalidInput;
+  double max_diag = 0.0;
+  for (int i = 0; i < n; ++i) {
+    for (int j = 0; j < n; ++j) {
+      const double h = H[i * n + j];
+      if (!std::isfinite(h)) return QpStatus::kInvalidInput;
+      H_(i, j) = 0.5 * (h + H[j * n + i]);  // symmetrise: tolerate round-off asymmetry
+    }
+    max_diag = std::max(max_diag, std::abs(H_(i, i)));
+  }
+  // Cholesky H = L Lᵀ into R_ (scratch), then L⁻¹ into Linv_. Plain loops: this runs once per
+  // Hessian, outside the solve, and keeps the workspace fixed.
+  auto cholesky = [&](double shift) {
+    auto L = R_.topLeftCorner(n, n);
+    L.setZero();
+    const double pivot_floor = 1e-14 * std::max(1.0, max_diag) * n;
+    for (int j = 0; j < n; ++j) {
+      double d = H_(j, j) + shift;
+      for (int k = 0; k < j; ++k) d -= L(j, k) * L(j, k);
+      if (!(d > pivot_floor)) return false;
+      const double ljj = std::sqrt(d);
+      L(j, j) = ljj;
+      for (int i = j + 1; i < n; ++i) {
+        double s = H_(i, j);
+        for (int k = 0; k < j; ++k) s -= L(i, k) * L(j, k);
+        L(i, j) = s / ljj;
+      }
+    }
+    return true;
+  };
+  regularised_ = false;
+  delta_ = 0.0;
+  if (!cholesky(0.0)) {
+    if (settings_.regularisation <= 0.0) return QpStatus::kNotConvex;
+    delta_ = settings_.regularisation * std::max(1.0, max_diag);
+    if (!cholesky(delta_)) return QpStatus::kNotConvex;  // indefinite, not just semidefinite
+    regularised_ = true;
+  }
+  auto L = R_.topLeftCorner(n, n);
+  auto Li = Linv_.topLeftCorner(n, n);
+  Li.setZero();
+  for (int j = 0; j < n; ++j) {  // column j of L⁻¹ by forward substitution
+    Li(j, j) = 1.0 / L(j, j);
+    for (int i = j + 1; i < n; ++i) {
+      double s = 0.0;
+      for (int k = j; k < i; ++k) s -= L(i, k) * Li(k, j);
+      Li(i, j) = s / L(i, i);
+    }
+  }
+  n_ = n;
+  factorized_ = true;
+  previous_count_ = 0;
+  return QpStatus::kOptimal;
+}
+
+bool ActiveSetSolver::validate(const QpView& p, QpResult& r) const {
+  r.status = QpStatus::kInvalidInput;
+  if (p.n <= 0 || p.n > nmax_ || p.m < 0 || p.m > mmax_ || p.g == nullptr) return false;
+  if (p.m > 0 && (p.A == nullptr || p.lbA == nullptr || p.ubA == nullptr)) return false;
+  for (int i = 0; i < p.n; ++i) {
+    if (!std::isfinite(p.g[i])) {
+      r.violated_constraint = i;
+      return false;
+    }
+  }
+  auto checkBounds = [&](const double* lo, const double* hi, int count, int offset) {
+    if (lo == nullptr && hi == nullptr) return true;
+    for (int i = 0; i < count; ++i) {
+      const double l = lo ? lo[i] : -kInfinity;
+      const double u = hi ? hi[i] : kInfinity;
+      if (std::isnan(l) || std::isnan(u)) {
+        r.violated_constraint = offset + i;
+        return false;
+      }
+      if (l > u && !boundsEqual(u, l)) {  // empty interval: infeasible, not invalid
+        r.status = QpStatus::kInfeasible;
+        r.violated_constraint = offset + i;
+        return false;
+      }
+    }
+    return true;
+  };
+  if (!checkBounds(p.lb, p.ub, p.n, 0)) return false;
+  if (!checkBounds(p.lbA, p.ubA, p.m, p.n)) return false;
+  r.status = QpStatus::kOptimal;
+  return true;
+}
+
+double ActiveSetSolver::bound(const QpView& p, int idx, ConstraintSide side) const {
+  const int n = p.n;
+  if (idx < n) {
+    if (side == ConstraintSide::kUpper) return p.ub ? p.ub[idx] : kInfinity;
+    return p.lb ? p.lb[idx] : -kInfinity;
+  }
+  if (side == ConstraintSide::kUpper) return p.ubA[idx - n];
+  return p.lbA[idx - n];
+}
+
+void ActiveSetSolver::mapNormal(const QpView& p, int idx) {
+  const int n = p.n;
+  if (idx < n) {  // simple bound: L⁻¹ eᵢ is a column of L⁻¹, no product needed
+    mapped_.head(n) = Linv_.col(idx).head(n);
+    return;
+  }
+  RowMap A(p.A, p.m, n);
+  mapped_.head(n).noalias() =
+      Linv_.topLeftCorner(n, n).triangularView<Eigen::Lower>() * A.row(idx - n).transpose();
+}
+
+bool ActiveSetSolver::appendActive(int idx, ConstraintSide side, double y0) {
+  const int n = n_;
+  const int q = q_;
+  auto Qq = Q_.topLeftCorner(n, q);
+  auto r = rhs_.head(q);
+  auto w = work_n_.head(n);
+  const double norm_m = mapped_.head(n).norm();
+  // Classical Gram-Schmidt with one conditional re-orthogonalisation ("twice is enough").
+  r.noalias() = Qq.transpose() * mapped_.head(n);
+  w = mapped_.head(n);
+  w.noalias() -= Qq * r;
+  double norm_w = w.norm();
+  if (norm_w < 0.7 * norm_m) {
+    auto r2 = coef_.head(q);
+    r2.noalias() = Qq.transpose() * w;
+    w.noalias() -= Qq * r2;
+    r += r2;
+    norm_w = w.norm();
+  }
+  if (q >= n || !(norm_w > settings_.dependency_tolerance * norm_m)) {
+    // Dependent: coef_ = p with L⁻¹a ≈ M_W p = Q R p.
+    coef_.head(q) = r;
+    R_.topLeftCorner(q, q).triangularView<Eigen::Upper>().solveInPlace(coef_.head(q));
+    return false;
+  }
+  Q_.col(q).head(n) = w / norm_w;
+  R_.col(q).head(q) = r;
+  R_(q, q) = norm_w;
+  active_[q] = {idx, side};
+  y_[q] = y0;
+  side_of_[idx] = side;
+  ++q_;
+  return true;
+}
+
+void ActiveSetSolver::removeActive(int k) {
+  const int n = n_;
+  const int q = q_;
+  side_of_[active_[k].index] = ConstraintSide::kInactive;
+  // Drop column k of R; the result is upper Hessenberg from k on. Givens rotations restore the
+  // triangle and are applied to Q's columns so that Q R still equals the mapped normals.
+  for (int c = k; c < q - 1; ++c) R_.col(c).head(c + 2) = R_.col(c + 1).head(c + 2);
+  for (int c = k; c < q - 1; ++c) {
+    const double a = R_(c, c);
+    const double b = R_(c + 1, c);
+    const double h = std::hypot(a, b);
+    if (h == 0.0) continue;
+    const double cs = a / h;
+    const double sn = b / h;
+    R_(c, c) = h;
+    R_(c + 1, c) = 0.0;
+    for (int j = c + 1; j < q - 1; ++j) {
+      const double t1 = R_(c, j);
+      const double t2 = R_(c + 1, j);
+      R_(c, j) = cs * t1 + sn * t2;
+      R_(c + 1, j) = -sn * t1 + cs * t2;
+    }
+    auto qc = Q_.col(c).head(n);
+    auto qd = Q_.col(c + 1).head(n);
+    work_n2_.head(n) = cs * qc + sn * qd;
+    qd = cs * qd - sn * qc;
+    qc = work_n2_.head(n);
+  }
+  for (int c = k; c < q - 1; ++c) {
+    active_[c] = active_[c + 1];
+    y_[c] = y_[c + 1];
+  }
+  --q_;
+}
+
+void ActiveSetSolver::refactorize(const QpView& p) {
+  const int q = q_;
+  for (int k = 0; k < q; ++k) {
+    guess_copy_[k] = active_[k];
+    ystar_[k] = y_[k];
+    side_of_[active_[k].index] = ConstraintSide::kInactive;
+  }
+  q_ = 0;
+  for (int k = 0; k < q; ++k) {
+    mapNormal(p, guess_copy_[k].index);
+    appendActive(guess_copy_[k].index, guess_copy_[k].side, ystar_[k]);
+  }
+}
+
+void ActiveSetSolver::computeDualCandidate(const QpView& p) {
+  // R y* = -(R⁻ᵀ b_W + Qᵀ v): the multipliers that put every working constraint at equality.
+  const int n = n_;
+  const int q = q_;
+  auto ys = ystar_.head(q);
+  for (int k = 0; k < q; ++k) {
+    const ActiveConstraint& c = active_[k];
+    ys[k] = bound(p, c.index, c.side == ConstraintSide::kUpper ? ConstraintSide::kUpper
+                                                               : ConstraintSide::kLower);
+  }
+  auto Rq = R_.topLeftCorner(q, q);
+  Rq.triangularView<Eigen::Upper>().transpose().solveInPlace(ys);
+  ys.noalias() += Q_.topLeftCorner(n, q).transpose() * v_.head(n);
+  Rq.triangularView<Eigen::Upper>().solveInPlace(ys);
+  ys = -ys;
+}
+
+void ActiveSetSolver::computePrimal(const double* /*g*/) {
+  // x = -L⁻ᵀ (v + Q R y)
+  const int n = n_;
+  const int q = q_;
+  auto t = coef_.head(q);
+  t.noalias() = R_.topLeftCorner(q, q).triangularView<Eigen::Upper>() * y_.head(q);
+  auto w = work_n_.head(n);
+  w = v_.head(n);
+  w.noalias() += Q_.topLeftCorner(n, q) * t;
+  x_.head(n).noalias() = Linv_.topLeftCorner(n, n).triangularView<Eigen::Lower>().transpose() * w;
+  x_.head(n) = -x_.head(n);
+}
+
+double ActiveSetSolver::constraintValue(const QpView& p, int idx) const {
+  if (idx < p.n) return x_[idx];
+  return ax_[idx - p.n];
+}
+
+int ActiveSetSolver::mostViolated(const QpView& p, bool bland, ConstraintSide& side,
+                                  double& violation) {
+  const int n = p.n;
+  const int m = p.m;
+  if (m > 0) {
+    RowMap A(p.A, m, n);
+    ax_.head(m).noalias() = A * x_.head(n);
+  }
+  const double tol = settings_.primal_tolerance;
+  int best = -1;
+  double best_v = 0.0;
+  auto consider = [&](int idx, double value, double lo, double hi, double scale) {
+    if (side_of_[idx] != ConstraintSide::kInactive) return false;
+    double v = 0.0;
+    ConstraintSide s = ConstraintSide::kInactive;
+    if (lo > -kInfinity && (lo - value) * scale > tol * std::max(1.0, std::abs(lo) * scale)) {
+      v = (lo - value) * scale;
+      s = ConstraintSide::kLower;
+    } else if (hi < kInfinity &&
+               (value - hi) * scale > tol * std::max(1.0, std::abs(hi) * scale)) {
+      v = (value - hi) * scale;
+      s = ConstraintSide::kUpper;
+    }
+    if (s == ConstraintSide::kInactive) return false;
+    if (boundsEqual(lo, hi)) s = ConstraintSide::kEquality;  // a skipped (dependent) equality
+    if (v > best_v) {
+      best_v = v;
+      best = idx;
+      side = s;
+    }
+    return bland;  // Bland's rule: the first violated index, not the most violated
+  };
+  if (p.lb != nullptr || p.ub != nullptr) {
+    for (int i = 0; i < n; ++i) {
+      const double lo = p.lb ? p.lb[i] : -kInfinity;
+      const double hi = p.ub ? p.ub[i] : kInfinity;
+      if (consider(i, x_[i], lo, hi, 1.0)) {
+        violation = best_v;
+        return best;
+      }
+    }
+  }
+  for (int i = 0; i < m; ++i) {
+    if (consider(n + i, ax_[i], p.lbA[i], p.ubA[i], row_scale_[i])) {
+      violation = best_v;
+      return best;
+    }
+  }
+  violation = best_v;
+  return best;
+}
+
+double ActiveSetSolver::maxViolation(const QpView& p, int& worst) const {
+  // Scaled violation of every constraint, active or not, for the current x_ and ax_.
+  const int n = p.n;
+  double worst_v = 0.0;
+  worst = -1;
+  auto check = [&](int idx, double value, double lo, double hi, double scale) {
+    double v = 0.0;
+    if (lo > -kInfinity) v = std::max(v, (lo - value) * scale / std::max(1.0, std::abs(lo) * scale));
+    if (hi < kInfinity) v = std::max(v, (value - hi) * scale / std::max(1.0, std::abs(hi) * scale));
+    if (v > worst_v) {
+      worst_v = v;
+      worst = idx;
+    }
+  };
+  for (int i = 0; i < n; ++i) {
+    check(i, x_[i], p.lb ? p.lb[i] : -kInfinity, p.ub ? p.ub[i] : kInfinity, 1.0);
+  }
+  for (int i = 0; i < p.m; ++i) check(n + i, ax_[i], p.lbA[i], p.ubA[i], row_scale_[i]);
+  return worst_v;
+}
+
+QpResult ActiveSetSolver::solve(const QpView& problem, WarmStart warm) {
+  if (warm == WarmStart::kPrevious && previous_count_ > 0) {
+    std::copy(previous_.begin(), previous_.begin() + previous_count_, guess_copy_.begin());
+    return solveFrom(problem, guess_copy_.data(), previous_count_);
+  }
+  return solveFrom(problem, nullptr, 0);
+}
+
+QpResult ActiveSetSolver::solve(const QpView& problem, ActiveSetView guess) {
+  const int count = std::min<int>(guess.size, static_cast<int>(guess_copy_.size()));
+  std::copy(guess.items, guess.items + count, guess_copy_.begin());
+  return solveFrom(problem, guess_copy_.data(), count);
+}
+
+QpResult ActiveSetSolver::solveFrom(const QpView& p, const ActiveConstraint* guess,
+                                    int guess_count) {
+  QpResult r;
+  if (!validate(p, r)) return r;
+  if (p.H != nullptr) {
+    const QpStatus fs = factorizeHessian(p.H, p.n);
+    if (fs != QpStatus::kOptimal) {
+      r.status = fs;
+      return r;
+    }
+  }
+  if (!factorized_ || n_ != p.n) {
+    r.status = QpStatus::kInvalidInput;
+    return r;
+  }
+  // Row norms (and a NaN/inf scan of A) once per solve: violations are compared scaled.
+  const int n = p.n;
+  if (p.m > 0) {
+    RowMap A(p.A, p.m, n);
+    for (int i = 0; i < p.m; ++i) {
+      const double nr = A.row(i).norm();
+      if (!std::isfinite(nr)) {
+        r.status = QpStatus::kInvalidInput;
+        r.violated_constraint = n + i;
+        return r;
+      }
+      row_scale_[i] = nr > 0.0 ? 1.0 / nr : 0.0;
+      // A zero row is the constant 0: infeasible if its bounds exclude 0, otherwise irrelevant.
+      if (nr == 0.0 && (p.lbA[i] > settings_.primal_tolerance || p.ubA[i] < -settings_.primal_tolerance)) {
+        r.status = QpStatus::kInfeasible;
+        r.violated_constraint = n + i;
+        return r;
+      }
+    }
+  }
+
+  if (!regularised_) {
+    r = solveOnce(p, p.g, guess, guess_count);
+  } else {
+    // Proximal point iterations on H + δI: x_{k+1} = argmin f(x) + δ/2‖x - x_k‖², which converge
+    // to a solution of the semidefinite problem.
+    x_prev_.head(n).setZero();
+    int total = 0;
+    for (int k = 0; k < settings_.max_proximal_iterations; ++k) {
+      g_prox_.head(n) = VecMap(p.g, n) - delta_ * x_prev_.head(n);
+      r = solveOnce(p, g_prox_.data(), guess, guess_count);
+      total += r.iterations;
+      if (r.status != QpStatus::kOptimal) break;
+      const double step = (x_.head(n) - x_prev_.head(n)).lpNorm<Eigen::Infinity>();
+      x_prev_.head(n) = x_.head(n);
+      std::copy(active_.begin(), active_.begin() + q_, guess_copy_.begin());
+      guess = guess_copy_.data();
+      guess_count = q_;
+      if (step <= 1e-10 * (1.0 + x_.head(n).lpNorm<Eigen::Infinity>())) break;
+      if (k + 1 == settings_.max_proximal_iterations) r.status = QpStatus::kIterationLimit;
+    }
+    r.iterations = total;
+    r.regularised = true;
+  }
+  // Objective with the caller's H and g (not the regularised ones).
+  work_n2_.head(n).noalias() = H_.topLeftCorner(n, n) * x_.head(n);
+  r.objective = 0.5 * x_.head(n).dot(work_n2_.head(n)) + VecMap(p.g, n).dot(x_.head(n));
+  r.active_count = q_;
+  if (r.status == QpStatus::kOptimal) {
+    std::copy(active_.begin(), active_.begin() + q_, previous_.begin());
+    previous_count_ = q_;
+  }
+  return r;
+}
+
+QpResult ActiveSetSolver::solveOnce(const QpView& p, const double* g,
+                                    const ActiveConstraint* guess, int guess_count) {
+  QpResult r;
+  const int n = p.n;
+  const int total = n + p.m;
+  const int max_iter =
+      settings_.max_iterations > 0 ? settings_.max_iterations : 5 * total + 100;
+  v_.head(n).noalias() = Linv_.topLeftCorner(n, n).triangularView<Eigen::Lower>() * VecMap(g, n);
+  std::fill(side_of_.begin(), side_of_.begin() + total, ConstraintSide::kInactive);
+  q_ = 0;
+
+  auto lowerOf = [&](int i) {
+    return i < n ? (p.lb ? p.lb[i] : -kInfinity) : p.lbA[i - n];
+  };
+  auto upperOf = [&](int i) {
+    return i < n ? (p.ub ? p.ub[i] : kInfinity) : p.ubA[i - n];
+  };
+  // Equalities are always in the working set; a dependent one is skipped here and, if it is
+  // inconsistent with the others, shows up as violated below (reported infeasible).
+  for (int i = 0; i < total; ++i) {
+    if (i >= n && row_scale_[i - n] == 0.0) continue;  // zero row: checked at the end
+    if (boundsEqual(lowerOf(i), upperOf(i))) {
+      mapNormal(p, i);
+      appendActive(i, ConstraintSide::kEquality, 0.0);
+    }
+  }
+  for (int k = 0; k < guess_count && q_ < n; ++k) {
+    const ActiveConstraint c = guess[k];
+    if (c.index < 0 || c.index >= total || side_of_[c.index] != ConstraintSide::kInactive) continue;
+    if (c.index >= n && row_scale_[c.index - n] == 0.0) continue;
+    if (c.side == ConstraintSide::kLower && !(lowerOf(c.index) > -kInfinity)) continue;
+    if (c.side == ConstraintSide::kUpper && !(upperOf(c.index) < kInfinity)) continue;
+    if (c.side != ConstraintSide::kLower && c.side != ConstraintSide::kUpper) continue;
+    mapNormal(p, c.index);
+    appendActive(c.index, c.side, 0.0);
+  }
+
+  const double dtol = settings_.dual_tolerance;
+  int stalls = 0;
+  bool bland = false;
+  int refactorizations = 0;
+  int it = 0;
+  while (true) {
+    if (it >= max_iter) {
+      r.status = QpStatus::kIterationLimit;
+      break;
+    }
+    ++it;
+    computeDualCandidate(p);
+    // Step from y toward y*; the first inequality multiplier to change sign blocks.
+    double tmin = 1.0;
+    int block = -1;
+    for (int k = 0; k < q_; ++k) {
+      const ConstraintSide s = active_[k].side;
+      const double ys = ystar_[k];
+      const bool wrong = (s == ConstraintSide::kLower && ys > dtol) ||
+                         (s == ConstraintSide::kUpper && ys < -dtol);
+      if (!wrong) continue;
+      const double yk = y_[k];
+      double t = yk / (yk - ys);
+      t = std::clamp(t, 0.0, 1.0);
+      if (block < 0 || t < tmin ||
+          (bland && t == tmin && active_[k].index < active_[block].index)) {
+        tmin = t;
+        block = k;
+      }
+    }
+    if (block >= 0) {
+      for (int k = 0; k < q_; ++k) y_[k] += tmin * (ystar_[k] - y_[k]);
+      y_[block] = 0.0;
+      removeActive(block);
+      stalls = tmin <= 1e-14 ? stalls + 1 : 0;
+      if (stalls > settings_.stall_iterations) bland = true;
+      continue;
+    }
+    y_.head(q_) = ystar_.head(q_);
+    computePrimal(g);
+    ConstraintSide side = ConstraintSide::kInactive;
+    double violation = 0.0;
+    const int j = mostViolated(p, bland, side, violation);
+    if (j < 0) {
+      // Our own check of the result: every constraint, active ones included.
+      int worst = -1;
+      const double maxv = maxViolation(p, worst);
+      r.max_violation = maxv;
+      if (maxv <= 10.0 * settings_.primal_tolerance) {
+        r.status = QpStatus::kOptimal;
+        break;
+      }
+      if (refactorizations < 2) {  // lost accuracy in the updates: rebuild Q, R and go on
+        ++refactorizations;
+        refactorize(p);
+        continue;
+      }
+      r.status = QpStatus::kNumericalFailure;
+      r.violated_constraint = worst;
+      break;
+    }
+    if (side == ConstraintSide::kEquality) {  // dependent equality that does not hold
+      r.status = QpStatus::kInfeasible;
+      r.violated_constraint = j;
+      r.max_violation = violation;
+      break;
+    }
+    // Add j. If its normal depends on the working set, move along the dual ray that keeps x
+    // fixed until a multiplier of the working set reaches zero; no such multiplier means the
+    // constraints cannot all hold (primal infeasible).
+    const double sigma = side == ConstraintSide::kUpper ? 1.0 : -1.0;
+    double yj = 0.0;
+    mapNormal(p, j);
+    bool infeasible = false;
+    while (!appendActive(j, side, yj)) {
+      double tray = std::numeric_limits<double>::infinity();
+      int kb = -1;
+      for (int k = 0; k < q_; ++k) {
+        const ConstraintSide s = active_[k].side;
+        if (s == ConstraintSide::kEquality) continue;
+        const double d = -sigma * coef_[k];
+        if ((s == ConstraintSide::kLower && d > dtol) || (s == ConstraintSide::kUpper && d < -dtol)) {
+          const double t = std::max(0.0, -y_[k] / d);
+          if (kb < 0 || t < tray ||
+              (bland && t == tray && active_[k].index < active_[kb].index)) {
+            tray = t;
+            kb = k;
+          }
+        }
+      }
+      if (kb < 0) {
+        infeasible = true;
+        break;
+      }
+      for (int k = 0; k < q_; ++k) y_[k] -= tray * sigma * coef_[k];
+      yj += sigma * tray;
+      y_[kb] = 0.0;
+      removeActive(kb);
+      stalls = tray <= 1e-14 ? stalls + 1 : 0;
+      if (stalls > settings_.stall_iterations) bland = true;
+      if (++it >= max_iter) break;
+    }
+    if (infeasible) {
+      r.status = QpStatus::kInfeasible;
+      r.violated_constraint = j;
+      r.max_violation = violation;
+      break;
+    }
+  }
+  r.iterations = it;
+  if (r.status != QpStatus::kOptimal && r.status != QpStatus::kInfeasible) {
+    int worst = -1;
+    r.max_violation = maxViolation(p, worst);
+    if (r.violated_constraint < 0) r.violated_constraint = worst;
+  }
+  return r;
+}
+
+void ActiveSetSolver::multipliers(Eigen::Ref<Eigen::VectorXd> bound_y,
+                                  Eigen::Ref<Eigen::VectorXd> row_y) const {
+  bound_y.setZero();
+  row_y.setZero();
+  for (int k = 0; k < q_; ++k) {
+    const int idx = active_[k].index;
+    if (idx < bound_y.size()) {
+      bound_y[idx] = y_[k];
+    } else if (idx - bound_y.size() < row_y.size()) {
+      row_y[idx - bound_y.size()] = y_[k];
+    }
+  }
+}
+
+}  // namespace hri::qp
