@@ -1,0 +1,2 @@
+hri_add_test(robot_kinematics_test SOURCES robot_kinematics_test.cpp
+             LIBS hri_robot hri_allocation_counter)
