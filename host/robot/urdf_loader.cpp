@@ -20,11 +20,11 @@ namespace {
 class CapturingOutputHandler : public console_bridge::OutputHandler {
  public:
   void log(const std::string& text, console_bridge::LogLevel level, const char*, int) override {
-    if (level < console_bridge::CONSOLE_BRIDGE_LOG_WARN) return;
-    if (!messages.empty()) messages += "; ";
-    messages += text;
+    if (level < console_bridge::CONSOLE_BRIDGE_LOG_ERROR) return;
+    if (!errors.empty()) errors += "; ";
+    errors += text;
   }
-  std::string messages;
+  std::string errors;
 };
 
 // Installs the capturing handler for its lifetime (URDF loading is set-up code, single-threaded).
@@ -36,7 +36,7 @@ class ScopedCapture {
   ~ScopedCapture() { console_bridge::useOutputHandler(previous_); }
   ScopedCapture(const ScopedCapture&) = delete;
   ScopedCapture& operator=(const ScopedCapture&) = delete;
-  const std::string& messages() const { return handler_.messages; }
+  const std::string& errors() const { return handler_.errors; }
 
  private:
   CapturingOutputHandler handler_;
@@ -61,7 +61,8 @@ struct ExtraLimits {
 std::string readExtraLimits(const std::string& xml, std::map<std::string, ExtraLimits>& out) {
   tinyxml2::XMLDocument doc;
   if (doc.Parse(xml.c_str(), xml.size()) != tinyxml2::XML_SUCCESS) {
-    return std::string("XML error: ") + (doc.ErrorStr() ? doc.ErrorStr() : "unknown");
+    return "XML error at line " + std::to_string(doc.ErrorLineNum()) + ": " +
+           (doc.ErrorStr() ? doc.ErrorStr() : "unknown");
   }
   const tinyxml2::XMLElement* robot = doc.FirstChildElement("robot");
   if (!robot) return "no <robot> element";
@@ -285,18 +286,21 @@ bool loadUrdfString(const std::string& xml, RobotDescription& out, std::string* 
     if (error) *error = source_name + ": " + what;
     return false;
   };
+  // tinyxml2 first: it names the line of an XML syntax error, urdfdom does not.
+  std::map<std::string, ExtraLimits> extra;
+  std::string problem = readExtraLimits(xml, extra);
+  if (!problem.empty()) return fail(problem);
   urdf::ModelInterfaceSharedPtr model;
   {
     ScopedCapture capture;
     model = urdf::parseURDF(xml);
-    if (!model) {
+    // urdfdom drops some broken elements (e.g. a <collision> with radius="abc") with only an
+    // error message and still returns a model: any error message fails the load.
+    if (!model || !capture.errors().empty()) {
       return fail("urdfdom could not parse the file" +
-                  (capture.messages().empty() ? std::string() : ": " + capture.messages()));
+                  (capture.errors().empty() ? std::string() : ": " + capture.errors()));
     }
   }
-  std::map<std::string, ExtraLimits> extra;
-  std::string problem = readExtraLimits(xml, extra);
-  if (!problem.empty()) return fail(problem);
   RobotDescription d;
   problem = ChainBuilder(*model, extra, options).build(d);
   if (problem.empty()) problem = validateDescription(d);
