@@ -16,6 +16,7 @@
 #include <array>
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 
 #include "robot/robot_types.hpp"
 
