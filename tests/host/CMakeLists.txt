@@ -1,2 +1,3 @@
 # One add_subdirectory per host module under test.
+add_subdirectory(robot)
 add_subdirectory(planning)
