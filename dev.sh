@@ -10,7 +10,7 @@ cd "$(dirname "$0")"
 PACKAGES=(
   build-essential cmake ninja-build pkg-config git
   libeigen3-dev libgtest-dev libgmock-dev libbenchmark-dev
-  libcli11-dev nlohmann-json3-dev libyaml-cpp-dev
+  libcli11-dev nlohmann-json3-dev libyaml-cpp-dev libtomlplusplus-dev
   libccd-dev liburdfdom-dev libtinyxml2-dev
   libopencv-dev libopencv-contrib-dev
   clang libclang-rt-14-dev clang-format

@@ -1,0 +1,99 @@
+#include "planning/behaviour.hpp"
+
+#include <cmath>
+#include <toml++/toml.h>
+
+namespace hri::planning {
+
+extern const char* const kBuiltinBehavioursToml;  // generated from host/config/behaviours.toml
+
+const Behaviour* BehaviourTable::find(const std::string& id) const {
+  for (const Behaviour& b : presets) {
+    if (b.id == id) return &b;
+  }
+  return nullptr;
+}
+
+bool validateBehaviour(const Behaviour& b, std::string& error) {
+  if (!std::isfinite(b.v_max) || b.v_max <= 0.0 || b.v_max > 2.0) {
+    error = "v_max must be in (0, 2] m/s, got " + std::to_string(b.v_max);
+    return false;
+  }
+  if (!std::isfinite(b.d_max) || b.d_max < 0.0 || b.d_max > 1.0) {
+    error = "d_max must be in [0, 1] m, got " + std::to_string(b.d_max);
+    return false;
+  }
+  return true;
+}
+
+std::optional<BehaviourTable> parseBehaviours(const std::string& text, const std::string& source,
+                                              std::string& error) {
+  toml::table tbl;
+  try {
+    tbl = toml::parse(text, source);
+  } catch (const toml::parse_error& e) {
+    error = source + ": " + std::string(e.description()) + " at line " +
+            std::to_string(e.source().begin.line);
+    return std::nullopt;
+  }
+  BehaviourTable out;
+  auto number = [&](auto node, const std::string& key, double& dst) {
+    if (auto v = node.template value<double>()) {
+      dst = *v;
+      return true;
+    }
+    error = source + ": key '" + key + "' must be a number";
+    return false;
+  };
+  if (!number(tbl["mapping"]["joint_speed_per_ee_speed"], "mapping.joint_speed_per_ee_speed",
+              out.mapping.joint_speed_per_ee_speed) ||
+      !number(tbl["mapping"]["d_safe_per_d_max"], "mapping.d_safe_per_d_max",
+              out.mapping.d_safe_per_d_max)) {
+    return std::nullopt;
+  }
+  const toml::table* presets = tbl["behaviour"].as_table();
+  if (presets == nullptr || presets->empty()) {
+    error = source + ": no [behaviour.<id>] tables";
+    return std::nullopt;
+  }
+  for (const auto& [key, node] : *presets) {
+    Behaviour b;
+    b.id = std::string(key.str());
+    const std::string prefix = "behaviour." + b.id + ".";
+    const toml::node_view<const toml::node> view{node};
+    b.name = view["name"].value_or(b.id);
+    if (!number(view["v_max"], prefix + "v_max", b.v_max) ||
+        !number(view["d_max"], prefix + "d_max", b.d_max)) {
+      return std::nullopt;
+    }
+    std::string why;
+    if (!validateBehaviour(b, why)) {
+      error = source + ": behaviour " + b.id + ": " + why;
+      return std::nullopt;
+    }
+    out.presets.push_back(b);
+  }
+  return out;
+}
+
+const BehaviourTable& builtinBehaviours() {
+  static const BehaviourTable table = [] {
+    std::string error;
+    auto t = parseBehaviours(kBuiltinBehavioursToml, "host/config/behaviours.toml", error);
+    // The file is compiled in and covered by tests: a parse failure is a build defect.
+    return t ? *t : BehaviourTable{};
+  }();
+  return table;
+}
+
+BehaviourBounds boundsFor(const Behaviour& b, const BehaviourMapping& m,
+                          const JointVector& arm_velocity_limits) {
+  BehaviourBounds out;
+  out.joint_velocity =
+      arm_velocity_limits.cwiseMin(JointVector::Constant(m.joint_speed_per_ee_speed * b.v_max));
+  out.ee_speed = b.v_max;
+  out.d_safe = m.d_safe_per_d_max * b.d_max;
+  return out;
+}
+
+}  // namespace hri::planning

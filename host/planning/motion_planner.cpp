@@ -1,0 +1,155 @@
+#include "planning/motion_planner.hpp"
+
+#include <algorithm>
+#include <limits>
+
+namespace hri::planning {
+
+const char* toString(PlanSource s) {
+  switch (s) {
+    case PlanSource::kOptimal: return "optimal";
+    case PlanSource::kShiftedPrevious: return "shifted-previous";
+    case PlanSource::kBraking: return "braking";
+  }
+  return "unknown";
+}
+
+MotionPlanner::MotionPlanner(const robot::RobotKinematics& kinematics,
+                             const PlannerSettings& settings)
+    : kin_(kinematics), s_(settings), N_(0), mpc_(settings.mpc, kinematics.vertexCount()) {
+  N_ = mpc_.settings().horizon;
+  s_.mpc = mpc_.settings();
+  for (int k = 0; k < N_; ++k) {
+    plane_solvers_.push_back(std::make_unique<SeparatingPlaneSolver>(
+        2 * kHandPointsPerStep, 2 * kin_.vertexCount(), s_.plane));
+  }
+  reset();
+}
+
+void MotionPlanner::reset() {
+  has_previous_ = false;
+  mpc_warm_ = false;
+  for (auto& p : planes_) p.valid = false;
+  for (auto& p : previous_planes_) p.valid = false;
+}
+
+void MotionPlanner::linearise(const JointTrajectory& traj) {
+  for (int k = 0; k <= N_; ++k) {
+    LinearisationPoint& lp = lin_[k];
+    lp.q = traj.q[k];
+    lp.qd = traj.qd[k];
+    kin_.computeVerticesAndJacobians(lp.q, lp.vertices, lp.jacobians);
+    kin_.endEffectorJacobian(lp.q, lp.ee_jacobian);
+  }
+}
+
+void MotionPlanner::solvePlanes(const HandForecast& hand, PlanCycleStats& stats) {
+  stats.min_plane_margin = std::numeric_limits<double>::infinity();
+  if (!hand.present) {
+    for (int k = 0; k < N_; ++k) planes_[k].valid = false;
+    return;
+  }
+  const int V = kin_.vertexCount();
+  std::array<Eigen::Vector3d, 2 * kHandPointsPerStep> hand_pts;
+  std::array<Eigen::Vector3d, 2 * robot::kMaxVertices> robot_pts;
+  for (int k = 0; k < N_; ++k) {
+    int h = 0;
+    for (int s = 0; s < 2; ++s) {  // the hand at k and k+1: corners of the cube around its sphere
+      const Eigen::Vector3d& c = hand.center[k + s];
+      const double r = hand.radius[k + s];
+      for (int corner = 0; corner < 8; ++corner) {
+        hand_pts[h++] = c + r * Eigen::Vector3d(corner & 1 ? 1 : -1, corner & 2 ? 1 : -1,
+                                                corner & 4 ? 1 : -1);
+      }
+    }
+    int n = 0;
+    for (int s = 0; s < 2; ++s) {
+      for (int i = 0; i < V; ++i) robot_pts[n++] = lin_[k + s].vertices.position[i];
+    }
+    // Start from this step's plane of the previous iteration, or of the previous cycle (shifted).
+    const SeparatingPlane guess = planes_[k].valid ? planes_[k] : previous_planes_[k];
+    const qp::QpStatus st =
+        plane_solvers_[k]->solve(hand_pts.data(), h, robot_pts.data(), n, guess, planes_[k]);
+    stats.plane_iterations += plane_solvers_[k]->lastIterations();
+    if (st != qp::QpStatus::kOptimal) ++stats.plane_failures;
+    if (planes_[k].valid) stats.min_plane_margin = std::min(stats.min_plane_margin, planes_[k].margin);
+  }
+}
+
+PlanCycleStats MotionPlanner::plan(double t, const JointState& start, const TaskReference& task,
+                                   const HandForecast& hand, JointTrajectory& out) {
+  PlanCycleStats stats;
+  const double dt = s_.mpc.dt;
+  // Reference over the horizon.
+  input_.start = start;
+  for (int k = 0; k <= N_; ++k) {
+    const ReferenceSample r = task.evaluate(t + k * dt);
+    input_.q_ref[k] = r.q;
+    input_.qd_ref[k] = r.qd;
+    if (k < N_) input_.u_ref[k] = r.qdd;
+  }
+  // Linearisation trajectory: the previous plan shifted to now, from the measured state.
+  JointTrajectory traj;
+  if (has_previous_) {
+    traj = previous_.shifted();
+  } else {
+    traj.steps = N_;
+    traj.dt = dt;
+    for (int k = 0; k < N_; ++k) traj.u[k].setZero();
+  }
+  traj.steps = N_;
+  traj.dt = dt;
+  traj.q[0] = start.q;
+  traj.qd[0] = start.qd;
+  traj.rollout();
+  for (int k = 0; k < N_; ++k) {  // planes of the last cycle, one step on
+    previous_planes_[k] = k + 1 < N_ ? planes_[k + 1] : planes_[k];
+    planes_[k].valid = false;
+  }
+
+  JointTrajectory candidate;
+  bool solved = false;
+  for (int it = 0; it < s_.max_iterations; ++it) {
+    ++stats.iterations;
+    linearise(traj);  // "update robot parameters": vertices and Jacobians along qᵖ
+    solvePlanes(hand, stats);
+    input_.linearisation = lin_.data();
+    input_.planes = planes_.data();
+    const SafetyMpc::Warm warm = it > 0 ? SafetyMpc::Warm::kPrevious
+                                 : mpc_warm_ ? SafetyMpc::Warm::kShifted
+                                             : SafetyMpc::Warm::kCold;
+    const MpcResult r = mpc_.solve(input_, warm, candidate);
+    stats.qp_iterations += r.iterations;
+    stats.mpc_status = r.status;
+    stats.avoidance_active = r.avoidance_rows_active;
+    if (r.status != qp::QpStatus::kOptimal) {
+      solved = false;
+      break;
+    }
+    solved = true;
+    double change = 0.0;
+    for (int k = 0; k < N_; ++k) change += (candidate.u[k] - traj.u[k]).squaredNorm();
+    traj = candidate;
+    if (change < s_.convergence_tol) break;
+  }
+  if (!hand.present) stats.min_plane_margin = std::numeric_limits<double>::infinity();
+
+  if (solved) {
+    out = traj;
+    stats.source = PlanSource::kOptimal;
+    mpc_warm_ = true;
+  } else if (has_previous_) {
+    out = previous_.shifted();  // ends at rest: the previous plan did
+    stats.source = PlanSource::kShiftedPrevious;
+    mpc_warm_ = false;
+  } else {
+    out = brakingTrajectory(start, mpc_.bounds().qdd_max, dt, N_);
+    stats.source = PlanSource::kBraking;
+    mpc_warm_ = false;
+  }
+  previous_ = out;
+  has_previous_ = true;
+  return stats;
+}
+
+}  // namespace hri::planning

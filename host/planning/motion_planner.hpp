@@ -1,0 +1,85 @@
+#pragma once
+// MotionPlanner: Algorithm 1 of the paper (CollisionFreeTrajectoryComputation). Each cycle it
+// alternates the separating planes (one QP per horizon step, Eq. lp) and the safety MPC (Eq. qp),
+// linearised around the previous trajectory, until the plan stops changing or an iteration cap. If
+// the MPC has no solution it keeps the previous plan shifted by one step, which ends at rest by
+// construction (passive motion safety); with no previous plan it brakes at the arm's limits.
+// Everything is allocated in the constructor: plan() allocates nothing.
+#include <array>
+#include <memory>
+#include <vector>
+
+#include "planning/joint_trajectory.hpp"
+#include "planning/safety_mpc.hpp"
+#include "planning/separating_plane_solver.hpp"
+#include "planning/task_reference.hpp"
+#include "robot/robot_kinematics.hpp"
+
+namespace hri::planning {
+
+inline constexpr int kHandPointsPerStep = 8;  // corners of the cube around the hand's sphere
+
+// The predicted hand for the horizon: centre and radius (hand radius + prediction uncertainty) at
+// t + kΔt, k = 0..N. absent: no hand seen, no avoidance rows.
+struct HandForecast {
+  bool present = false;
+  std::array<Eigen::Vector3d, kMaxHorizon + 1> center{};
+  std::array<double, kMaxHorizon + 1> radius{};
+};
+
+struct PlannerSettings {
+  MpcSettings mpc;
+  PlaneSettings plane;
+  int max_iterations = 3;          // Algorithm 1 cap
+  double convergence_tol = 1e-4;   // ‖U − Uᵖ‖² (rad²/s⁴) to stop early
+};
+
+enum class PlanSource : std::uint8_t { kOptimal, kShiftedPrevious, kBraking };
+const char* toString(PlanSource s);
+
+struct PlanCycleStats {
+  PlanSource source = PlanSource::kBraking;
+  int iterations = 0;        // Algorithm 1 iterations
+  int qp_iterations = 0;     // MPC active-set iterations, summed
+  int plane_iterations = 0;  // plane QP iterations, summed
+  int plane_failures = 0;
+  int avoidance_active = 0;  // avoidance rows active in the final MPC solution
+  double min_plane_margin = 0.0;  // over the horizon, of the final planes (m)
+  qp::QpStatus mpc_status = qp::QpStatus::kInvalidInput;
+};
+
+class MotionPlanner {
+ public:
+  MotionPlanner(const robot::RobotKinematics& kinematics, const PlannerSettings& settings);
+
+  void setBounds(const MpcBounds& bounds) { mpc_.setBounds(bounds); }
+  const MpcBounds& bounds() const { return mpc_.bounds(); }
+  const PlannerSettings& settings() const { return s_; }
+  void reset();
+
+  // One planning cycle from the measured state; reference sampled from `task` at t + kΔt.
+  PlanCycleStats plan(double t, const JointState& start, const TaskReference& task,
+                      const HandForecast& hand, JointTrajectory& out);
+
+  const SafetyMpc& mpc() const { return mpc_; }
+  const std::array<SeparatingPlane, kMaxHorizon>& planes() const { return planes_; }
+
+ private:
+  void linearise(const JointTrajectory& traj);
+  void solvePlanes(const HandForecast& hand, PlanCycleStats& stats);
+
+  const robot::RobotKinematics& kin_;
+  PlannerSettings s_;
+  int N_;
+  SafetyMpc mpc_;
+  std::vector<std::unique_ptr<SeparatingPlaneSolver>> plane_solvers_;
+  std::array<SeparatingPlane, kMaxHorizon> planes_{};
+  std::array<SeparatingPlane, kMaxHorizon> previous_planes_{};  // last cycle's, for warm start
+  std::array<LinearisationPoint, kMaxHorizon + 1> lin_{};
+  JointTrajectory previous_;
+  bool has_previous_ = false;
+  bool mpc_warm_ = false;
+  MpcInput input_;
+};
+
+}  // namespace hri::planning

@@ -1,0 +1,214 @@
+#include "planning/safety_mpc.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace hri::planning {
+
+namespace {
+constexpr int J = kJoints;
+}
+
+SafetyMpc::SafetyMpc(const MpcSettings& settings, int vertex_count)
+    : s_(settings),
+      N_(std::clamp(settings.horizon, 2, kMaxHorizon)),
+      V_(std::clamp(vertex_count, 0, robot::kMaxVertices)),
+      n_(J * N_),
+      m_(0),
+      solver_(J * N_, J * N_ + J * (N_ - 1) + J + 4 * (N_ - 1) +
+                          V_ * (2 * N_ - 1)) {
+  pos_ = 0;
+  vel_ = pos_ + J * N_;
+  term_ = vel_ + J * (N_ - 1);
+  ee_ = term_ + J;
+  avoid1_ = ee_ + 4 * (N_ - 1);
+  avoid2_ = avoid1_ + V_ * (N_ - 1);
+  m_ = avoid2_ + V_ * N_;
+  s_.horizon = N_;
+  Phi_q_ = Eigen::MatrixXd::Zero(n_, n_);
+  Phi_v_ = Eigen::MatrixXd::Zero(n_, n_);
+  const double dt = s_.dt;
+  for (int k = 1; k <= N_; ++k) {
+    for (int l = 0; l < k; ++l) {
+      Phi_q_.block((k - 1) * J, l * J, J, J).diagonal().setConstant((k - l - 0.5) * dt * dt);
+      Phi_v_.block((k - 1) * J, l * J, J, J).diagonal().setConstant(dt);
+    }
+  }
+  // Σ_k ‖q_k − q_ref‖²_wq + ‖q̇_k − q̇_ref‖²_wv + ‖u − u_ref‖²_wu, k = 1..N: a constant Hessian.
+  H_ = 2.0 * (s_.weight_position * Phi_q_.transpose() * Phi_q_ +
+              s_.weight_velocity * Phi_v_.transpose() * Phi_v_ +
+              s_.weight_acceleration * Eigen::MatrixXd::Identity(n_, n_));
+  solver_.factorizeHessian(H_.data(), n_);
+  g_.resize(n_);
+  lb_.resize(n_);
+  ub_.resize(n_);
+  lbA_.resize(m_);
+  ubA_.resize(m_);
+  cq_.resize(n_);
+  cv_.resize(n_);
+  ref_q_.resize(n_);
+  ref_v_.resize(n_);
+  ref_u_.resize(n_);
+  work_.resize(n_);
+  A_ = qp::RowMatrixXd::Zero(m_, n_);
+  shifted_.resize(n_);
+  buildConstantRows();
+}
+
+void SafetyMpc::buildConstantRows() {
+  for (int k = 1; k <= N_; ++k) A_.middleRows(pos_ + (k - 1) * J, J) = Phi_q_.middleRows((k - 1) * J, J);
+  for (int k = 1; k < N_; ++k) A_.middleRows(vel_ + (k - 1) * J, J) = Phi_v_.middleRows((k - 1) * J, J);
+  A_.middleRows(term_, J) = Phi_v_.middleRows((N_ - 1) * J, J);
+}
+
+void SafetyMpc::buildCycle(const MpcInput& in) {
+  const double dt = s_.dt;
+  const JointVector& q0 = in.start.q;
+  const JointVector& qd0 = in.start.qd;
+  for (int k = 1; k <= N_; ++k) {
+    cq_.segment<J>((k - 1) * J) = q0 + k * dt * qd0;
+    cv_.segment<J>((k - 1) * J) = qd0;
+    ref_q_.segment<J>((k - 1) * J) = in.q_ref[k];
+    ref_v_.segment<J>((k - 1) * J) = in.qd_ref[k];
+    ref_u_.segment<J>((k - 1) * J) = in.u_ref[k - 1];
+  }
+  // g = 2(Φqᵀ wq (c_q − q_ref) + Φvᵀ wv (c_v − q̇_ref) − wu u_ref)
+  work_ = cq_ - ref_q_;
+  g_.noalias() = (2.0 * s_.weight_position) * (Phi_q_.transpose() * work_);
+  work_ = cv_ - ref_v_;
+  g_.noalias() += (2.0 * s_.weight_velocity) * (Phi_v_.transpose() * work_);
+  g_.noalias() -= (2.0 * s_.weight_acceleration) * ref_u_;
+
+  for (int k = 0; k < N_; ++k) {
+    lb_.segment<J>(k * J) = -bounds_.qdd_max;
+    ub_.segment<J>(k * J) = bounds_.qdd_max;
+  }
+  for (int k = 1; k <= N_; ++k) {
+    lbA_.segment<J>(pos_ + (k - 1) * J) = bounds_.q_min - cq_.segment<J>((k - 1) * J);
+    ubA_.segment<J>(pos_ + (k - 1) * J) = bounds_.q_max - cq_.segment<J>((k - 1) * J);
+  }
+  for (int k = 1; k < N_; ++k) {
+    lbA_.segment<J>(vel_ + (k - 1) * J) = -bounds_.qd_max - qd0;
+    ubA_.segment<J>(vel_ + (k - 1) * J) = bounds_.qd_max - qd0;
+  }
+  lbA_.segment<J>(term_) = -qd0;  // q̇_N = 0
+  ubA_.segment<J>(term_) = -qd0;
+
+  const LinearisationPoint* lin = in.linearisation;
+  // End-effector speed, k = 1..N-1: per axis |eᵀ J_ee q̇_k| ≤ v_max, and along the previous
+  // trajectory's direction of motion dᵀ J_ee q̇_k ≤ v_max (makes the box nearly a ball).
+  for (int k = 1; k < N_; ++k) {
+    const robot::PositionJacobian& Je = lin[k].ee_jacobian;
+    const Eigen::Vector3d v_prev = Je * lin[k].qd;
+    const double speed = v_prev.norm();
+    for (int e = 0; e < 4; ++e) {
+      const int r = ee_ + (k - 1) * 4 + e;
+      Eigen::Matrix<double, 1, J> c;
+      if (e < 3) {
+        c = Je.row(e);
+      } else if (speed > 1e-3) {
+        c = (v_prev / speed).transpose() * Je;
+      } else {
+        c.setZero();
+      }
+      A_.row(r).setZero();
+      if (!std::isfinite(bounds_.ee_speed_max) || c.isZero(0.0)) {
+        lbA_[r] = -qp::kInfinity;
+        ubA_[r] = qp::kInfinity;
+        continue;
+      }
+      for (int l = 0; l < k; ++l) A_.row(r).segment<J>(l * J) = dt * c;
+      const double offset = c.dot(qd0);
+      lbA_[r] = e < 3 ? -bounds_.ee_speed_max - offset : -qp::kInfinity;
+      ubA_[r] = bounds_.ee_speed_max - offset;
+    }
+  }
+
+  // Avoidance: plane k against the robot vertices at q_k (k ≥ 1) and at q_{k+1}.
+  auto avoidanceRow = [&](int r, int k_plane, int k_state, int i) {
+    const SeparatingPlane& pl = in.planes[k_plane];
+    A_.row(r).setZero();
+    if (!pl.valid || k_state < 1) {
+      lbA_[r] = -qp::kInfinity;
+      ubA_[r] = qp::kInfinity;
+      return;
+    }
+    const LinearisationPoint& lp = lin[k_state];
+    const Eigen::Matrix<double, 1, J> c = pl.a.transpose() * lp.jacobians.jacobian[i];
+    for (int l = 0; l < k_state; ++l) {
+      A_.row(r).segment<J>(l * J) = ((k_state - l - 0.5) * dt * dt) * c;
+    }
+    // aᵀr(qᵖ) + c (c_q + Φ U − qᵖ) ≥ b + d_safe + ρ
+    lbA_[r] = pl.b + bounds_.d_safe + lp.vertices.radius[i] - pl.a.dot(lp.vertices.position[i]) +
+              c.dot(lp.q - cq_.segment<J>((k_state - 1) * J));
+    ubA_[r] = qp::kInfinity;
+  };
+  for (int k = 1; k < N_; ++k) {
+    for (int i = 0; i < V_; ++i) avoidanceRow(avoid1Row(k, i), k, k, i);
+  }
+  for (int k = 0; k < N_; ++k) {
+    for (int i = 0; i < V_; ++i) avoidanceRow(avoid2Row(k, i), k, k + 1, i);
+  }
+}
+
+void SafetyMpc::shiftActiveSet() {
+  // Last cycle's active set, one step earlier: what was true of step k is a guess for step k-1.
+  int count = 0;
+  for (const qp::ActiveConstraint& c : solver_.activeSet()) {
+    const int idx = c.index;
+    int to = -1;
+    if (idx < n_) {
+      if (idx >= J) to = idx - J;
+    } else {
+      const int row = idx - n_;
+      auto block = [&](int begin, int width, int steps) {
+        if (row >= begin && row < begin + width * steps && row - begin >= width) {
+          to = n_ + row - width;
+          return true;
+        }
+        return row >= begin && row < begin + width * steps;
+      };
+      if (!block(pos_, J, N_) && !block(vel_, J, N_ - 1) && !(row >= term_ && row < ee_) &&
+          !block(ee_, 4, N_ - 1) && !block(avoid1_, V_, N_ - 1)) {
+        block(avoid2_, V_, N_);
+      }
+    }
+    if (to >= 0 && count < n_) shifted_[count++] = {to, c.side};
+  }
+  shifted_count_ = count;
+}
+
+MpcResult SafetyMpc::solve(const MpcInput& in, Warm warm, JointTrajectory& out) {
+  MpcResult res;
+  if (in.linearisation == nullptr || in.planes == nullptr) return res;
+  if (warm == Warm::kShifted) shiftActiveSet();
+  buildCycle(in);
+  const qp::QpView v = lastProblem();
+  qp::QpResult r;
+  switch (warm) {
+    case Warm::kCold: r = solver_.solve(v); break;
+    case Warm::kPrevious: r = solver_.solve(v, qp::WarmStart::kPrevious); break;
+    case Warm::kShifted: r = solver_.solve(v, qp::ActiveSetView{shifted_.data(), shifted_count_}); break;
+  }
+  res.status = r.status;
+  res.iterations = r.iterations;
+  res.active_constraints = r.active_count;
+  if (r.status != qp::QpStatus::kOptimal) return res;
+  for (const qp::ActiveConstraint& c : solver_.activeSet()) {
+    res.avoidance_rows_active += c.index >= n_ + avoid1_;
+  }
+  out.steps = N_;
+  out.dt = s_.dt;
+  out.q[0] = in.start.q;
+  out.qd[0] = in.start.qd;
+  const auto x = solver_.x();
+  for (int k = 0; k < N_; ++k) out.u[k] = x.segment<J>(k * J);
+  out.rollout();
+  return res;
+}
+
+qp::QpView SafetyMpc::lastProblem() const {
+  return {n_, m_, nullptr, g_.data(), A_.data(), lbA_.data(), ubA_.data(), lb_.data(), ub_.data()};
+}
+
+}  // namespace hri::planning
