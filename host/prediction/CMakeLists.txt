@@ -1,0 +1,25 @@
+# Hand-motion prediction: predictor interface, baselines, encoder-decoder LSTM, evaluation.
+add_library(hri_prediction
+  observation_history.cpp
+  baseline_predictors.cpp
+  lstm_network.cpp
+  lstm_predictor.cpp
+  lstm_weights_file.cpp
+  trajectory.cpp
+  predictor_evaluation.cpp
+  predictor_factory.cpp)
+target_link_libraries(hri_prediction PUBLIC hri_host_includes Eigen3::Eigen PRIVATE hri_warnings)
+
+# The trainer (own backpropagation through time) and its program.
+add_library(hri_prediction_training training/lstm_trainer.cpp)
+target_link_libraries(hri_prediction_training PUBLIC hri_prediction PRIVATE hri_warnings)
+
+find_package(CLI11 REQUIRED)
+add_executable(hri-train-predictor training/train_predictor_main.cpp)
+target_link_libraries(hri-train-predictor PRIVATE hri_prediction_training CLI11::CLI11 hri_warnings)
+target_compile_definitions(hri-train-predictor PRIVATE HRI_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# GCC 12 with -march=native (AVX-512) reports false 'maybe-uninitialized' inside
+# avx512fintrin.h for Eigen's dynamic-size products; the trainer is the only user of those here.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  target_compile_options(hri_prediction_training PRIVATE -Wno-maybe-uninitialized)
+endif()

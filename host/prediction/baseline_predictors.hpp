@@ -1,0 +1,97 @@
+#pragma once
+// The baselines the LSTM is measured against. All of them see the same raw observations and
+// filter them (ObservationHistory::fit or a Kalman filter with outlier gating) before predicting.
+#include "prediction/hand_predictor.hpp"
+#include "prediction/observation_history.hpp"
+#include "prediction/uncertainty_table.hpp"
+
+namespace hri::prediction {
+
+// Shared plumbing: raw history, validity checks, uncertainty table.
+class FilteredPredictorBase : public HandPredictor {
+ public:
+  // Predictions are refused when the last valid sample is older than this.
+  static constexpr double kMaxStalenessS = 0.3;
+  void reset() override { history_.reset(); }
+  void observe(double t, const Eigen::Vector3d& p, bool valid) override {
+    history_.observe(t, p, valid);
+  }
+  double uncertaintyRadius(int k) const override { return uncertainty_.at(k); }
+  void setUncertainty(const UncertaintyTable& table) { uncertainty_ = table; }
+  const ObservationHistory& history() const { return history_; }
+
+ protected:
+  // True when there is fresh data and the arguments are usable.
+  bool ready(double dt, int steps, const Eigen::Vector3d* out, double min_span_s) const;
+
+  ObservationHistory history_;
+  UncertaintyTable uncertainty_;
+};
+
+// The hand stays where the filter says it is now.
+class ZeroVelocityPredictor final : public FilteredPredictorBase {
+ public:
+  static constexpr double kFitHalfwidthS = 0.2;
+  const char* name() const override { return "zero"; }
+  bool predict(double dt, int steps, Eigen::Vector3d* out) override;
+};
+
+// Position and velocity from a robust line fit over the last kFitHalfwidthS, extrapolated.
+class ConstantVelocityPredictor final : public FilteredPredictorBase {
+ public:
+  static constexpr double kFitHalfwidthS = 0.3;
+  const char* name() const override { return "cv"; }
+  bool predict(double dt, int steps, Eigen::Vector3d* out) override;
+};
+
+// Worst-case reach mode: the hand stays at its filtered position but may be anywhere within
+// reach of a person moving at up to speed_mps, so the radius grows with the horizon step.
+class ReachBoundPredictor final : public FilteredPredictorBase {
+ public:
+  explicit ReachBoundPredictor(double speed_mps = kHumanReachSpeed, double base_radius_m = 0.05)
+      : speed_(speed_mps), base_(base_radius_m) {}
+  const char* name() const override { return "reach"; }
+  bool predict(double dt, int steps, Eigen::Vector3d* out) override;
+  double uncertaintyRadius(int k) const override { return base_ + speed_ * dt_ * (k + 1); }
+
+ private:
+  double speed_;
+  double base_;
+  double dt_ = kDefaultStepS;  // the dt of the latest predict(), for uncertaintyRadius()
+};
+
+// Constant-acceleration Kalman filter per axis (white-jerk process noise), with innovation
+// gating against the camera's jumps; re-initialised after kMaxRejections gated samples in a row.
+class ConstantAccelerationKalmanPredictor final : public HandPredictor {
+ public:
+  struct Params {
+    double jerk_psd = 20.0;          // m^2/s^5, white-jerk spectral density
+    double measurement_sigma = 0.01;  // m
+    double gate_sigma = 4.0;          // innovation gate
+    int max_rejections = 3;
+  };
+  ConstantAccelerationKalmanPredictor() : ConstantAccelerationKalmanPredictor(Params{}) {}
+  explicit ConstantAccelerationKalmanPredictor(const Params& params) : params_(params) {}
+  const char* name() const override { return "ca"; }
+  void reset() override;
+  void observe(double t, const Eigen::Vector3d& p, bool valid) override;
+  bool predict(double dt, int steps, Eigen::Vector3d* out) override;
+  double uncertaintyRadius(int k) const override { return uncertainty_.at(k); }
+  void setUncertainty(const UncertaintyTable& table) { uncertainty_ = table; }
+
+ private:
+  void initialise(double t, const Eigen::Vector3d& p);
+
+  Params params_;
+  UncertaintyTable uncertainty_;
+  Eigen::Matrix3d x_ = Eigen::Matrix3d::Zero();  // columns: axes; rows: p, v, a
+  Eigen::Matrix3d P_ = Eigen::Matrix3d::Zero();  // shared covariance (same model on every axis)
+  double t_state_ = 0.0;   // time of x_
+  double t_last_ = 0.0;    // latest observe() time
+  double t_valid_ = 0.0;   // latest valid observation
+  int updates_ = 0;
+  int rejections_ = 0;
+  bool initialised_ = false;
+};
+
+}  // namespace hri::prediction

@@ -1,0 +1,48 @@
+#pragma once
+// HandPredictor backed by the encoder-decoder LSTM. Inputs are built from the robustly filtered
+// history (the same code the trainer uses, so training and inference see identical windows).
+#include <string>
+
+#include "prediction/baseline_predictors.hpp"
+#include "prediction/lstm_network.hpp"
+#include "prediction/lstm_weights_file.hpp"
+
+namespace hri::prediction {
+
+namespace lstm {
+// Half-width of the robust line fit that produces each grid point of the input window.
+inline constexpr double kGridFitHalfwidthS = 0.2;
+
+struct EncodedInput {
+  InputWindow x;                 // normalised increments, oldest -> newest
+  Eigen::Vector3d anchor;        // filtered position at t_ref (m)
+  double t_ref = 0.0;            // time of the latest valid sample
+};
+
+// Window of filtered positions at t_ref - j·kGridS (j = 0..kWindow) turned into increments.
+// False when the history spans less than the window.
+bool encodeHistory(const ObservationHistory& history, double scale_m, EncodedInput* out);
+// Absolute positions at t_ref + (k+1)·kGridS from the network's increments.
+void decodeIncrements(const EncodedInput& in, const OutputSequence& y, double scale_m,
+                      Eigen::Matrix<double, 3, kSteps>* positions);
+}  // namespace lstm
+
+class LstmPredictor final : public FilteredPredictorBase {
+ public:
+  // The model must outlive nothing: it is copied in (about 100 kB).
+  explicit LstmPredictor(const lstm::ModelFile& model);
+  const char* name() const override { return "lstm"; }
+  bool predict(double dt, int steps, Eigen::Vector3d* out) override;
+  // Horizon the network was trained for; longer requests are refused.
+  static constexpr double kHorizonS = lstm::kSteps * lstm::kGridS;
+
+ private:
+  lstm::NetworkWeights weights_;
+  double scale_m_;
+  lstm::NetworkEvaluator evaluator_;
+  lstm::EncodedInput input_;
+  lstm::OutputSequence output_;
+  Eigen::Matrix<double, 3, lstm::kSteps> positions_;
+};
+
+}  // namespace hri::prediction

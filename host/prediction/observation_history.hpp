@@ -1,0 +1,55 @@
+#pragma once
+// Fixed-capacity history of raw hand observations with a robust local line fit, the filter that
+// every predictor here uses: raw camera samples jump by up to ~0.13 m, so predictors work on
+// positions and velocities from a least-squares line through a short window, refitted once
+// without the samples that lie far from the first fit.
+#include <Eigen/Core>
+#include <array>
+
+namespace hri::prediction {
+
+struct LineFit {
+  Eigen::Vector3d position = Eigen::Vector3d::Zero();  // at the query time
+  Eigen::Vector3d velocity = Eigen::Vector3d::Zero();  // m/s (zero when only one sample)
+  int samples = 0;
+};
+
+class ObservationHistory {
+ public:
+  static constexpr int kCapacity = 128;
+  // A gap longer than this without a valid sample breaks the history (old motion is unrelated).
+  static constexpr double kMaxGapS = 0.5;
+  // Samples farther than this from the first line fit are dropped for the second fit.
+  static constexpr double kOutlierM = 0.025;
+
+  void reset();
+  // Returns false (and ignores the sample) for non-finite or non-increasing time or position.
+  bool observe(double t, const Eigen::Vector3d& p, bool valid);
+
+  int size() const { return count_; }
+  bool empty() const { return count_ == 0; }
+  // Time of the latest call to observe() (valid or not), and of the latest valid sample.
+  double lastTime() const { return last_time_; }
+  double lastValidTime() const { return sample(count_ - 1).t; }
+  double oldestValidTime() const { return sample(0).t; }
+
+  // Robust line fit over the valid samples in [tau - halfwidth, min(tau + halfwidth, latest)],
+  // evaluated at tau. False if no sample lies in the window.
+  bool fit(double tau, double halfwidth, LineFit* out) const;
+
+ private:
+  struct Sample {
+    double t = 0.0;
+    Eigen::Vector3d p = Eigen::Vector3d::Zero();
+  };
+  const Sample& sample(int i) const { return buffer_[(head_ + i) % kCapacity]; }
+  bool fitOnce(double tau, double halfwidth, const LineFit* reject_around, LineFit* out) const;
+
+  std::array<Sample, kCapacity> buffer_{};
+  int head_ = 0;
+  int count_ = 0;
+  double last_time_ = 0.0;
+  bool has_time_ = false;
+};
+
+}  // namespace hri::prediction

@@ -1,0 +1,70 @@
+#include "prediction/predictor_evaluation.hpp"
+
+#include <algorithm>
+#include <chrono>
+
+namespace hri::prediction {
+
+double quantile(std::vector<double> values, double q) {
+  if (values.empty()) return 0.0;
+  std::sort(values.begin(), values.end());
+  const double pos = q * static_cast<double>(values.size() - 1);
+  const size_t i = static_cast<size_t>(pos);
+  if (i + 1 >= values.size()) return values.back();
+  return values[i] + (pos - static_cast<double>(i)) * (values[i + 1] - values[i]);
+}
+
+PredictorScores evaluatePredictor(HandPredictor& predictor,
+                                  const std::vector<HandTrajectory>& data,
+                                  const EvaluationConfig& config) {
+  const int steps = std::clamp(config.steps, 1, kMaxPredictionSteps);
+  PredictorScores s;
+  std::vector<std::vector<double>> errors(static_cast<size_t>(steps));
+  std::vector<double> ade_sum(static_cast<size_t>(steps), 0.0);
+  Eigen::Vector3d pred[kMaxPredictionSteps], truth[kMaxPredictionSteps];
+  double time_us = 0.0;
+  for (const HandTrajectory& traj : data) {
+    predictor.reset();
+    if (traj.t.empty()) continue;
+    const double t0 = traj.t.front(), t_end = traj.t.back();
+    for (size_t n = 0; n < traj.t.size(); ++n) {
+      const double t = traj.t[n];
+      predictor.observe(t, traj.p[n], traj.valid[n] != 0);
+      if (t - t0 < config.warmup_s || t + steps * config.dt > t_end + 1e-9) continue;
+      // Score only instants whose whole raw future is known.
+      bool known = true;
+      for (int k = 0; k < steps && known; ++k) known = interpolateRaw(traj, t + (k + 1) * config.dt, &truth[k]);
+      if (!known) continue;
+      const auto start = std::chrono::steady_clock::now();
+      const bool ok = predictor.predict(config.dt, steps, pred);
+      time_us += std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - start)
+                     .count();
+      if (!ok) {
+        ++s.failures;
+        continue;
+      }
+      ++s.instants;
+      double cum = 0.0;
+      for (int k = 0; k < steps; ++k) {
+        const double e = (pred[k] - truth[k]).norm();
+        errors[static_cast<size_t>(k)].push_back(e);
+        cum += e;
+        ade_sum[static_cast<size_t>(k)] += cum / (k + 1);
+      }
+    }
+  }
+  const double n = static_cast<double>(std::max<size_t>(s.instants, 1));
+  for (int k = 0; k < steps; ++k) {
+    const auto& e = errors[static_cast<size_t>(k)];
+    double sum = 0.0;
+    for (double v : e) sum += v;
+    s.ade.push_back(ade_sum[static_cast<size_t>(k)] / n);
+    s.fde.push_back(sum / n);
+    s.p95.push_back(quantile(e, 0.95));
+  }
+  const size_t calls = s.instants + s.failures;
+  s.inference_us = calls ? time_us / static_cast<double>(calls) : 0.0;
+  return s;
+}
+
+}  // namespace hri::prediction

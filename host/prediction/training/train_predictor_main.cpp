@@ -1,0 +1,129 @@
+// hri-train-predictor: trains the encoder-decoder LSTM on human-assembly wrist trajectories of one
+// person, validates every predictor on the other person, and writes the weights file with the
+// training metadata and the validated per-step p95 errors (the planner's inflation radii).
+#include <CLI/CLI.hpp>
+#include <cstdio>
+#include <sstream>
+
+#include "prediction/baseline_predictors.hpp"
+#include "prediction/lstm_predictor.hpp"
+#include "prediction/lstm_weights_file.hpp"
+#include "prediction/predictor_evaluation.hpp"
+#include "prediction/predictor_factory.hpp"
+#include "prediction/training/lstm_trainer.hpp"
+
+using namespace hri::prediction;
+
+namespace {
+std::vector<HandTrajectory> select(const std::vector<HandTrajectory>& all, const std::string& person,
+                                   const std::string& task, bool want_task) {
+  std::vector<HandTrajectory> out;
+  for (const auto& t : all) {
+    if (t.person != person) continue;
+    if (!task.empty() && (t.task == task) != want_task) continue;
+    out.push_back(t);
+  }
+  return out;
+}
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"Train the encoder-decoder LSTM hand predictor (own BPTT with Eigen)"};
+  std::string data = std::string(HRI_SOURCE_DIR) + "/tests/data/human-assembly";
+  std::string out_path = "lstm_hand_predictor.txt";
+  std::string train_person = "Human1", val_person = "Human2", holdout_task;
+  double rate = 15.0;
+  training::TrainerConfig cfg;
+  app.add_option("--data", data, "human-assembly root (TaskN/HumanM/trialK.txt)");
+  app.add_option("--rate", rate, "assumed sampling rate of the recordings (Hz)")->check(CLI::PositiveNumber);
+  app.add_option("--train-person", train_person, "person to train on");
+  app.add_option("--val-person", val_person, "held-out person to validate on");
+  app.add_option("--holdout-task", holdout_task,
+                 "task of the training person left out of training and reported as a dev set");
+  app.add_option("--epochs", cfg.epochs)->check(CLI::PositiveNumber);
+  app.add_option("--batch", cfg.batch)->check(CLI::PositiveNumber);
+  app.add_option("--lr", cfg.learning_rate)->check(CLI::PositiveNumber);
+  app.add_option("--lr-decay", cfg.lr_decay)->check(CLI::Range(0.0, 1.0));
+  app.add_option("--seed", cfg.seed);
+  app.add_option("--max-batches", cfg.max_batches_per_epoch, "batches per epoch (smoke tests)");
+  app.add_option("--out", out_path, "weights file to write");
+  CLI11_PARSE(app, argc, argv);
+
+  const TrajectoryLoadResult loaded = loadHumanAssembly(data, rate);
+  if (!loaded.ok) {
+    std::fprintf(stderr, "hri-train-predictor: %s\n", loaded.error.c_str());
+    return 2;
+  }
+  const auto train = select(loaded.trajectories, train_person, holdout_task, false);
+  const auto dev = holdout_task.empty() ? std::vector<HandTrajectory>{}
+                                        : select(loaded.trajectories, train_person, holdout_task, true);
+  const auto val = select(loaded.trajectories, val_person, "", false);
+  if (train.empty() || val.empty()) {
+    std::fprintf(stderr, "hri-train-predictor: no trajectories for person '%s' or '%s'\n",
+                 train_person.c_str(), val_person.c_str());
+    return 2;
+  }
+  const double scale = training::incrementScale(train);
+  const auto train_samples = training::buildSamples(train, scale);
+  const auto dev_samples = training::buildSamples(dev, scale);
+  const auto val_samples = training::buildSamples(val, scale);
+  std::printf("scale %.5f m, %zu train / %zu dev / %zu val windows, %d parameters\n", scale,
+              train_samples.size(), dev_samples.size(), val_samples.size(),
+              training::LstmTrainer::parameterCount());
+  training::LstmTrainer trainer(cfg);
+  for (int e = 0; e < cfg.epochs; ++e) {
+    const double tl = trainer.trainEpoch(train_samples);
+    std::printf("epoch %2d train %.5f dev %.5f\n", e + 1, tl,
+                dev_samples.empty() ? 0.0 : trainer.meanLoss(dev_samples));
+    std::fflush(stdout);
+  }
+
+  lstm::ModelFile model;
+  model.weights = trainer.toNetwork();
+  model.scale_m = scale;
+  std::ostringstream cmd;
+  for (int i = 0; i < argc; ++i) cmd << (i ? " " : "") << argv[i];
+  model.meta["command"] = cmd.str();
+  model.meta["data"] = "human-assembly wrists (tests/data/human-assembly), both wrists";
+  model.meta["rate_hz"] = std::to_string(rate);
+  model.meta["split"] = "train=" + train_person +
+                        (holdout_task.empty() ? "" : " without " + holdout_task) +
+                        " validate=" + val_person;
+  model.meta["seed"] = std::to_string(cfg.seed);
+  model.meta["training"] = "own BPTT (Eigen), Adam lr=" + std::to_string(cfg.learning_rate) +
+                           " decay=" + std::to_string(cfg.lr_decay) + " batch=" +
+                           std::to_string(cfg.batch) + " epochs=" + std::to_string(cfg.epochs) +
+                           " huber_delta=" + std::to_string(cfg.huber_delta);
+  model.meta["normalisation"] = "inputs/outputs = 0.1 s increments of the filtered position / scale";
+  model.meta["train_windows"] = std::to_string(train_samples.size());
+
+  // Validate every predictor on the held-out person: ADE table and per-step p95 (inflation radii).
+  EvaluationConfig ec;
+  ec.dt = lstm::kGridS;
+  ec.steps = lstm::kSteps;
+  auto evalSet = [&](const std::vector<HandTrajectory>& set, const char* label, bool store) {
+    for (const char* name : {"lstm", "cv", "ca", "zero"}) {
+      std::string err;
+      auto p = makePredictor(name, &model, &err);
+      const PredictorScores s = evaluatePredictor(*p, set, ec);
+      std::printf("%s %-5s ADE@0.5 %.1f mm  FDE@0.5 %.1f mm  ADE@1.0 %.1f mm  p95@0.5 %.1f mm (%zu instants, %zu failed)\n",
+                  label, name, s.ade[4] * 1e3, s.fde[4] * 1e3, s.ade[9] * 1e3, s.p95[4] * 1e3,
+                  s.instants, s.failures);
+      if (store) {
+        model.uncertainty_p95[name] = s.p95;
+        char buf[64];
+        std::snprintf(buf, sizeof buf, "%.2f", s.ade[4] * 1e3);
+        model.meta[std::string("val_ade_0.5s_mm.") + name] = buf;
+      }
+    }
+  };
+  if (!dev.empty()) evalSet(dev, "dev", false);
+  evalSet(val, "val", true);
+  std::string err;
+  if (!lstm::saveModelFile(out_path, model, &err)) {
+    std::fprintf(stderr, "hri-train-predictor: %s\n", err.c_str());
+    return 1;
+  }
+  std::printf("wrote %s\n", out_path.c_str());
+  return 0;
+}
