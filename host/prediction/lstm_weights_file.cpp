@@ -109,6 +109,28 @@ LoadResult loadModelFile(const std::string& path, ModelFile* out) {
     if (!(ls >> name >> rows >> cols) || rows <= 0 || cols <= 0) {
       return fail(lineno, "malformed tensor header (expected 'tensor <name> <rows> <cols>')");
     }
+    // Check the shape against what this build expects before reading any values.
+    const std::string shape = std::to_string(rows) + "x" + std::to_string(cols);
+    TensorSlot* slot = nullptr;
+    for (TensorSlot& s : slots) {
+      if (s.name == name) slot = &s;
+    }
+    if (name == "norm.scale") {
+      if (rows != 1 || cols != 1) {
+        return fail(lineno, "tensor 'norm.scale' has shape " + shape + ", expected 1x1");
+      }
+    } else if (name.rfind("uncertainty.", 0) == 0) {
+      if (rows != 1) {
+        return fail(lineno, "tensor '" + name + "' has shape " + shape + ", expected 1xN");
+      }
+    } else if (slot == nullptr) {
+      return fail(lineno, "unknown tensor '" + name + "'");
+    } else if (slot->rows != rows || slot->cols != cols) {
+      return fail(lineno, "tensor '" + name + "' has shape " + shape + ", expected " +
+                              std::to_string(slot->rows) + "x" + std::to_string(slot->cols));
+    } else if (slot->seen) {
+      return fail(lineno, "tensor '" + name + "' appears twice");
+    }
     std::vector<double> values(static_cast<size_t>(rows) * cols);
     for (int i = 0; i < rows; ++i) {
       if (!std::getline(in, line)) {
@@ -134,33 +156,17 @@ LoadResult loadModelFile(const std::string& path, ModelFile* out) {
                                 std::to_string(cols) + " numbers");
       }
     }
-    const std::string shape = std::to_string(rows) + "x" + std::to_string(cols);
     if (name == "norm.scale") {
-      if (rows != 1 || cols != 1) return fail(lineno, "tensor 'norm.scale' has shape " + shape + ", expected 1x1");
       if (!(values[0] > 0.0)) return fail(lineno, "tensor 'norm.scale' must be positive");
       model.scale_m = values[0];
       have_scale = true;
-      continue;
-    }
-    if (name.rfind("uncertainty.", 0) == 0) {
-      if (rows != 1) return fail(lineno, "tensor '" + name + "' has shape " + shape + ", expected 1xN");
+    } else if (slot == nullptr) {
       model.uncertainty_p95[name.substr(12)] = values;
-      continue;
-    }
-    bool found = false;
-    for (TensorSlot& s : slots) {
-      if (s.name != name) continue;
-      found = true;
-      if (s.rows != rows || s.cols != cols) {
-        return fail(lineno, "tensor '" + name + "' has shape " + shape + ", expected " +
-                                std::to_string(s.rows) + "x" + std::to_string(s.cols));
-      }
-      if (s.seen) return fail(lineno, "tensor '" + name + "' appears twice");
+    } else {
       for (int i = 0; i < rows; ++i)
-        for (int j = 0; j < cols; ++j) s.data[j * rows + i] = values[static_cast<size_t>(i) * cols + j];
-      s.seen = true;
+        for (int j = 0; j < cols; ++j) slot->data[j * rows + i] = values[static_cast<size_t>(i) * cols + j];
+      slot->seen = true;
     }
-    if (!found) return fail(lineno, "unknown tensor '" + name + "'");
   }
   if (!ended) return fail(lineno, "missing 'end' (file truncated?)");
   for (const TensorSlot& s : slots) {

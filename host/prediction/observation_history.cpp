@@ -27,9 +27,15 @@ bool ObservationHistory::observe(double t, const Eigen::Vector3d& p, bool valid)
   return true;
 }
 
-bool ObservationHistory::fitOnce(double tau, double halfwidth, const LineFit* reject_around,
-                                 LineFit* out) const {
+bool ObservationHistory::fitOnce(double tau, double halfwidth, const int* dropped, int n_dropped,
+                                 LineFit* out, int* worst) const {
   const double t_hi = tau + halfwidth, t_lo = tau - halfwidth;
+  auto isDropped = [&](int i) {
+    for (int d = 0; d < n_dropped; ++d) {
+      if (dropped[d] == i) return true;
+    }
+    return false;
+  };
   // Sums for least squares of p = a + b (t - tau), per axis with a shared design.
   double s0 = 0.0, s1 = 0.0, s2 = 0.0;
   Eigen::Vector3d sp = Eigen::Vector3d::Zero(), stp = Eigen::Vector3d::Zero();
@@ -38,11 +44,8 @@ bool ObservationHistory::fitOnce(double tau, double halfwidth, const LineFit* re
     const Sample& s = sample(i);
     if (s.t > t_hi) continue;
     if (s.t < t_lo) break;
+    if (isDropped(i)) continue;
     const double dt = s.t - tau;
-    if (reject_around != nullptr &&
-        (s.p - reject_around->position - reject_around->velocity * dt).norm() > kOutlierM) {
-      continue;
-    }
     s0 += 1.0;
     s1 += dt;
     s2 += dt * dt;
@@ -56,17 +59,35 @@ bool ObservationHistory::fitOnce(double tau, double halfwidth, const LineFit* re
   if (n < 2 || det < 1e-12 * s0 * s0) {
     out->position = sp / s0;
     out->velocity.setZero();
-    return true;
+  } else {
+    out->velocity = (s0 * stp - s1 * sp) / det;
+    out->position = (sp - s1 * out->velocity) / s0;
   }
-  out->velocity = (s0 * stp - s1 * sp) / det;
-  out->position = (sp - s1 * out->velocity) / s0;
+  // The sample farthest from the line, if it is an outlier.
+  *worst = -1;
+  double worst_r = kOutlierM;
+  for (int i = count_ - 1; i >= 0 && n >= 3; --i) {
+    const Sample& s = sample(i);
+    if (s.t > t_hi) continue;
+    if (s.t < t_lo) break;
+    if (isDropped(i)) continue;
+    const double r = (s.p - out->position - out->velocity * (s.t - tau)).norm();
+    if (r > worst_r) {
+      worst_r = r;
+      *worst = i;
+    }
+  }
   return true;
 }
 
 bool ObservationHistory::fit(double tau, double halfwidth, LineFit* out) const {
-  LineFit first;
-  if (!fitOnce(tau, halfwidth, nullptr, &first)) return false;
-  if (first.samples < 3 || !fitOnce(tau, halfwidth, &first, out)) *out = first;
+  int dropped[kMaxDropped];
+  int n_dropped = 0, worst = -1;
+  if (!fitOnce(tau, halfwidth, dropped, 0, out, &worst)) return false;
+  while (worst >= 0 && n_dropped < kMaxDropped) {
+    dropped[n_dropped++] = worst;
+    if (!fitOnce(tau, halfwidth, dropped, n_dropped, out, &worst)) return false;
+  }
   return true;
 }
 

@@ -1,8 +1,8 @@
 #pragma once
 // Fixed-capacity history of raw hand observations with a robust local line fit, the filter that
 // every predictor here uses: raw camera samples jump by up to ~0.13 m, so predictors work on
-// positions and velocities from a least-squares line through a short window, refitted once
-// without the samples that lie far from the first fit.
+// positions and velocities from a least-squares line through a short window, refitted without
+// the worst sample while that one lies farther than kOutlierM from the line (a few times at most).
 #include <Eigen/Core>
 #include <array>
 
@@ -19,8 +19,9 @@ class ObservationHistory {
   static constexpr int kCapacity = 128;
   // A gap longer than this without a valid sample breaks the history (old motion is unrelated).
   static constexpr double kMaxGapS = 0.5;
-  // Samples farther than this from the first line fit are dropped for the second fit.
+  // Samples farther than this from the line are dropped, worst first, at most kMaxDropped.
   static constexpr double kOutlierM = 0.025;
+  static constexpr int kMaxDropped = 3;
 
   void reset();
   // Returns false (and ignores the sample) for non-finite or non-increasing time or position.
@@ -43,7 +44,9 @@ class ObservationHistory {
     Eigen::Vector3d p = Eigen::Vector3d::Zero();
   };
   const Sample& sample(int i) const { return buffer_[(head_ + i) % kCapacity]; }
-  bool fitOnce(double tau, double halfwidth, const LineFit* reject_around, LineFit* out) const;
+  // Least squares over the window without the samples (indices) in dropped[0..n_dropped).
+  bool fitOnce(double tau, double halfwidth, const int* dropped, int n_dropped, LineFit* out,
+               int* worst) const;
 
   std::array<Sample, kCapacity> buffer_{};
   int head_ = 0;

@@ -1,0 +1,114 @@
+#include "prediction/lstm_predictor.hpp"
+
+#include <gtest/gtest.h>
+
+#include "prediction/predictor_evaluation.hpp"
+#include "prediction/predictor_factory.hpp"
+#include "support/allocation_counter.hpp"
+
+namespace hri::prediction {
+namespace {
+
+lstm::ModelFile shippedModel() {
+  lstm::ModelFile m;
+  const auto r =
+      lstm::loadModelFile(std::string(HRI_SOURCE_DIR) + "/" + kShippedWeightsRelativePath, &m);
+  EXPECT_TRUE(r.ok) << r.error;
+  return m;
+}
+
+TEST(ShippedWeights, CarryTrainingMetadataAndValidatedRadii) {
+  const lstm::ModelFile m = shippedModel();
+  for (const char* key : {"data", "split", "seed", "rate_hz", "normalisation", "command"}) {
+    EXPECT_TRUE(m.meta.count(key)) << key;
+  }
+  for (const char* name : {"lstm", "cv", "ca", "zero"}) {
+    ASSERT_TRUE(m.uncertainty_p95.count(name)) << name;
+    const auto& r = m.uncertainty_p95.at(name);
+    ASSERT_EQ(r.size(), static_cast<size_t>(lstm::kSteps));
+    for (double v : r) EXPECT_GT(v, 0.0);
+  }
+  LstmPredictor p(m);
+  EXPECT_DOUBLE_EQ(p.uncertaintyRadius(4), m.uncertainty_p95.at("lstm")[4]);
+}
+
+TEST(LstmPredictor, PredictsRealMotionOfTheHeldOutPersonSensibly) {
+  const lstm::ModelFile m = shippedModel();
+  const auto data = loadHumanAssembly(HRI_SOURCE_DIR "/tests/data/human-assembly", 15.0);
+  ASSERT_TRUE(data.ok) << data.error;
+  std::vector<HandTrajectory> held_out;
+  for (const auto& t : data.trajectories) {
+    if (t.person == "Human2" && t.task == "Task1") held_out.push_back(t);
+  }
+  ASSERT_EQ(held_out.size(), 4u);
+  LstmPredictor lstm(m);
+  ConstantVelocityPredictor cv;
+  EvaluationConfig c;
+  const PredictorScores s = evaluatePredictor(lstm, held_out, c);
+  const PredictorScores v = evaluatePredictor(cv, held_out, c);
+  EXPECT_EQ(s.failures, 0u);
+  EXPECT_GT(s.instants, 1000u);
+  // A trained network on unseen motion: centimetre-level, and better than extrapolating noise.
+  EXPECT_LT(s.ade[4], 0.05);
+  EXPECT_LT(s.ade[4], v.ade[4]);
+}
+
+TEST(LstmPredictor, IsDeterministicAndAllocationFree) {
+  const lstm::ModelFile m = shippedModel();
+  LstmPredictor a(m), b(m);
+  ConstantVelocityPredictor cv;
+  ZeroVelocityPredictor zero;
+  ConstantAccelerationKalmanPredictor ca;
+  ReachBoundPredictor reach;
+  std::vector<HandPredictor*> all{&a, &b, &cv, &zero, &ca, &reach};
+  Eigen::Vector3d out[6][10];
+  {
+    hri::test::ScopedAllocationCounter counter;
+    for (int i = 0; i <= 30; ++i) {
+      const double t = i / 15.0;
+      const Eigen::Vector3d p(0.2 + 0.1 * std::sin(t), 0.05 * t, 0.8);
+      for (HandPredictor* h : all) h->observe(t, p, true);
+    }
+    for (size_t j = 0; j < all.size(); ++j) ASSERT_TRUE(all[j]->predict(0.1, 10, out[j])) << j;
+    EXPECT_EQ(counter.count().allocations, 0u);
+  }
+  for (int k = 0; k < 10; ++k) {
+    EXPECT_EQ(out[0][k], out[1][k]);
+    EXPECT_TRUE(out[0][k].allFinite());
+  }
+  // Other dt: the same trajectory sampled at 0.05 s agrees at the shared times.
+  Eigen::Vector3d fine[20];
+  ASSERT_TRUE(a.predict(0.05, 20, fine));
+  for (int k = 0; k < 10; ++k) EXPECT_LT((fine[2 * k + 1] - out[0][k]).norm(), 1e-12);
+  // Longer than the trained horizon plus the staleness margin is refused.
+  Eigen::Vector3d longer[kMaxPredictionSteps];
+  EXPECT_FALSE(a.predict(0.1, kMaxPredictionSteps, longer));
+}
+
+TEST(LstmPredictor, NeedsOneSecondOfHistory) {
+  LstmPredictor p(shippedModel());
+  Eigen::Vector3d out[5];
+  for (int i = 0; i < 10; ++i) p.observe(i / 15.0, Eigen::Vector3d(0.2, 0, 0.8), true);
+  EXPECT_FALSE(p.predict(0.1, 5, out));
+  for (int i = 10; i < 20; ++i) p.observe(i / 15.0, Eigen::Vector3d(0.2, 0, 0.8), true);
+  EXPECT_TRUE(p.predict(0.1, 5, out));
+  // A hand at rest stays (nearly) at rest.
+  EXPECT_LT((out[4] - Eigen::Vector3d(0.2, 0, 0.8)).norm(), 0.02);
+}
+
+TEST(PredictorFactory, BuildsByNameAndRejectsUnknown) {
+  const lstm::ModelFile m = shippedModel();
+  std::string err;
+  for (const char* n : {"lstm", "cv", "ca", "zero", "reach"}) {
+    auto p = makePredictor(n, &m, &err);
+    ASSERT_NE(p, nullptr) << n;
+    EXPECT_STREQ(p->name(), n);
+  }
+  EXPECT_DOUBLE_EQ(makePredictor("cv", &m, &err)->uncertaintyRadius(2), m.uncertainty_p95.at("cv")[2]);
+  EXPECT_EQ(makePredictor("lstm", nullptr, &err), nullptr);
+  EXPECT_EQ(makePredictor("kalman", &m, &err), nullptr);
+  EXPECT_NE(err.find("unknown predictor 'kalman'"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace hri::prediction

@@ -1,0 +1,90 @@
+#include "prediction/lstm_weights_file.hpp"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+namespace hri::prediction::lstm {
+namespace {
+
+std::string tempPath(const std::string& name) {
+  return (std::filesystem::temp_directory_path() / name).string();
+}
+
+ModelFile someModel() {
+  ModelFile m;
+  m.weights.enc0.wx.setConstant(0.25);
+  m.weights.dec1.wh(3, 7) = -1.5;
+  m.weights.out_b << 0.1, -0.2, 1e-12;
+  m.scale_m = 0.0021;
+  m.uncertainty_p95["lstm"] = {0.01, 0.02, 0.03};
+  m.meta.emplace(std::string("seed"), std::string("7"));
+  return m;
+}
+
+std::string readAll(const std::string& p) {
+  std::ifstream in(p);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+TEST(LstmWeightsFile, RoundTripsExactly) {
+  const std::string p = tempPath("hri_lstm_rt.txt");
+  std::string err;
+  ASSERT_TRUE(saveModelFile(p, someModel(), &err)) << err;
+  ModelFile back;
+  const LoadResult r = loadModelFile(p, &back);
+  ASSERT_TRUE(r.ok) << r.error;
+  EXPECT_EQ(back.weights.enc0.wx, someModel().weights.enc0.wx);
+  EXPECT_EQ(back.weights.dec1.wh(3, 7), -1.5);
+  EXPECT_EQ(back.weights.out_b, someModel().weights.out_b);
+  EXPECT_EQ(back.scale_m, 0.0021);
+  EXPECT_EQ(back.uncertainty_p95.at("lstm").size(), 3u);
+  EXPECT_EQ(back.meta.at("seed"), "7");
+}
+
+// Writes the saved model with one textual substitution and returns the load error.
+std::string errorAfter(const std::string& from, const std::string& to) {
+  const std::string p = tempPath("hri_lstm_bad.txt");
+  std::string err;
+  EXPECT_TRUE(saveModelFile(p, someModel(), &err));
+  std::string text = readAll(p);
+  const size_t at = text.find(from);
+  EXPECT_NE(at, std::string::npos) << from;
+  std::ofstream(p) << text.substr(0, at) << to << text.substr(at + from.size());
+  ModelFile m;
+  const LoadResult r = loadModelFile(p, &m);
+  EXPECT_FALSE(r.ok);
+  EXPECT_NE(r.error.find(p), std::string::npos) << r.error;  // names the file
+  return r.error;
+}
+
+TEST(LstmWeightsFile, ErrorsNameTheTensorAndShape) {
+  EXPECT_NE(errorAfter("tensor enc1.wx 96 24", "tensor enc1.wx 96 23").find("'enc1.wx' has shape 96x23, expected 96x24"),
+            std::string::npos);
+  EXPECT_NE(errorAfter("hri-lstm-predictor 1", "hri-lstm-predictor 9").find("version 9"),
+            std::string::npos);
+  EXPECT_NE(errorAfter("tensor out.b 3 1", "tensor out.q 3 1").find("unknown tensor 'out.q'"),
+            std::string::npos);
+  EXPECT_NE(errorAfter("\nend\n", "\n").find("missing 'end'"), std::string::npos);
+  EXPECT_NE(errorAfter("hidden=24", "hidden=32").find("do not match"), std::string::npos);
+  EXPECT_NE(errorAfter("-1.5", "nan").find("'dec1.wh'"), std::string::npos);
+}
+
+TEST(LstmWeightsFile, MissingTensorAndFileAreReported) {
+  const std::string p = tempPath("hri_lstm_missing.txt");
+  std::ofstream(p) << "hri-lstm-predictor 1\nend\n";
+  ModelFile m;
+  LoadResult r = loadModelFile(p, &m);
+  EXPECT_FALSE(r.ok);
+  EXPECT_NE(r.error.find("'enc0.wx' is missing"), std::string::npos) << r.error;
+  r = loadModelFile(tempPath("hri_lstm_does_not_exist.txt"), &m);
+  EXPECT_FALSE(r.ok);
+  EXPECT_NE(r.error.find("cannot open"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace hri::prediction::lstm

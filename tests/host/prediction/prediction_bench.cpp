@@ -1,0 +1,53 @@
+// One predict() of each predictor after a realistic history (15 Hz wrist samples).
+#include <benchmark/benchmark.h>
+
+#include <cmath>
+#include <cstdio>
+
+#include "prediction/baseline_predictors.hpp"
+#include "prediction/lstm_predictor.hpp"
+#include "prediction/predictor_factory.hpp"
+
+namespace {
+using namespace hri::prediction;
+
+void feed(HandPredictor& p) {
+  for (int i = 0; i <= 45; ++i) {
+    const double t = i / 15.0;
+    p.observe(t, Eigen::Vector3d(0.2 + 0.1 * std::sin(2 * t), 0.05 * std::cos(t), 0.8), true);
+  }
+}
+
+void run(benchmark::State& state, HandPredictor& p) {
+  feed(p);
+  Eigen::Vector3d out[10];
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(p.predict(0.1, 10, out));
+    benchmark::DoNotOptimize(out[9]);
+  }
+}
+
+void BM_LstmPredict(benchmark::State& state) {
+  lstm::ModelFile m;
+  const auto r = lstm::loadModelFile(std::string(HRI_SOURCE_DIR) + "/" + kShippedWeightsRelativePath, &m);
+  if (!r.ok) {
+    state.SkipWithError(r.error.c_str());
+    return;
+  }
+  LstmPredictor p(m);
+  run(state, p);
+}
+void BM_ConstantVelocityPredict(benchmark::State& state) {
+  ConstantVelocityPredictor p;
+  run(state, p);
+}
+void BM_KalmanPredict(benchmark::State& state) {
+  ConstantAccelerationKalmanPredictor p;
+  run(state, p);
+}
+BENCHMARK(BM_LstmPredict)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_ConstantVelocityPredict)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_KalmanPredict)->Unit(benchmark::kMicrosecond);
+}  // namespace
+
+BENCHMARK_MAIN();
