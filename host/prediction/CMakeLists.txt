@@ -18,8 +18,11 @@ find_package(CLI11 REQUIRED)
 add_executable(hri-train-predictor training/train_predictor_main.cpp)
 target_link_libraries(hri-train-predictor PRIVATE hri_prediction_training CLI11::CLI11 hri_warnings)
 target_compile_definitions(hri-train-predictor PRIVATE HRI_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-# GCC 12 with -march=native (AVX-512) reports false 'maybe-uninitialized' inside
-# avx512fintrin.h for Eigen's dynamic-size products; the trainer is the only user of those here.
+# GCC 12 with -march=native (AVX-512) reports false '(maybe-)uninitialized' inside
+# avx512fintrin.h (GCC bug 105593: the _mm512_undefined_* intrinsics) for Eigen's vectorised exp
+# and dynamic-size products. Silenced only where those are used.
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
   target_compile_options(hri_prediction_training PRIVATE -Wno-maybe-uninitialized)
+  set_source_files_properties(lstm_network.cpp PROPERTIES
+                              COMPILE_OPTIONS "-Wno-uninitialized;-Wno-maybe-uninitialized")
 endif()

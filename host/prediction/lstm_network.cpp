@@ -4,24 +4,23 @@
 
 namespace hri::prediction::lstm {
 
-namespace {
-inline double sigmoid(double v) { return 1.0 / (1.0 + std::exp(-v)); }
-}  // namespace
-
 template <int In>
 void NetworkEvaluator::step(const CellWeights<In>& w, const Eigen::Matrix<double, In, 1>& x,
                             Hidden* h, Hidden* c) {
   z_.noalias() = w.b;
   z_.noalias() += w.wx * x;
   z_.noalias() += w.wh * (*h);
-  for (int j = 0; j < kHidden; ++j) {
-    const double i = sigmoid(z_[j]);
-    const double f = sigmoid(z_[kHidden + j]);
-    const double g = std::tanh(z_[2 * kHidden + j]);
-    const double o = sigmoid(z_[3 * kHidden + j]);
-    (*c)[j] = f * (*c)[j] + i * g;
-    (*h)[j] = o * std::tanh((*c)[j]);
-  }
+  // All gates with one vectorised exp: sigmoid(z) = 1 / (1 + e^-z), tanh(z) = 2 sigmoid(2z) - 1.
+  // (Scalar std::exp/std::tanh per element cost more than the matrix products.)
+  Eigen::Array<double, kGates, 1> a = z_.array();
+  a.segment<kHidden>(2 * kHidden) *= 2.0;
+  a = 1.0 / (1.0 + (-a).exp());
+  const auto i = a.segment<kHidden>(0);
+  const auto f = a.segment<kHidden>(kHidden);
+  const auto g = 2.0 * a.segment<kHidden>(2 * kHidden) - 1.0;
+  const auto o = a.segment<kHidden>(3 * kHidden);
+  c->array() = f * c->array() + i * g;
+  h->array() = o * (2.0 / (1.0 + (-2.0 * c->array()).exp()) - 1.0);
 }
 
 void NetworkEvaluator::run(const NetworkWeights& w, const InputWindow& x, OutputSequence* y) {

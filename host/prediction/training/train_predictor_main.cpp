@@ -45,6 +45,7 @@ int main(int argc, char** argv) {
   app.add_option("--lr", cfg.learning_rate)->check(CLI::PositiveNumber);
   app.add_option("--lr-decay", cfg.lr_decay)->check(CLI::Range(0.0, 1.0));
   app.add_option("--seed", cfg.seed);
+  app.add_option("--huber", cfg.huber_delta, "Huber loss threshold (normalised units)")->check(CLI::PositiveNumber);
   app.add_option("--max-batches", cfg.max_batches_per_epoch, "batches per epoch (smoke tests)");
   app.add_option("--out", out_path, "weights file to write");
   CLI11_PARSE(app, argc, argv);
