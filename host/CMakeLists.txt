@@ -5,4 +5,5 @@ target_include_directories(hri_host_includes INTERFACE ${CMAKE_CURRENT_SOURCE_DI
 add_subdirectory(robot)
 add_subdirectory(prediction)
 add_subdirectory(planning)
+add_subdirectory(sim)
 add_subdirectory(app)

@@ -8,6 +8,9 @@
 namespace hri::app {
 // One line per subcommand, defined in <name>_command.cpp.
 int runQp(int argc, char** argv);
+int runBehaviours(int argc, char** argv);
+int runSim(int argc, char** argv);
+int runExperiment1(int argc, char** argv);
 }  // namespace hri::app
 
 namespace {
@@ -15,6 +18,11 @@ using hri::app::Command;
 constexpr Command kCommands[] = {
     {"qp", "solve QP files with our active-set solver (hri qp solve PATH... [--warm])",
      hri::app::runQp},
+    {"behaviours", "list the behaviour presets B1-B4", hri::app::runBehaviours},
+    {"sim", "closed-loop simulation: simulated arm and human, Algorithm-1 planner",
+     hri::app::runSim},
+    {"experiment1", "the four behaviours on the standard scenario (paper's Experiment 1)",
+     hri::app::runExperiment1},
 };
 
 void usage(std::FILE* out) {

@@ -7,6 +7,8 @@ namespace hri::planning {
 
 namespace {
 constexpr int J = kJoints;
+constexpr double kMinimumRelaxedMargin = 0.03;  // m
+constexpr int kEeRowsPerStep = 8;
 }
 
 SafetyMpc::SafetyMpc(const MpcSettings& settings, int vertex_count)
@@ -15,13 +17,13 @@ SafetyMpc::SafetyMpc(const MpcSettings& settings, int vertex_count)
       V_(std::clamp(vertex_count, 0, robot::kMaxVertices)),
       n_(J * N_),
       m_(0),
-      solver_(J * N_, J * N_ + J * (N_ - 1) + J + 4 * (N_ - 1) +
+      solver_(J * N_, J * N_ + J * (N_ - 1) + J + kEeRowsPerStep * (N_ - 1) +
                           V_ * (2 * N_ - 1)) {
   pos_ = 0;
   vel_ = pos_ + J * N_;
   term_ = vel_ + J * (N_ - 1);
   ee_ = term_ + J;
-  avoid1_ = ee_ + 4 * (N_ - 1);
+  avoid1_ = ee_ + kEeRowsPerStep * (N_ - 1);
   avoid2_ = avoid1_ + V_ * (N_ - 1);
   m_ = avoid2_ + V_ * N_;
   s_.horizon = N_;
@@ -95,31 +97,41 @@ void SafetyMpc::buildCycle(const MpcInput& in) {
   ubA_.segment<J>(term_) = -qd0;
 
   const LinearisationPoint* lin = in.linearisation;
-  // End-effector speed, k = 1..N-1: per axis |eᵀ J_ee q̇_k| ≤ v_max, and along the previous
-  // trajectory's direction of motion dᵀ J_ee q̇_k ≤ v_max (makes the box nearly a ball).
+  // End-effector speed, k = 1..N-1: |eᵀ J_ee q̇_k| ≤ v_max for the 3 axes and the 4 cube
+  // diagonals (a polytope within 1.23·v_max of the ball), and along the previous trajectory's
+  // direction of motion dᵀ J_ee q̇_k ≤ v_max, which makes it tight where the arm actually moves.
+  static const Eigen::Vector3d kDirections[kEeRowsPerStep - 1] = {
+      Eigen::Vector3d::UnitX(),
+      Eigen::Vector3d::UnitY(),
+      Eigen::Vector3d::UnitZ(),
+      Eigen::Vector3d(1, 1, 1).normalized(),
+      Eigen::Vector3d(1, 1, -1).normalized(),
+      Eigen::Vector3d(1, -1, 1).normalized(),
+      Eigen::Vector3d(-1, 1, 1).normalized()};
   for (int k = 1; k < N_; ++k) {
     const robot::PositionJacobian& Je = lin[k].ee_jacobian;
     const Eigen::Vector3d v_prev = Je * lin[k].qd;
     const double speed = v_prev.norm();
-    for (int e = 0; e < 4; ++e) {
-      const int r = ee_ + (k - 1) * 4 + e;
+    for (int e = 0; e < kEeRowsPerStep; ++e) {
+      const int r = ee_ + (k - 1) * kEeRowsPerStep + e;
+      const bool along = e == kEeRowsPerStep - 1;
       Eigen::Matrix<double, 1, J> c;
-      if (e < 3) {
-        c = Je.row(e);
+      if (!along) {
+        c = kDirections[e].transpose() * Je;
       } else if (speed > 1e-3) {
         c = (v_prev / speed).transpose() * Je;
       } else {
         c.setZero();
       }
       A_.row(r).setZero();
-      if (!std::isfinite(bounds_.ee_speed_max) || c.isZero(0.0)) {
+      if (!(bounds_.ee_speed_max < qp::kInfinity) || c.isZero(0.0)) {
         lbA_[r] = -qp::kInfinity;
         ubA_[r] = qp::kInfinity;
         continue;
       }
       for (int l = 0; l < k; ++l) A_.row(r).segment<J>(l * J) = dt * c;
       const double offset = c.dot(qd0);
-      lbA_[r] = e < 3 ? -bounds_.ee_speed_max - offset : -qp::kInfinity;
+      lbA_[r] = along ? -qp::kInfinity : -bounds_.ee_speed_max - offset;
       ubA_[r] = bounds_.ee_speed_max - offset;
     }
   }
@@ -138,8 +150,14 @@ void SafetyMpc::buildCycle(const MpcInput& in) {
     for (int l = 0; l < k_state; ++l) {
       A_.row(r).segment<J>(l * J) = ((k_state - l - 0.5) * dt * dt) * c;
     }
-    // aᵀr(qᵖ) + c (c_q + Φ U − qᵖ) ≥ b + d_safe + ρ
-    lbA_[r] = pl.b + bounds_.d_safe + lp.vertices.radius[i] - pl.a.dot(lp.vertices.position[i]) +
+    // aᵀr(qᵖ) + c (c_q + Φ U − qᵖ) ≥ b + margin + ρ. The margin is d_safe, except when the
+    // vertex is already closer than that to this plane now (the hand came to the robot): then it
+    // may not get any closer than it is, which keeps the QP feasible without letting it approach.
+    // Below the floor there is no relaxation: the QP fails and the robot stops on its last plan.
+    const double now = pl.a.dot(lin[0].vertices.position[i]) - pl.b - lp.vertices.radius[i];
+    const double floor = std::min(bounds_.d_safe, kMinimumRelaxedMargin);
+    const double margin = std::min(bounds_.d_safe, std::max(now, floor));
+    lbA_[r] = pl.b + margin + lp.vertices.radius[i] - pl.a.dot(lp.vertices.position[i]) +
               c.dot(lp.q - cq_.segment<J>((k_state - 1) * J));
     ubA_[r] = qp::kInfinity;
   };
@@ -169,7 +187,7 @@ void SafetyMpc::shiftActiveSet() {
         return row >= begin && row < begin + width * steps;
       };
       if (!block(pos_, J, N_) && !block(vel_, J, N_ - 1) && !(row >= term_ && row < ee_) &&
-          !block(ee_, 4, N_ - 1) && !block(avoid1_, V_, N_ - 1)) {
+          !block(ee_, kEeRowsPerStep, N_ - 1) && !block(avoid1_, V_, N_ - 1)) {
         block(avoid2_, V_, N_);
       }
     }

@@ -1,0 +1,59 @@
+// hri sim: the closed-loop simulation (simulated hand, predictor, Algorithm-1 planner, arm).
+#include <cmath>
+#include <cstdio>
+#include <string>
+
+#include "app/cli_parse.hpp"
+#include "app/sim_options.hpp"
+#include "sim/sim_output.hpp"
+
+namespace hri::app {
+
+int runSim(int argc, char** argv) {
+  CLI::App cli{"Run the closed loop with the built-in simulated arm and human", "hri sim"};
+  SimOptions o;
+  addSimOptions(cli, o);
+  std::string report, log, plot, dump_qp;
+  cli.add_option("--report", report, "write the JSON report here");
+  cli.add_option("--log", log, "write the time series (CSV) here");
+  cli.add_option("--plot", plot, "write a PNG of EE speed and clearance over time here");
+  cli.add_option("--dump-qp", dump_qp, "write every MPC QP (QP file format) into this folder");
+  if (auto code = parseOrExit(cli, argc, argv)) return *code;
+  sim::SimConfig cfg;
+  std::string error;
+  if (!makeSimConfig(o, cfg, error)) {
+    std::fprintf(stderr, "hri sim: error: %s\n", error.c_str());
+    return kExitBadInput;
+  }
+  cfg.collect_log = !log.empty() || !plot.empty();
+  cfg.dump_qp_dir = dump_qp;
+  std::printf("hri sim: behaviour %s (v_max %.2f m/s, d_max %.2f m), scenario %s, seed %u, %.1f s, "
+              "predictor %s\n",
+              cfg.behaviour.id.c_str(), cfg.behaviour.v_max, cfg.behaviour.d_max,
+              o.scenario.c_str(), cfg.seed, cfg.duration_s, cfg.predictor.c_str());
+  std::fflush(stdout);
+  const sim::SimReport r = sim::runWithNominal(cfg, o.scenario);
+  if (!r.error.empty()) {
+    std::fprintf(stderr, "hri sim: error: %s\n", r.error.c_str());
+    return kExitBadInput;
+  }
+  printSummary(r);
+  for (const auto& [path, writer] :
+       {std::pair<std::string, std::string (*)(const std::string&, const sim::SimReport&)>{
+            report, sim::writeReport},
+        {log, sim::writeLogCsv},
+        {plot, sim::writeTimePlot}}) {
+    if (path.empty()) continue;
+    const std::string err = writer(path, r);
+    if (!err.empty()) {
+      std::fprintf(stderr, "hri sim: error: %s\n", err.c_str());
+      return kExitBadInput;
+    }
+    std::printf("wrote %s\n", path.c_str());
+  }
+  const bool safe = r.collisions_while_moving == 0 && r.joint_limit_violations == 0 &&
+                    r.plans_not_at_rest == 0;
+  return safe ? kExitOk : kExitFailed;
+}
+
+}  // namespace hri::app

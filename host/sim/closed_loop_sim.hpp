@@ -1,0 +1,110 @@
+#pragma once
+// The closed loop of the main job: a simulated human hand, perception as noisy observations, a
+// hand predictor, the Algorithm-1 planner, and an arm that executes each plan. Time is simulated:
+// the run is deterministic for a seed and faster than real time.
+#include <functional>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "planning/behaviour.hpp"
+#include "planning/motion_planner.hpp"
+#include "prediction/hand_predictor.hpp"
+#include "robot/robot_kinematics.hpp"
+#include "sim/hand_scenario.hpp"
+
+namespace hri::sim {
+
+// The arm the plans go to. IdealArm tracks every plan exactly; the executor + simulated drives
+// (firmware/, hil/) plug in behind the same interface.
+class SimulatedArm {
+ public:
+  virtual ~SimulatedArm() = default;
+  virtual void reset(const planning::JointState& s) = 0;
+  virtual void command(const planning::JointTrajectory& plan) = 0;  // takes effect now
+  virtual planning::JointState advance(double dt) = 0;             // state dt later
+};
+
+class IdealArm : public SimulatedArm {
+ public:
+  void reset(const planning::JointState& s) override;
+  void command(const planning::JointTrajectory& plan) override;
+  planning::JointState advance(double dt) override;
+
+ private:
+  planning::JointTrajectory plan_;
+  double t_in_plan_ = 0.0;
+};
+
+struct SimConfig {
+  planning::Behaviour behaviour;
+  planning::BehaviourMapping mapping;
+  planning::PlannerSettings planner;
+  planning::TaskConfig task;
+  double duration_s = 20.0;
+  double substep_s = 0.01;        // metrics and logging resolution
+  double camera_rate_hz = 30.0;   // hand observations
+  double observation_noise_m = 0.003;
+  double hand_radius_m = 0.06;    // the true hand: a sphere (docs/simulation.md)
+  double acceleration_scale = 0.5;  // of the arm's acceleration limits, for the MPC
+  std::string predictor = "cv";   // prediction::makePredictor name
+  std::string weights_path;       // LSTM weights file ("" = shipped)
+  unsigned seed = 0;
+  bool collect_log = false;
+  std::string dump_qp_dir;        // write every MPC QP here (QP file format)
+};
+
+// Built-in defaults: Panda, pick-and-place between two poses on the table, N = 10, Δt = 0.1 s.
+SimConfig defaultSimConfig();
+
+struct LogRow {
+  double t;
+  planning::JointVector q, qd;
+  Eigen::Vector3d ee;
+  double ee_speed;
+  bool hand_present;
+  Eigen::Vector3d hand;
+  double clearance;  // m, libccd true clearance (NaN without hand)
+  double d_safe;
+  bool avoiding;
+};
+
+struct SimReport {
+  std::string behaviour, scenario, predictor;
+  double vmax = 0, dmax = 0, d_safe = 0;
+  unsigned seed = 0;
+  double duration_s = 0;
+  double min_distance_m = 0;  // +inf without hand
+  int collisions_while_moving = 0;  // substeps in contact while some joint moves > 1e-3 rad/s
+  int contacts_at_rest = 0;
+  int joint_limit_violations = 0;
+  int plans = 0, plans_not_at_rest = 0;
+  int tasks_completed = 0;
+  double task_time_s = 0;  // mean time per completed move
+  double nominal_ee_speed_mps = 0;  // peak EE speed of the same behaviour without a hand
+  double peak_ee_speed_during_avoidance_mps = 0;
+  std::optional<double> first_deviation_distance_m;  // hand distance when the path first deviates
+  int infeasible_steps = 0;  // cycles whose plan is not a fresh optimal MPC solution
+  int avoidance_cycles = 0;
+  double mpc_median_ms = 0, mpc_p99_ms = 0, mpc_max_ms = 0, mpc_iterations_mean = 0;
+  double qp_iterations_mean = 0;
+  std::vector<LogRow> log;
+  std::string error;  // non-empty: the run could not start (bad scenario, predictor, ...)
+};
+
+// Runs the closed loop. `nominal_ee` (EE positions per substep of the same behaviour without a
+// hand) enables first_deviation_distance; runNominal() makes it.
+SimReport runSimulation(const SimConfig& config, const std::string& scenario,
+                        const std::vector<Eigen::Vector3d>* nominal_ee = nullptr,
+                        double nominal_peak_speed = 0.0);
+// The reference run without a hand: EE path and peak speed for the report's comparisons.
+struct NominalRun {
+  std::vector<Eigen::Vector3d> ee;
+  double peak_speed = 0;
+};
+NominalRun runNominal(const SimConfig& config);
+// Nominal + scenario run, comparisons filled in.
+SimReport runWithNominal(const SimConfig& config, const std::string& scenario);
+
+}  // namespace hri::sim

@@ -1,0 +1,194 @@
+#include "sim/hand_scenario.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <random>
+#include <sstream>
+
+namespace hri::sim {
+
+bool ScriptedHand::position(double t, Eigen::Vector3d& p) const {
+  if (w_.empty() || t < appear_t_) return false;
+  if (t <= w_.front().t) {
+    p = w_.front().p;
+    return true;
+  }
+  for (std::size_t i = 1; i < w_.size(); ++i) {
+    if (t <= w_[i].t) {
+      const double span = w_[i].t - w_[i - 1].t;
+      const double s = span > 0 ? (t - w_[i - 1].t) / span : 1.0;
+      p = w_[i - 1].p + s * (w_[i].p - w_[i - 1].p);
+      return true;
+    }
+  }
+  p = w_.back().p;
+  return true;
+}
+
+bool ReplayHand::position(double t, Eigen::Vector3d& p) const {
+  if (t_.size() < 2 || t < t_.front() || t > t_.back()) return false;
+  const auto it = std::upper_bound(t_.begin(), t_.end(), t);
+  const std::size_t i = std::clamp<std::size_t>(it - t_.begin(), 1, t_.size() - 1);
+  const double s = (t - t_[i - 1]) / (t_[i] - t_[i - 1]);
+  p = p_[i - 1] + s * (p_[i] - p_[i - 1]);
+  return true;
+}
+
+const std::vector<std::string>& scenarioNames() {
+  static const std::vector<std::string> names = {"none",      "reach-across", "pass-by",
+                                                 "hover",     "intrusion",    "replay"};
+  return names;
+}
+
+namespace {
+
+// Appends a straight move from the last waypoint to `to` at `speed`, then a hold.
+void moveTo(std::vector<Waypoint>& w, const Eigen::Vector3d& to, double speed, double hold) {
+  const Waypoint& last = w.back();
+  const double t = last.t + (to - last.p).norm() / std::max(speed, 1e-3);
+  w.push_back({t, to});
+  if (hold > 0) w.push_back({t + hold, to});
+}
+
+// Human-assembly rows: 6+ numbers, right wrist at columns 3..5 (camera frame, z = depth); a CSV
+// with header t,x,y,z is read as robot-frame positions.
+bool loadReplay(const std::string& path, const Workspace& ws, std::vector<double>& t,
+                std::vector<Eigen::Vector3d>& p, std::string& error) {
+  std::ifstream in(path);
+  if (!in) {
+    error = path + ": cannot open file";
+    return false;
+  }
+  std::string line;
+  bool csv = false;
+  std::vector<Eigen::Vector3d> cam;
+  int lineno = 0;
+  while (std::getline(in, line)) {
+    ++lineno;
+    if (line.empty()) continue;
+    if (lineno == 1 && line.rfind("t,", 0) == 0) {
+      csv = true;
+      continue;
+    }
+    std::replace(line.begin(), line.end(), ',', ' ');
+    std::istringstream ss(line);
+    std::vector<double> v;
+    double x;
+    while (ss >> x) v.push_back(x);
+    if (!ss.eof() || (csv ? v.size() != 4 : v.size() < 6)) {
+      error = path + ": line " + std::to_string(lineno) + ": expected " +
+              (csv ? "4 numbers t,x,y,z" : "at least 6 numbers (left and right wrist xyz)");
+      return false;
+    }
+    for (double d : v) {
+      if (!std::isfinite(d)) {
+        error = path + ": line " + std::to_string(lineno) + ": not a finite number";
+        return false;
+      }
+    }
+    if (csv) {
+      t.push_back(v[0]);
+      p.emplace_back(v[1], v[2], v[3]);
+    } else {
+      cam.emplace_back(v[3], v[4], v[5]);
+    }
+  }
+  if (csv) {
+    if (t.size() < 2) {
+      error = path + ": fewer than 2 samples";
+      return false;
+    }
+    return true;
+  }
+  if (cam.size() < 2) {
+    error = path + ": fewer than 2 samples";
+    return false;
+  }
+  // Camera frame -> robot frame (docs/simulation.md): the camera faces the robot from the
+  // person's side, so depth runs along -x, image right along -y, image down along -z. The trial's
+  // mean is placed 0.25 m in front of the middle of the robot's path, 5 cm above it; 15 Hz.
+  Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+  for (const auto& c : cam) mean += c;
+  mean /= static_cast<double>(cam.size());
+  const Eigen::Vector3d anchor = ws.middle + Eigen::Vector3d(0.25, 0.0, 0.05);
+  for (std::size_t i = 0; i < cam.size(); ++i) {
+    const Eigen::Vector3d d = cam[i] - mean;
+    t.push_back(static_cast<double>(i) / 15.0);
+    p.push_back(anchor + Eigen::Vector3d(-d.z(), -d.x(), -d.y()));
+  }
+  return true;
+}
+
+}  // namespace
+
+std::unique_ptr<HandScenario> makeScenario(const std::string& name, const Workspace& ws,
+                                           const ScenarioOptions& o, std::string& error) {
+  std::mt19937 rng(o.seed);
+  std::uniform_real_distribution<double> U(-1.0, 1.0);
+  const bool randomise = o.seed != 0;
+  auto jitter = [&](double scale) {
+    return randomise ? Eigen::Vector3d(scale * U(rng), scale * U(rng), scale * U(rng))
+                     : Eigen::Vector3d::Zero();
+  };
+  auto pick = [&](double nominal, double lo, double hi) {
+    return randomise ? lo + (hi - lo) * 0.5 * (U(rng) + 1.0) : nominal;
+  };
+  const Eigen::Vector3d& m = ws.middle;
+  if (name == "none") return std::make_unique<ScriptedHand>("none", std::vector<Waypoint>{}, 1e9);
+  if (name == "reach-across") {
+    // From the person's side of the table across the robot's path and back.
+    std::vector<Waypoint> w{{0.0, m + Eigen::Vector3d(0.45, -0.25, 0.10) + jitter(0.05)}};
+    w.push_back({pick(1.2, 0.3, 3.0), w.back().p});
+    const double v = pick(0.6, 0.3, o.max_hand_speed);
+    moveTo(w, m + Eigen::Vector3d(0.0, 0.05, 0.02) + jitter(0.05), v, pick(1.5, 0.5, 2.5));
+    moveTo(w, w.front().p, v, 0.0);
+    return std::make_unique<ScriptedHand>("reach-across", w);
+  }
+  if (name == "pass-by") {
+    std::vector<Waypoint> w{{0.0, m + Eigen::Vector3d(0.22, -0.7, 0.05) + jitter(0.04)}};
+    w.push_back({pick(1.5, 0.3, 3.0), w.back().p});
+    const double v = pick(0.5, 0.3, o.max_hand_speed);
+    moveTo(w, m + Eigen::Vector3d(0.22, 0.7, 0.05) + jitter(0.04), v, 1.0);
+    moveTo(w, w.front().p, v, 0.0);
+    return std::make_unique<ScriptedHand>("pass-by", w);
+  }
+  if (name == "hover") {
+    // Near the workpiece at the place pose, drifting slowly.
+    const Eigen::Vector3d c = ws.place + Eigen::Vector3d(0.10, 0.0, 0.12) + jitter(0.03);
+    std::vector<Waypoint> w{{0.0, c}};
+    for (int i = 1; i <= 40; ++i) {
+      w.push_back({0.5 * i, c + 0.03 * Eigen::Vector3d(std::sin(0.9 * i), std::cos(1.3 * i), 0.0)});
+    }
+    return std::make_unique<ScriptedHand>("hover", w, pick(0.5, 0.0, 2.0));
+  }
+  if (name == "intrusion") {
+    // Still, then a sudden dart into the middle of the robot's path.
+    std::vector<Waypoint> w{{0.0, m + Eigen::Vector3d(0.6, 0.0, 0.15) + jitter(0.05)}};
+    w.push_back({pick(2.0, 0.5, 4.0), w.back().p});
+    moveTo(w, m + Eigen::Vector3d(0.02, 0.0, 0.0) + jitter(0.05), pick(1.5, 1.0, o.max_hand_speed),
+           1.0);
+    moveTo(w, w.front().p, 0.5, 0.0);
+    return std::make_unique<ScriptedHand>("intrusion", w);
+  }
+  std::string path;
+  if (name == "replay") {
+    path = std::string(HRI_SOURCE_DIR) + "/tests/data/human-assembly/Task1/Human2/trial1.txt";
+  } else if (name.rfind("replay:", 0) == 0) {
+    path = name.substr(7);
+  } else {
+    error = "unknown scenario '" + name + "' (known: none, reach-across, pass-by, hover, intrusion, "
+            "replay, replay:<file>)";
+    return nullptr;
+  }
+  std::vector<double> t;
+  std::vector<Eigen::Vector3d> p;
+  if (!loadReplay(path, ws, t, p, error)) return nullptr;
+  if (randomise) {  // start somewhere else in the recording
+    const double shift = pick(0.0, 0.0, std::max(0.0, t.back() - 10.0));
+    for (double& ti : t) ti -= shift;
+  }
+  return std::make_unique<ReplayHand>(name, std::move(t), std::move(p));
+}
+
+}  // namespace hri::sim

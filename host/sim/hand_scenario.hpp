@@ -1,0 +1,74 @@
+#pragma once
+// Simulated human hands for the closed loop: scripted scenarios and replays of recorded motion.
+// The planner never sees a scenario directly: only noisy observations through a predictor.
+#include <Eigen/Core>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace hri::sim {
+
+// Where the task happens, in the robot's base frame (from the pick and place poses' FK).
+struct Workspace {
+  Eigen::Vector3d pick = Eigen::Vector3d::Zero();   // end effector at the pick pose
+  Eigen::Vector3d place = Eigen::Vector3d::Zero();  // ... at the place pose
+  Eigen::Vector3d middle = Eigen::Vector3d::Zero(); // ... halfway (joint space)
+};
+
+class HandScenario {
+ public:
+  virtual ~HandScenario() = default;
+  // The hand's centre at time t; false when no hand is in the scene.
+  virtual bool position(double t, Eigen::Vector3d& p) const = 0;
+  virtual std::string name() const = 0;
+};
+
+// A hand moving through waypoints: at each, it arrives at `t` and may hold; between, it moves in
+// straight lines at constant speed.
+struct Waypoint {
+  double t;
+  Eigen::Vector3d p;
+};
+class ScriptedHand : public HandScenario {
+ public:
+  ScriptedHand(std::string name, std::vector<Waypoint> waypoints, double appear_t = 0.0)
+      : name_(std::move(name)), w_(std::move(waypoints)), appear_t_(appear_t) {}
+  bool position(double t, Eigen::Vector3d& p) const override;
+  std::string name() const override { return name_; }
+
+ private:
+  std::string name_;
+  std::vector<Waypoint> w_;
+  double appear_t_;
+};
+
+// A recorded trajectory (t, p) replayed with linear interpolation, absent outside its time span.
+class ReplayHand : public HandScenario {
+ public:
+  ReplayHand(std::string name, std::vector<double> t, std::vector<Eigen::Vector3d> p)
+      : name_(std::move(name)), t_(std::move(t)), p_(std::move(p)) {}
+  bool position(double t, Eigen::Vector3d& p) const override;
+  std::string name() const override { return name_; }
+  double duration() const { return t_.empty() ? 0.0 : t_.back(); }
+
+ private:
+  std::string name_;
+  std::vector<double> t_;
+  std::vector<Eigen::Vector3d> p_;
+};
+
+// Names accepted by makeScenario (besides "replay:<file>").
+const std::vector<std::string>& scenarioNames();
+
+struct ScenarioOptions {
+  unsigned seed = 0;        // 0: the nominal script; otherwise randomised start, offsets, speed
+  double max_hand_speed = 1.5;  // m/s, upper end of the randomised speeds
+};
+
+// "none", "reach-across", "pass-by", "hover", "intrusion", "replay" (the shipped human-assembly
+// trial), "replay:<file>" (human-assembly text file or t,x,y,z CSV). nullptr + error if unknown or
+// unreadable.
+std::unique_ptr<HandScenario> makeScenario(const std::string& name, const Workspace& ws,
+                                           const ScenarioOptions& options, std::string& error);
+
+}  // namespace hri::sim
