@@ -8,7 +8,7 @@ namespace hri::planning {
 namespace {
 constexpr int J = kJoints;
 constexpr double kMinimumRelaxedMargin = 0.03;  // m
-constexpr int kEeRowsPerStep = 8;
+constexpr int kEeRowsPerStep = 14;
 }
 
 SafetyMpc::SafetyMpc(const MpcSettings& settings, int vertex_count)
@@ -97,9 +97,10 @@ void SafetyMpc::buildCycle(const MpcInput& in) {
   ubA_.segment<J>(term_) = -qd0;
 
   const LinearisationPoint* lin = in.linearisation;
-  // End-effector speed, k = 1..N-1: |eᵀ J_ee q̇_k| ≤ v_max for the 3 axes and the 4 cube
-  // diagonals (a polytope within 1.23·v_max of the ball), and along the previous trajectory's
-  // direction of motion dᵀ J_ee q̇_k ≤ v_max, which makes it tight where the arm actually moves.
+  // End-effector speed, k = 1..N-1: |eᵀ J_ee q̇_k| ≤ v_max for the 3 axes, 4 cube diagonals and
+  // 6 face diagonals (a polytope whose farthest point is 1.14·v_max from the centre), and along the
+  // previous trajectory's direction of motion dᵀ J_ee q̇_k ≤ v_max, which makes it tight where the
+  // arm actually moves.
   static const Eigen::Vector3d kDirections[kEeRowsPerStep - 1] = {
       Eigen::Vector3d::UnitX(),
       Eigen::Vector3d::UnitY(),
@@ -107,7 +108,13 @@ void SafetyMpc::buildCycle(const MpcInput& in) {
       Eigen::Vector3d(1, 1, 1).normalized(),
       Eigen::Vector3d(1, 1, -1).normalized(),
       Eigen::Vector3d(1, -1, 1).normalized(),
-      Eigen::Vector3d(-1, 1, 1).normalized()};
+      Eigen::Vector3d(-1, 1, 1).normalized(),
+      Eigen::Vector3d(1, 1, 0).normalized(),
+      Eigen::Vector3d(1, -1, 0).normalized(),
+      Eigen::Vector3d(1, 0, 1).normalized(),
+      Eigen::Vector3d(1, 0, -1).normalized(),
+      Eigen::Vector3d(0, 1, 1).normalized(),
+      Eigen::Vector3d(0, 1, -1).normalized()};
   for (int k = 1; k < N_; ++k) {
     const robot::PositionJacobian& Je = lin[k].ee_jacobian;
     const Eigen::Vector3d v_prev = Je * lin[k].qd;

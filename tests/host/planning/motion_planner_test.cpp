@@ -1,0 +1,213 @@
+#include "planning/motion_planner.hpp"
+
+#include <gtest/gtest.h>
+
+#include "planning/behaviour.hpp"
+#include "robot/panda.hpp"
+#include "support/allocation_counter.hpp"
+
+namespace hri::planning {
+namespace {
+
+class MotionPlannerTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    robot::RobotDescription d;
+    std::string err;
+    ASSERT_TRUE(robot::panda::loadDescription(d, &err)) << err;
+    ASSERT_TRUE(kin_.init(d, &err)) << err;
+    const auto& lim = kin_.limits();
+    bounds_.q_min = lim.lower.array() + 0.01;
+    bounds_.q_max = lim.upper.array() - 0.01;
+    bounds_.qd_max = JointVector::Constant(1.2).cwiseMin(lim.velocity);
+    bounds_.qdd_max = 0.5 * lim.acceleration;
+    bounds_.ee_speed_max = 0.8;
+    bounds_.d_safe = 0.1;
+    pick_ << -0.7, 0.25, 0.0, -2.1, 0.0, 2.35, 0.785;
+    place_ << 0.7, 0.25, 0.0, -2.1, 0.0, 2.35, 0.785;
+    task_cfg_.poses = {pick_, place_};
+    task_cfg_.nominal_joint_speed = 1.2;
+  }
+
+  // Executes plans exactly (ideal arm) for `cycles` and checks every plan.
+  void runAndCheck(MotionPlanner& planner, int cycles, const HandForecast& hand, int* optimal) {
+    JointState s;
+    s.q = pick_;
+    TaskReference task;
+    task.init(task_cfg_, 0.0, s.q);
+    *optimal = 0;
+    for (int c = 0; c < cycles; ++c) {
+      const double t = 0.1 * c;
+      task.update(t, s);
+      JointTrajectory plan;
+      const PlanCycleStats st = planner.plan(t, s, task, hand, plan);
+      *optimal += st.source == PlanSource::kOptimal;
+      ASSERT_EQ(plan.steps, 10);
+      EXPECT_TRUE(plan.endsAtRest(1e-6)) << "cycle " << c << " " << toString(st.source);
+      EXPECT_LE((plan.q[0] - s.q).norm(), 1e-9) << "a plan starts where the arm is";
+      for (int k = 0; k < plan.steps; ++k) {
+        EXPECT_TRUE((plan.u[k].cwiseAbs().array() <= bounds_.qdd_max.array() + 1e-6).all());
+      }
+      for (int k = 1; k <= plan.steps; ++k) {
+        EXPECT_TRUE((plan.q[k].array() >= bounds_.q_min.array() - 1e-6).all());
+        EXPECT_TRUE((plan.q[k].array() <= bounds_.q_max.array() + 1e-6).all());
+        if (st.source == PlanSource::kOptimal) {
+          EXPECT_TRUE((plan.qd[k].cwiseAbs().array() <= bounds_.qd_max.array() + 1e-6).all())
+              << "cycle " << c << " step " << k;
+        }
+      }
+      s = plan.sample(0.1);
+    }
+    moves_ = task.movesCompleted();
+  }
+
+  robot::RobotKinematics kin_;
+  MpcBounds bounds_;
+  JointVector pick_, place_;
+  TaskConfig task_cfg_;
+  int moves_ = 0;
+};
+
+TEST_F(MotionPlannerTest, WithoutHandTracksTheTaskAndEveryPlanEndsAtRest) {
+  MotionPlanner planner(kin_, PlannerSettings{});
+  planner.setBounds(bounds_);
+  int optimal = 0;
+  runAndCheck(planner, 80, HandForecast{}, &optimal);
+  EXPECT_EQ(optimal, 80);
+  EXPECT_GE(moves_, 2);  // pick -> place -> pick within 8 s
+}
+
+TEST_F(MotionPlannerTest, PlansKeepRobotVerticesBeyondThePlanesByDsafe) {
+  MotionPlanner planner(kin_, PlannerSettings{});
+  planner.setBounds(bounds_);
+  // A hand hovering above the middle of the path, close enough to shape the motion.
+  HandForecast hand;
+  hand.present = true;
+  const Eigen::Vector3d mid = kin_.endEffector(0.5 * (pick_ + place_));
+  for (int k = 0; k <= 10; ++k) {
+    hand.center[k] = mid + Eigen::Vector3d(0.05, 0.0, 0.25);
+    hand.radius[k] = 0.08;
+  }
+  JointState s;
+  s.q = pick_;
+  TaskReference task;
+  task.init(task_cfg_, 0.0, s.q);
+  int checked = 0;
+  for (int c = 0; c < 60; ++c) {
+    task.update(0.1 * c, s);
+    JointTrajectory plan;
+    const PlanCycleStats st = planner.plan(0.1 * c, s, task, hand, plan);
+    ASSERT_TRUE(plan.endsAtRest(1e-6));
+    if (st.source == PlanSource::kOptimal) {
+      // The true (nonlinear) vertices of the plan at each step against that step's plane: the
+      // linearisation error after Algorithm 1 is a few mm at most.
+      for (int k = 1; k < plan.steps; ++k) {
+        const SeparatingPlane& pl = planner.planes()[k];
+        if (!pl.valid) continue;
+        robot::VertexSet v;
+        kin_.computeVertices(plan.q[k], v);
+        for (int i = 0; i < v.count; ++i) {
+          // At least the relaxed floor (3 cm); the linearisation error of Algorithm 1 is a few mm
+          // on the first steps (what is executed before the next plan) and grows along the horizon.
+          const double floor = std::min(bounds_.d_safe, 0.03);
+          const double tolerance = k <= 2 ? 0.005 : 0.02;
+          EXPECT_GE(pl.a.dot(v.position[i]) - pl.b - v.radius[i], floor - tolerance)
+              << "cycle " << c << " step " << k << " vertex " << i;
+          ++checked;
+        }
+      }
+    }
+    s = plan.sample(0.1);
+  }
+  EXPECT_GT(checked, 1000);
+}
+
+TEST_F(MotionPlannerTest, InfeasibleMpcKeepsThePreviousPlanShifted) {
+  MotionPlanner planner(kin_, PlannerSettings{});
+  planner.setBounds(bounds_);
+  JointState s;
+  s.q = pick_;
+  TaskReference task;
+  task.init(task_cfg_, 0.0, s.q);
+  JointTrajectory plan;
+  HandForecast none;
+  for (int c = 0; c < 8; ++c) {  // get moving
+    task.update(0.1 * c, s);
+    ASSERT_EQ(planner.plan(0.1 * c, s, task, none, plan).source, PlanSource::kOptimal);
+    s = plan.sample(0.1);
+  }
+  ASSERT_GT(s.qd.norm(), 0.05);
+  // The hand engulfs the arm: no plan can keep d_safe, the MPC is infeasible.
+  HandForecast engulf;
+  engulf.present = true;
+  for (int k = 0; k <= 10; ++k) {
+    engulf.center[k] = kin_.endEffector(s.q);
+    engulf.radius[k] = 0.3;
+  }
+  const JointTrajectory before = plan;
+  JointTrajectory fallback;
+  const PlanCycleStats st = planner.plan(0.8, s, task, engulf, fallback);
+  EXPECT_EQ(st.source, PlanSource::kShiftedPrevious);
+  EXPECT_NE(st.mpc_status, qp::QpStatus::kOptimal);
+  const JointTrajectory expected = before.shifted();
+  for (int k = 0; k < 10; ++k) EXPECT_EQ(fallback.u[k], expected.u[k]);
+  EXPECT_TRUE(fallback.endsAtRest(1e-6));
+  // It keeps failing: the arm comes to rest along its last plans and stays there.
+  for (int c = 0; c < 12; ++c) {
+    s = fallback.sample(0.1);
+    planner.plan(0.9 + 0.1 * c, s, task, engulf, fallback);
+  }
+  EXPECT_LT(fallback.sample(0.0).qd.norm(), 1e-6);
+}
+
+TEST_F(MotionPlannerTest, BrakesWhenTheFirstPlanIsInfeasible) {
+  MotionPlanner planner(kin_, PlannerSettings{});
+  planner.setBounds(bounds_);
+  JointState s;
+  s.q = pick_;
+  s.qd = JointVector::Constant(0.3);
+  TaskReference task;
+  task.init(task_cfg_, 0.0, s.q);
+  HandForecast engulf;
+  engulf.present = true;
+  for (int k = 0; k <= 10; ++k) {
+    engulf.center[k] = kin_.endEffector(s.q);
+    engulf.radius[k] = 0.3;
+  }
+  JointTrajectory plan;
+  const PlanCycleStats st = planner.plan(0.0, s, task, engulf, plan);
+  EXPECT_EQ(st.source, PlanSource::kBraking);
+  EXPECT_TRUE(plan.endsAtRest(1e-9));
+  for (int k = 0; k < plan.steps; ++k) {
+    EXPECT_TRUE((plan.u[k].cwiseAbs().array() <= bounds_.qdd_max.array() + 1e-12).all());
+  }
+}
+
+TEST_F(MotionPlannerTest, CycleAllocatesNothingAfterWarmUp) {
+  MotionPlanner planner(kin_, PlannerSettings{});
+  planner.setBounds(bounds_);
+  HandForecast hand;
+  hand.present = true;
+  const Eigen::Vector3d mid = kin_.endEffector(0.5 * (pick_ + place_));
+  JointState s;
+  s.q = pick_;
+  TaskReference task;
+  task.init(task_cfg_, 0.0, s.q);
+  JointTrajectory plan;
+  auto cycle = [&](int c) {
+    for (int k = 0; k <= 10; ++k) {
+      hand.center[k] = mid + Eigen::Vector3d(0.3 - 0.01 * c, 0.0, 0.1);
+      hand.radius[k] = 0.07;
+    }
+    task.update(0.1 * c, s);
+    planner.plan(0.1 * c, s, task, hand, plan);
+    s = plan.sample(0.1);
+  };
+  for (int c = 0; c < 5; ++c) cycle(c);  // warm-up
+  test::ScopedAllocationCounter counter;
+  for (int c = 5; c < 40; ++c) cycle(c);
+  EXPECT_EQ(counter.count().allocations, 0u) << counter.count().bytes << " bytes";
+}
+
+}  // namespace
+}  // namespace hri::planning
