@@ -76,6 +76,19 @@ void MotionPlanner::solvePlanes(const HandForecast& hand, PlanCycleStats& stats)
   }
 }
 
+bool MotionPlanner::conflictsWithForecast(const JointTrajectory& traj,
+                                          const HandForecast& hand) const {
+  if (!hand.present) return false;
+  robot::VertexSet v;
+  for (int k = 1; k <= traj.steps && k <= N_; ++k) {
+    kin_.computeVertices(traj.q[k], v);
+    for (int i = 0; i < v.count; ++i) {
+      if ((v.position[i] - hand.center[k]).norm() < hand.radius[k] + v.radius[i]) return true;
+    }
+  }
+  return false;
+}
+
 PlanCycleStats MotionPlanner::plan(double t, const JointState& start, const TaskReference& task,
                                    const HandForecast& hand, JointTrajectory& out) {
   PlanCycleStats stats;
@@ -138,11 +151,13 @@ PlanCycleStats MotionPlanner::plan(double t, const JointState& start, const Task
     out = traj;
     stats.source = PlanSource::kOptimal;
     mpc_warm_ = true;
-  } else if (has_previous_) {
+  } else if (has_previous_ && !conflictsWithForecast(previous_.shifted(), hand)) {
     out = previous_.shifted();  // ends at rest: the previous plan did
     stats.source = PlanSource::kShiftedPrevious;
     mpc_warm_ = false;
   } else {
+    // No previous plan, or the hand is now predicted where the previous plan goes: stop on the
+    // spot instead, at the deceleration the MPC may use (never beyond the arm's limits).
     out = brakingTrajectory(start, mpc_.bounds().qdd_max, dt, N_);
     stats.source = PlanSource::kBraking;
     mpc_warm_ = false;

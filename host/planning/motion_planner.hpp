@@ -3,7 +3,8 @@
 // alternates the separating planes (one QP per horizon step, Eq. lp) and the safety MPC (Eq. qp),
 // linearised around the previous trajectory, until the plan stops changing or an iteration cap. If
 // the MPC has no solution it keeps the previous plan shifted by one step, which ends at rest by
-// construction (passive motion safety); with no previous plan it brakes at the arm's limits.
+// construction (passive motion safety); with no previous plan, or when the current forecast puts
+// the hand on that previous plan's path, it brakes at once (within the acceleration bounds).
 // Everything is allocated in the constructor: plan() allocates nothing.
 #include <array>
 #include <memory>
@@ -67,6 +68,8 @@ class MotionPlanner {
  private:
   void linearise(const JointTrajectory& traj);
   void solvePlanes(const HandForecast& hand, PlanCycleStats& stats);
+  // True if some robot vertex of `traj` enters the forecast hand sphere at the same step.
+  bool conflictsWithForecast(const JointTrajectory& traj, const HandForecast& hand) const;
 
   const robot::RobotKinematics& kin_;
   PlannerSettings s_;

@@ -191,13 +191,19 @@ SimReport runSimulation(const SimConfig& cfg, const std::string& scenario_name,
       forecast.center[0] = last_obs;
       forecast.radius[0] = cfg.hand_radius_m;
       const bool ok = predictor->predict(dt, N, pred.data());
+      // The plan made now takes effect until the next one: the hand may move on for one camera
+      // frame and one planning period before the robot reacts. Inflate by that at its speed.
+      const double hand_speed = ok ? (pred[0] - last_obs).norm() / dt : 0.0;
+      const double reaction_margin = hand_speed * (obs_period + dt);
+      forecast.radius[0] += reaction_margin;
       for (int k = 0; k < N; ++k) {
         // Without enough history, assume nothing about the motion: the hand may be anywhere a
         // 2 m/s reach takes it (bounded, so that the robot is not frozen forever).
         forecast.center[k + 1] = ok ? pred[k] : last_obs;
         forecast.radius[k + 1] =
             cfg.hand_radius_m +
-            (ok ? predictor->uncertaintyRadius(k) : std::min(2.0 * (k + 1) * dt, 0.4));
+            (ok ? predictor->uncertaintyRadius(k) + reaction_margin
+                : std::min(2.0 * (k + 1) * dt, 0.4));
       }
     }
     task.update(t, state);

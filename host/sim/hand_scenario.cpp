@@ -154,13 +154,18 @@ std::unique_ptr<HandScenario> makeScenario(const std::string& name, const Worksp
     return std::make_unique<ScriptedHand>("pass-by", w);
   }
   if (name == "hover") {
-    // Near the workpiece at the place pose, drifting slowly.
+    // The hand comes in from the person's side and hovers near the workpiece at the place pose,
+    // drifting slowly (a hand never appears out of nowhere: it always travels at ≤ max speed).
     const Eigen::Vector3d c = ws.place + Eigen::Vector3d(0.10, 0.0, 0.12) + jitter(0.03);
-    std::vector<Waypoint> w{{0.0, c}};
+    std::vector<Waypoint> w{{0.0, c + Eigen::Vector3d(0.6, 0.0, 0.1)}};
+    w.push_back({pick(0.5, 0.0, 2.0), w.back().p});
+    moveTo(w, c, pick(0.5, 0.3, o.max_hand_speed), 0.0);
+    const double t0 = w.back().t;
     for (int i = 1; i <= 40; ++i) {
-      w.push_back({0.5 * i, c + 0.03 * Eigen::Vector3d(std::sin(0.9 * i), std::cos(1.3 * i), 0.0)});
+      w.push_back({t0 + 0.5 * i,
+                   c + 0.03 * Eigen::Vector3d(std::sin(0.9 * i), std::cos(1.3 * i), 0.0)});
     }
-    return std::make_unique<ScriptedHand>("hover", w, pick(0.5, 0.0, 2.0));
+    return std::make_unique<ScriptedHand>("hover", w);
   }
   if (name == "intrusion") {
     // Still, then a sudden dart into the middle of the robot's path.

@@ -2,3 +2,5 @@
 add_subdirectory(robot)
 add_subdirectory(prediction)
 add_subdirectory(planning)
+add_subdirectory(sim)
+add_subdirectory(app)

@@ -136,28 +136,62 @@ TEST_F(MotionPlannerTest, InfeasibleMpcKeepsThePreviousPlanShifted) {
     ASSERT_EQ(planner.plan(0.1 * c, s, task, none, plan).source, PlanSource::kOptimal);
     s = plan.sample(0.1);
   }
-  ASSERT_GT(s.qd.norm(), 0.05);
-  // The hand engulfs the arm: no plan can keep d_safe, the MPC is infeasible.
+  ASSERT_GT(s.qd.lpNorm<Eigen::Infinity>(), 0.5);
+  // A velocity bound the arm cannot meet within one step makes the MPC infeasible; the hand is
+  // nowhere near, so the previous plan (which ends at rest) goes on, shifted by one step.
+  MpcBounds tight = bounds_;
+  tight.qd_max = JointVector::Constant(1e-3);
+  planner.setBounds(tight);
+  const JointTrajectory before = plan;
+  JointTrajectory fallback;
+  PlanCycleStats st = planner.plan(0.8, s, task, none, fallback);
+  EXPECT_EQ(st.source, PlanSource::kShiftedPrevious);
+  EXPECT_EQ(st.mpc_status, qp::QpStatus::kInfeasible);
+  const JointTrajectory expected = before.shifted();
+  for (int k = 0; k < 10; ++k) EXPECT_EQ(fallback.u[k], expected.u[k]);
+  EXPECT_TRUE(fallback.endsAtRest(1e-6));
+  // The arm slows down along its last plans until the tight bound can be met again.
+  for (int c = 0; c < 12; ++c) {
+    s = fallback.sample(0.1);
+    st = planner.plan(0.9 + 0.1 * c, s, task, none, fallback);
+  }
+  EXPECT_EQ(st.source, PlanSource::kOptimal);
+  EXPECT_LE(fallback.sample(0.0).qd.lpNorm<Eigen::Infinity>(), 1e-3 + 1e-9);
+}
+
+TEST_F(MotionPlannerTest, BrakesWhenTheHandIsPredictedOnThePreviousPath) {
+  MotionPlanner planner(kin_, PlannerSettings{});
+  planner.setBounds(bounds_);
+  JointState s;
+  s.q = pick_;
+  TaskReference task;
+  task.init(task_cfg_, 0.0, s.q);
+  JointTrajectory plan;
+  HandForecast none;
+  for (int c = 0; c < 8; ++c) {
+    task.update(0.1 * c, s);
+    ASSERT_EQ(planner.plan(0.1 * c, s, task, none, plan).source, PlanSource::kOptimal);
+    s = plan.sample(0.1);
+  }
+  // The hand engulfs the end effector: infeasible, and the old plan would move into the hand.
   HandForecast engulf;
   engulf.present = true;
   for (int k = 0; k <= 10; ++k) {
     engulf.center[k] = kin_.endEffector(s.q);
     engulf.radius[k] = 0.3;
   }
-  const JointTrajectory before = plan;
-  JointTrajectory fallback;
-  const PlanCycleStats st = planner.plan(0.8, s, task, engulf, fallback);
-  EXPECT_EQ(st.source, PlanSource::kShiftedPrevious);
-  EXPECT_NE(st.mpc_status, qp::QpStatus::kOptimal);
-  const JointTrajectory expected = before.shifted();
-  for (int k = 0; k < 10; ++k) EXPECT_EQ(fallback.u[k], expected.u[k]);
-  EXPECT_TRUE(fallback.endsAtRest(1e-6));
-  // It keeps failing: the arm comes to rest along its last plans and stays there.
-  for (int c = 0; c < 12; ++c) {
-    s = fallback.sample(0.1);
-    planner.plan(0.9 + 0.1 * c, s, task, engulf, fallback);
+  JointTrajectory stop;
+  const PlanCycleStats st = planner.plan(0.8, s, task, engulf, stop);
+  EXPECT_EQ(st.source, PlanSource::kBraking);
+  EXPECT_TRUE(stop.endsAtRest(1e-9));
+  EXPECT_LT(stop.duration(), 1.01);
+  for (int k = 0; k < stop.steps; ++k) {
+    EXPECT_TRUE((stop.u[k].cwiseAbs().array() <= bounds_.qdd_max.array() + 1e-12).all());
   }
-  EXPECT_LT(fallback.sample(0.0).qd.norm(), 1e-6);
+  // Braking stops sooner than the old plan would have.
+  int rest_step = 0;
+  while (rest_step < stop.steps && stop.qd[rest_step].norm() > 1e-9) ++rest_step;
+  EXPECT_LE(rest_step, 4);
 }
 
 TEST_F(MotionPlannerTest, BrakesWhenTheFirstPlanIsInfeasible) {

@@ -1,0 +1,93 @@
+// Passive safety in simulation: randomised scenarios (seeds, start times, hand speeds up to
+// 1.5 m/s) for all four behaviours: no collision while moving, no limit violation, every plan ends
+// at rest. The long campaign (≥ 1000 runs per behaviour) is `hri campaign`, see docs/results.md.
+#include "sim/closed_loop_sim.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+namespace hri::sim {
+namespace {
+
+#if defined(HRI_SANITIZED)
+constexpr int kSeeds = 1;  // sanitizer builds run ~10x slower: the release build runs them all
+#else
+constexpr int kSeeds = 3;
+#endif
+
+class Campaign : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(Campaign, NoCollisionWhileMovingNoLimitViolationEveryPlanAtRest) {
+  const std::string behaviour = GetParam();
+  int runs = 0, avoidance = 0;
+  for (const char* scenario : {"reach-across", "pass-by", "hover", "intrusion", "replay"}) {
+    for (int seed = 1; seed <= kSeeds; ++seed) {
+      SimConfig cfg = defaultSimConfig();
+      cfg.behaviour = *planning::builtinBehaviours().find(behaviour);
+      cfg.seed = seed * 101 + runs;
+      cfg.duration_s = 8.0;
+      const SimReport r = runSimulation(cfg, scenario);
+      ASSERT_TRUE(r.error.empty()) << r.error;
+      EXPECT_EQ(r.collisions_while_moving, 0) << behaviour << " " << scenario << " seed " << cfg.seed;
+      EXPECT_EQ(r.joint_limit_violations, 0) << behaviour << " " << scenario << " seed " << cfg.seed;
+      EXPECT_EQ(r.plans_not_at_rest, 0) << behaviour << " " << scenario;
+      EXPECT_EQ(r.plans, 80);
+      avoidance += r.avoidance_cycles;
+      ++runs;
+    }
+  }
+  EXPECT_GT(avoidance, 0) << "the scenarios must actually make the robot avoid";
+}
+
+INSTANTIATE_TEST_SUITE_P(AllBehaviours, Campaign, ::testing::Values("B1", "B2", "B3", "B4"));
+
+TEST(ClosedLoop, WithoutAHandTheTaskProgresses) {
+  SimConfig cfg = defaultSimConfig();
+  cfg.duration_s = 10.0;
+  const SimReport r = runSimulation(cfg, "none");
+  ASSERT_TRUE(r.error.empty()) << r.error;
+  EXPECT_GE(r.tasks_completed, 3);
+  EXPECT_EQ(r.infeasible_steps, 0);
+  EXPECT_FALSE(std::isfinite(r.min_distance_m));  // no hand, no distance
+}
+
+TEST(ClosedLoop, DeterministicForASeed) {
+  SimConfig cfg = defaultSimConfig();
+  cfg.duration_s = 4.0;
+  cfg.seed = 7;
+  const SimReport a = runSimulation(cfg, "intrusion");
+  const SimReport b = runSimulation(cfg, "intrusion");
+  EXPECT_EQ(a.min_distance_m, b.min_distance_m);
+  EXPECT_EQ(a.avoidance_cycles, b.avoidance_cycles);
+}
+
+TEST(ClosedLoop, LongerDmaxDeviatesEarlier) {
+  // Experiment 1's first claim on the standard scenario: the first deviation from the nominal
+  // path happens farther from the hand for the long interaction distance.
+  auto deviation = [](const char* id) {
+    SimConfig cfg = defaultSimConfig();
+    cfg.behaviour = *planning::builtinBehaviours().find(id);
+    cfg.duration_s = 6.0;
+    const SimReport r = runWithNominal(cfg, "reach-across");
+    EXPECT_TRUE(r.first_deviation_distance_m.has_value()) << id;
+    return r.first_deviation_distance_m.value_or(0.0);
+  };
+  EXPECT_GT(deviation("B2"), deviation("B1"));
+  EXPECT_GT(deviation("B4"), deviation("B3"));
+}
+
+TEST(ClosedLoop, BadInputIsReportedNotRun) {
+  SimConfig cfg = defaultSimConfig();
+  EXPECT_NE(runSimulation(cfg, "no-such-scenario").error.find("unknown scenario"), std::string::npos);
+  EXPECT_NE(runSimulation(cfg, "replay:/nonexistent.txt").error.find("cannot open"),
+            std::string::npos);
+  cfg.predictor = "oracle";
+  EXPECT_FALSE(runSimulation(cfg, "none").error.empty());
+  cfg = defaultSimConfig();
+  cfg.behaviour.v_max = std::nan("");
+  EXPECT_NE(runSimulation(cfg, "none").error.find("v_max"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace hri::sim
