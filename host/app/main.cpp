@@ -11,6 +11,7 @@ int runQp(int argc, char** argv);
 int runBehaviours(int argc, char** argv);
 int runSim(int argc, char** argv);
 int runExperiment1(int argc, char** argv);
+int runCampaign(int argc, char** argv);
 }  // namespace hri::app
 
 namespace {
@@ -23,6 +24,8 @@ constexpr Command kCommands[] = {
      hri::app::runSim},
     {"experiment1", "the four behaviours on the standard scenario (paper's Experiment 1)",
      hri::app::runExperiment1},
+    {"campaign", "randomised passive-safety campaign (all behaviours, many seeds)",
+     hri::app::runCampaign},
 };
 
 void usage(std::FILE* out) {

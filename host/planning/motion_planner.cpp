@@ -83,7 +83,8 @@ bool MotionPlanner::conflictsWithForecast(const JointTrajectory& traj,
   for (int k = 1; k <= traj.steps && k <= N_; ++k) {
     kin_.computeVertices(traj.q[k], v);
     for (int i = 0; i < v.count; ++i) {
-      if ((v.position[i] - hand.center[k]).norm() < hand.radius[k] + v.radius[i]) return true;
+      const double keep = hand.radius[k] + v.radius[i] + mpc_.bounds().d_safe;
+      if ((v.position[i] - hand.center[k]).norm() < keep) return true;
     }
   }
   return false;
@@ -158,7 +159,8 @@ PlanCycleStats MotionPlanner::plan(double t, const JointState& start, const Task
   } else {
     // No previous plan, or the hand is now predicted where the previous plan goes: stop on the
     // spot instead, at the deceleration the MPC may use (never beyond the arm's limits).
-    out = brakingTrajectory(start, mpc_.bounds().qdd_max, dt, N_);
+    const MpcBounds& b = mpc_.bounds();
+    out = brakingTrajectory(start, b.qdd_brake.isZero() ? b.qdd_max : b.qdd_brake, dt, N_);
     stats.source = PlanSource::kBraking;
     mpc_warm_ = false;
   }

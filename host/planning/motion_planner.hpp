@@ -4,7 +4,7 @@
 // linearised around the previous trajectory, until the plan stops changing or an iteration cap. If
 // the MPC has no solution it keeps the previous plan shifted by one step, which ends at rest by
 // construction (passive motion safety); with no previous plan, or when the current forecast puts
-// the hand on that previous plan's path, it brakes at once (within the acceleration bounds).
+// the hand within d_safe of that previous plan's path, it brakes at once (within the arm's limits).
 // Everything is allocated in the constructor: plan() allocates nothing.
 #include <array>
 #include <memory>
@@ -68,7 +68,8 @@ class MotionPlanner {
  private:
   void linearise(const JointTrajectory& traj);
   void solvePlanes(const HandForecast& hand, PlanCycleStats& stats);
-  // True if some robot vertex of `traj` enters the forecast hand sphere at the same step.
+  // True if some robot vertex of `traj` comes within d_safe of the forecast hand sphere at the
+  // same step.
   bool conflictsWithForecast(const JointTrajectory& traj, const HandForecast& hand) const;
 
   const robot::RobotKinematics& kin_;

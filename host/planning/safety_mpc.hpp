@@ -29,6 +29,9 @@ struct MpcBounds {
   JointVector q_max = JointVector::Constant(qp::kInfinity);
   JointVector qd_max = JointVector::Ones();   // symmetric
   JointVector qdd_max = JointVector::Ones();  // symmetric
+  // Deceleration of the stop of last resort (no feasible plan, hand on the old path): the arm's
+  // own limits, typically above qdd_max, which is kept lower for comfort. Zero: use qdd_max.
+  JointVector qdd_brake = JointVector::Zero();
   double ee_speed_max = qp::kInfinity;        // m/s
   double d_safe = 0.0;                        // m
 };

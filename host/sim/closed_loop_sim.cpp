@@ -138,6 +138,7 @@ SimReport runSimulation(const SimConfig& cfg, const std::string& scenario_name,
   bounds.q_max = lim.upper.array() - 0.01;
   bounds.qd_max = bb.joint_velocity;
   bounds.qdd_max = cfg.acceleration_scale * lim.acceleration;
+  bounds.qdd_brake = lim.acceleration;
   bounds.ee_speed_max = bb.ee_speed;
   bounds.d_safe = bb.d_safe;
   planner.setBounds(bounds);

@@ -1,0 +1,108 @@
+// hri campaign: the long passive-safety campaign. For every behaviour, RUNS randomised runs cycling
+// through the scenarios (random start times, offsets, hand speeds up to --max-hand-speed), and a
+// table of collisions while moving, limit violations and plans not at rest.
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <mutex>
+#include <thread>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "app/cli_parse.hpp"
+#include "planning/behaviour.hpp"
+#include "sim/closed_loop_sim.hpp"
+
+namespace hri::app {
+
+int runCampaign(int argc, char** argv) {
+  CLI::App cli{"Randomised passive-safety campaign over all behaviours", "hri campaign"};
+  int runs = 1000;
+  double duration = 8.0;
+  int threads = 2;
+  std::string predictor = "cv", report;
+  std::vector<std::string> scenarios = {"reach-across", "pass-by", "hover", "intrusion", "replay"};
+  cli.add_option("--runs", runs, "runs per behaviour")->check(CLI::Range(1, 1000000))
+      ->capture_default_str();
+  cli.add_option("--duration", duration, "simulated seconds per run")
+      ->check(CLI::Range(1.0, 600.0))->capture_default_str();
+  cli.add_option("--threads", threads, "worker threads")->check(CLI::Range(1, 64))
+      ->capture_default_str();
+  cli.add_option("--predictor", predictor, "lstm|cv|ca|zero|reach")->capture_default_str();
+  cli.add_option("--scenarios", scenarios, "scenarios to cycle through");
+  cli.add_option("--report", report, "write the table as JSON here");
+  if (auto code = parseOrExit(cli, argc, argv)) return *code;
+
+  nlohmann::json out = nlohmann::json::object();
+  bool all_safe = true;
+  std::printf("%-4s %6s %10s %10s %10s %10s %12s %10s %8s\n", "beh", "runs", "collide_mv",
+              "runs_coll", "limit_viol", "not_rest", "min_dist_m", "infeas_%", "moves");
+  for (const planning::Behaviour& b : planning::builtinBehaviours().presets) {
+    std::atomic<int> next{0};
+    std::mutex mu;
+    long coll = 0, runs_coll = 0, limits = 0, not_rest = 0, infeasible = 0, plans = 0, moves = 0;
+    double min_dist = INFINITY;
+    std::string error;
+    auto worker = [&]() {
+      for (int i = next++; i < runs; i = next++) {
+        sim::SimConfig cfg = sim::defaultSimConfig();
+        cfg.behaviour = b;
+        cfg.seed = static_cast<unsigned>(1000 + i);
+        cfg.duration_s = duration;
+        cfg.predictor = predictor;
+        const sim::SimReport r =
+            sim::runSimulation(cfg, scenarios[static_cast<std::size_t>(i) % scenarios.size()]);
+        std::lock_guard<std::mutex> lock(mu);
+        if (!r.error.empty()) {
+          error = r.error;
+          continue;
+        }
+        coll += r.collisions_while_moving;
+        runs_coll += r.collisions_while_moving > 0;
+        limits += r.joint_limit_violations;
+        not_rest += r.plans_not_at_rest;
+        infeasible += r.infeasible_steps;
+        plans += r.plans;
+        moves += r.tasks_completed;
+        min_dist = std::min(min_dist, r.min_distance_m);
+      }
+    };
+    std::vector<std::thread> pool;
+    for (int t = 0; t < threads; ++t) pool.emplace_back(worker);
+    for (auto& t : pool) t.join();
+    if (!error.empty()) {
+      std::fprintf(stderr, "hri campaign: error: %s\n", error.c_str());
+      return kExitBadInput;
+    }
+    std::printf("%-4s %6d %10ld %10ld %10ld %10ld %12.3f %10.1f %8ld\n", b.id.c_str(), runs, coll,
+                runs_coll, limits, not_rest, min_dist, plans ? 100.0 * infeasible / plans : 0.0,
+                moves);
+    std::fflush(stdout);
+    out[b.id] = {{"runs", runs},
+                 {"collision_substeps_while_moving", coll},
+                 {"runs_with_collision_while_moving", runs_coll},
+                 {"joint_limit_violations", limits},
+                 {"plans_not_at_rest", not_rest},
+                 {"min_distance_m", min_dist},
+                 {"infeasible_share", plans ? double(infeasible) / plans : 0.0},
+                 {"moves_completed", moves}};
+    all_safe = all_safe && coll == 0 && limits == 0 && not_rest == 0;
+  }
+  if (!report.empty()) {
+    out["duration_s"] = duration;
+    out["predictor"] = predictor;
+    out["scenarios"] = scenarios;
+    std::ofstream f(report);
+    f << out.dump(2) << '\n';
+    if (!f) {
+      std::fprintf(stderr, "hri campaign: error: %s: write failed\n", report.c_str());
+      return kExitBadInput;
+    }
+  }
+  return all_safe ? kExitOk : kExitFailed;
+}
+
+}  // namespace hri::app
