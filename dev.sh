@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # hri-motion developer entry point: one script sets up a fresh Debian 12 machine and runs things.
 #   ./dev.sh deps    install the Debian packages the project needs (needs root or sudo)
-#   ./dev.sh demo    deps + release build + the main job (closed-loop simulation, see README)
+#   ./dev.sh demo    deps + release build + the main job: hri experiment1 (closed-loop simulation)
 #   ./dev.sh test    deps + every test stage: release (unit+bench smoke), ASan/UBSan, ...
 set -euo pipefail
 cd "$(dirname "$0")"
@@ -33,8 +33,8 @@ demo() {
   deps
   cmake --preset release >/dev/null
   cmake --build --preset release
-  mkdir -p out
-  ./build/release/bin/hri qp solve tests/data/qp/mpc-n70 --warm
+  # The main job: the paper's Experiment 1 in the built-in closed loop (simulated Panda and human).
+  ./build/release/bin/hri experiment1 --out out/experiment1
 }
 
 test_all() {
