@@ -7,15 +7,22 @@
 namespace hri::robot {
 namespace {
 
-// Frame of link i relative to the joint frame after moving joint i by q.
-Frame jointMotion(JointType type, const Eigen::Vector3d& axis, double q) {
-  Frame m;
-  if (type == JointType::kRevolute) {
-    m.rotation = Eigen::AngleAxisd(q, axis).toRotationMatrix();
+// `joint` (the joint frame in the world) moved by q: the frame of link i.
+Frame applyJointMotion(const Frame& joint, JointType type, const Eigen::Vector3d& axis,
+                       bool about_z, double q) {
+  Frame out = joint;
+  if (type == JointType::kPrismatic) {
+    out.translation += joint.rotation * (axis * q);
+  } else if (about_z) {
+    // R * RotZ(q) only mixes the first two columns: cheaper than a full 3x3 product (the common
+    // case: DH-style URDFs such as the Panda's turn every joint about its z axis).
+    const double c = std::cos(q), s = std::sin(q);
+    out.rotation.col(0) = c * joint.rotation.col(0) + s * joint.rotation.col(1);
+    out.rotation.col(1) = c * joint.rotation.col(1) - s * joint.rotation.col(0);
   } else {
-    m.translation = axis * q;
+    out.rotation = joint.rotation * Eigen::AngleAxisd(q, axis).toRotationMatrix();
   }
-  return m;
+  return out;
 }
 
 }  // namespace
@@ -30,7 +37,7 @@ bool RobotKinematics::init(const RobotDescription& d, std::string* error) {
   joint_count_ = d.jointCount();
   for (int i = 0; i < joint_count_; ++i) {
     const JointDescription& j = d.joints[i];
-    joints_[i] = JointData{j.type, j.origin, j.axis};
+    joints_[i] = JointData{j.type, j.origin, j.axis, j.axis == Eigen::Vector3d::UnitZ()};
     limits_.lower[i] = j.limits.lower;
     limits_.upper[i] = j.limits.upper;
     limits_.velocity[i] = j.limits.velocity;
@@ -55,7 +62,7 @@ void RobotKinematics::linkFrames(const JointVector& q, LinkFrames& out) const {
   out.frame[0] = Frame{};
   for (int i = 0; i < joint_count_; ++i) {
     const JointData& j = joints_[i];
-    out.frame[i + 1] = out.frame[i] * j.origin * jointMotion(j.type, j.axis, q[i]);
+    out.frame[i + 1] = applyJointMotion(out.frame[i] * j.origin, j.type, j.axis, j.about_z, q[i]);
   }
 }
 

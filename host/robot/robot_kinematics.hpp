@@ -55,6 +55,7 @@ class RobotKinematics {
     JointType type = JointType::kRevolute;
     Frame origin;
     Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();
+    bool about_z = true;  // revolute about exactly +z: the fast path
   };
 
   int joint_count_ = 0;

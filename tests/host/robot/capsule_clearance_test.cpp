@@ -130,6 +130,17 @@ TEST(CapsuleClearance, DeepPenetrationDepthComesFromLibccd) {
   EXPECT_NEAR(deep.distance, -(0.03 + 0.02), 1e-4);
 }
 
+TEST(CapsuleClearance, ContinuousAcrossTheCoreContactSwitch) {
+  // The exact branch (cores apart) and the EPA branch (cores touching) must agree at the switch.
+  const WorldCapsule c{2, Vector3d(-0.3, 0.1, 0.2), Vector3d(0.3, 0.1, 0.2), 0.07};
+  for (double offset : {0.0, 1e-12, 1e-10, 1e-8, 1e-6, 1e-4}) {
+    const Clearance got =
+        capsuleClearance(c, HandShape::sphere(Vector3d(0.05, 0.1 + offset, 0.2), 0.05));
+    ASSERT_TRUE(got.ok());
+    EXPECT_NEAR(got.distance, offset - 0.12, 1e-6) << offset;
+  }
+}
+
 TEST(CapsuleClearance, SegmentBoxMatchesGoldenSectionOracle) {
   std::mt19937 rng(5);
   int separated = 0;

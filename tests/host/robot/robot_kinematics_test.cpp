@@ -298,6 +298,43 @@ TEST(RobotKinematicsSmallArm, ThreeJointsClosedFormAndJacobians) {
   expectJacobiansMatchFiniteDifferences(k, q);
 }
 
+TEST(RobotKinematicsSmallArm, SkewAxesMatchAnAngleAxisChain) {
+  // Revolute joints about axes that are not z (the general path), built in code.
+  RobotDescription d;
+  d.name = "skew";
+  const Eigen::Vector3d axes[2] = {Eigen::Vector3d(1, 2, 3).normalized(),
+                                   Eigen::Vector3d(0, -1, 0)};
+  Frame origins[2];
+  origins[0].translation = Eigen::Vector3d(0.1, 0, 0.2);
+  origins[1].rotation = Eigen::AngleAxisd(0.3, Eigen::Vector3d::UnitX()).toRotationMatrix();
+  origins[1].translation = Eigen::Vector3d(0, 0.4, 0.1);
+  for (int i = 0; i < 2; ++i) {
+    JointDescription j;
+    j.name = "s" + std::to_string(i);
+    j.origin = origins[i];
+    j.axis = axes[i];
+    j.limits = JointLimits{-3, 3, 1, 1, 1, 1};
+    d.joints.push_back(j);
+  }
+  d.tool.translation = Eigen::Vector3d(0.3, 0.05, -0.1);
+  d.capsules.push_back(LinkCapsule{2, Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(0.3, 0, 0), 0.05});
+  RobotKinematics k;
+  std::string error;
+  ASSERT_TRUE(k.init(d, &error)) << error;
+  JointVector q = JointVector::Zero();
+  q[0] = 0.7;
+  q[1] = -1.2;
+  Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
+  for (int i = 0; i < 2; ++i) {
+    Eigen::Isometry3d o = Eigen::Isometry3d::Identity();
+    o.linear() = origins[i].rotation;
+    o.translation() = origins[i].translation;
+    t = t * o * Eigen::AngleAxisd(q[i], axes[i]);
+  }
+  EXPECT_LT((k.endEffector(q) - t * d.tool.translation).norm(), 1e-12);
+  expectJacobiansMatchFiniteDifferences(k, q);
+}
+
 TEST(RobotKinematicsInit, RejectsInvalidDescriptions) {
   RobotDescription d;
   ASSERT_TRUE(panda::loadDescription(d));
