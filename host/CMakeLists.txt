@@ -3,3 +3,6 @@
 add_library(hri_host_includes INTERFACE)
 target_include_directories(hri_host_includes INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
 add_subdirectory(robot)
+add_subdirectory(prediction)
+add_subdirectory(planning)
+add_subdirectory(app)
