@@ -121,6 +121,7 @@ class ChainBuilder {
     if (chain.front() != base) {
       return "tip link '" + tip->name + "' is not below base link '" + base->name + "'";
     }
+    chain_name_ = base->name + "' -> '" + tip->name;
     d.name = model_.getName();
     d.base_link = base->name;
     d.tip_link = tip->name;
@@ -261,9 +262,8 @@ class ChainBuilder {
       if (joint->type != urdf::Joint::FIXED) {
         if (options_.ignore_moving_side_branches) continue;
         return "joint '" + joint->name + "' moves link '" + joint->child_link_name +
-               "' off the chain '" + model_.getRoot()->name +
-               "' -> tip: only fixed side "
-               "branches are supported (or set ignore_moving_side_branches)";
+               "' off the chain '" + chain_name_ +
+               "': only fixed side branches are supported (or set ignore_moving_side_branches)";
       }
       std::string problem =
           addShapes(*child, moving_link, offset * toFrame(joint->parent_to_joint_origin_transform),
@@ -276,6 +276,7 @@ class ChainBuilder {
   const urdf::ModelInterface& model_;
   const std::map<std::string, ExtraLimits>& extra_;
   const UrdfLoadOptions& options_;
+  std::string chain_name_;  // "base' -> 'tip", for messages
 };
 
 }  // namespace

@@ -25,6 +25,9 @@ struct UrdfLoadOptions {
   bool ignore_moving_side_branches = false;
 };
 
+// Not thread-safe: urdfdom reports through console_bridge's global output handler, which is
+// swapped for the duration of a load to capture its messages. Load at set-up, from one thread.
+//
 // On failure returns false and sets *error to "<source>: <what>", e.g.
 // "arm.urdf: joint 'j3': no <hri_limits acceleration=...>". `out` is only written on success.
 bool loadUrdfFile(const std::string& path, RobotDescription& out, std::string* error,

@@ -217,7 +217,8 @@ TEST(UrdfLoader, BranchedTreeNeedsATipAndMovingSideBranchesAreExplicit) {
   UrdfLoadOptions options;
   options.tip_link = "l2";
   EXPECT_FALSE(loadUrdfString(kBranched, d, &error, options));
-  EXPECT_TRUE(contains(error, "joint 'finger'")) << error;
+  EXPECT_TRUE(contains(error, "joint 'finger' moves link 'f' off the chain 'base' -> 'l2'"))
+      << error;
 
   options.ignore_moving_side_branches = true;
   ASSERT_TRUE(loadUrdfString(kBranched, d, &error, options)) << error;
