@@ -159,6 +159,39 @@ TEST(CapsuleClearance, SegmentBoxMatchesGoldenSectionOracle) {
   EXPECT_GT(separated, 150);
 }
 
+TEST(CapsuleClearance, CapsuleCapsuleForAForearmShapedHand) {
+  // A hand shape of two points + radius is a capsule (e.g. the forearm). Oracle: the distance from
+  // a point moving along one segment to the other segment is convex in the parameter.
+  std::mt19937 rng(21);
+  int separated = 0;
+  for (int trial = 0; trial < 300; ++trial) {
+    const WorldCapsule c{6, randomVector(rng, 0.5), randomVector(rng, 0.5), 0.04};
+    HandShape forearm;
+    forearm.radius = 0.05;
+    const Vector3d p = randomVector(rng, 0.5), q = randomVector(rng, 0.5);
+    forearm.addPoint(p);
+    forearm.addPoint(q);
+    auto f = [&](double t) { return segmentPointDistance(p, q, c.a + t * (c.b - c.a)); };
+    double lo = 0.0, hi = 1.0;
+    const double g = (std::sqrt(5.0) - 1.0) / 2.0;
+    for (int i = 0; i < 200; ++i) {
+      const double m1 = hi - g * (hi - lo), m2 = lo + g * (hi - lo);
+      if (f(m1) < f(m2)) {
+        hi = m2;
+      } else {
+        lo = m1;
+      }
+    }
+    const double core = std::min({f(0.0), f(1.0), f(0.5 * (lo + hi))});
+    if (core < 1e-6) continue;
+    ++separated;
+    const Clearance got = capsuleClearance(c, forearm);
+    ASSERT_TRUE(got.ok());
+    EXPECT_NEAR(got.distance, core - 0.09, 1e-9) << trial;
+  }
+  EXPECT_GT(separated, 250);
+}
+
 TEST(CapsuleClearance, HullDistanceOfPointSetsHasACertificate) {
   // For separated hulls the result is certified by its own closest points: the direction between
   // them separates the sets by exactly the distance (a lower bound), and the points are in the
