@@ -1,7 +1,22 @@
 # The hri CLI: one <name>_command.cpp per subcommand, registered in main.cpp.
 find_package(CLI11 REQUIRED)
-add_executable(hri main.cpp qp_command.cpp behaviours_command.cpp sim_options.cpp sim_command.cpp
-                   experiment1_command.cpp campaign_command.cpp)
-target_link_libraries(hri PRIVATE hri_host_includes hri_qp hri_sim CLI11::CLI11 hri_warnings)
+find_package(nlohmann_json 3 REQUIRED)
 find_package(Threads REQUIRED)
-target_link_libraries(hri PRIVATE Threads::Threads)
+add_executable(hri
+  main.cpp
+  qp_command.cpp
+  behaviours_command.cpp
+  sim_options.cpp
+  sim_command.cpp
+  experiment1_command.cpp
+  campaign_command.cpp
+  robot_command.cpp
+  can_budget_command.cpp
+  perceive_command.cpp
+  render_scene_command.cpp
+  predict_eval_command.cpp)
+target_link_libraries(hri PRIVATE hri_host_includes hri_qp hri_sim hri_robot hri_protocol
+                                  hri_perception hri_prediction CLI11::CLI11
+                                  nlohmann_json::nlohmann_json Threads::Threads hri_warnings)
+# predict-eval and sim default to the weights shipped in the source tree.
+target_compile_definitions(hri PRIVATE HRI_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -12,11 +12,25 @@ int runBehaviours(int argc, char** argv);
 int runSim(int argc, char** argv);
 int runExperiment1(int argc, char** argv);
 int runCampaign(int argc, char** argv);
+int runRobot(int argc, char** argv);
+int runCanBudget(int argc, char** argv);
+int runPerceive(int argc, char** argv);
+int runRenderScene(int argc, char** argv);
+int runPredictEval(int argc, char** argv);
 }  // namespace hri::app
 
 namespace {
 using hri::app::Command;
+// In data-flow order: camera -> hand -> prediction -> planning -> simulation -> wire.
 constexpr Command kCommands[] = {
+    {"render-scene", "synthetic RGB-D sequence with ground truth (hri render-scene --out DIR)",
+     hri::app::runRenderScene},
+    {"perceive", "hand position from an RGB-D sequence (hri perceive --tum DIR --calib FILE)",
+     hri::app::runPerceive},
+    {"predict-eval", "score hand-motion predictors on recorded trajectories (ADE/FDE/p95 in mm)",
+     hri::app::runPredictEval},
+    {"robot", "load an arm (URDF; default Panda): joints, limits, capsules, FK, clearance",
+     hri::app::runRobot},
     {"qp", "solve QP files with our active-set solver (hri qp solve PATH... [--warm])",
      hri::app::runQp},
     {"behaviours", "list the behaviour presets B1-B4", hri::app::runBehaviours},
@@ -26,6 +40,8 @@ constexpr Command kCommands[] = {
      hri::app::runExperiment1},
     {"campaign", "randomised passive-safety campaign (all behaviours, many seeds)",
      hri::app::runCampaign},
+    {"can-budget", "worst-case CAN load of the drive buses ([--rate HZ] [--fd] [--buses K])",
+     hri::app::runCanBudget},
 };
 
 void usage(std::FILE* out) {
