@@ -1,1 +1,13 @@
 # firmware/: the joint-velocity executor (portable core) and its ports.
+# Core: no heap, no exceptions, no RTTI, no OS calls; time is passed in.
+add_library(hri_executor_core STATIC
+  core/drive_manager.cpp
+  core/executor_node.cpp
+  core/joint_velocity_executor.cpp)
+target_include_directories(hri_executor_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(hri_executor_core PUBLIC hri_protocol hri_common
+                      PRIVATE hri_warnings hri_embedded_flags)
+
+if(HRI_BUILD_LINUX_PORTS AND CMAKE_SYSTEM_NAME STREQUAL "Linux")
+  add_subdirectory(ports/linux)
+endif()

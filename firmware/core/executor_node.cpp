@@ -1,0 +1,104 @@
+#include "core/executor_node.hpp"
+
+#include <hri/protocol/canopen.hpp>
+
+namespace hri::firmware {
+
+bool ExecutorNode::init(const ExecutorNodeConfig& config, std::uint64_t now_us) {
+  *this = ExecutorNode{};
+  cfg_ = config;
+  if (cfg_.bus_cycle_divider == 0) cfg_.bus_cycle_divider = 1;
+  const bool ok = executor_.init(config.executor);
+  drives_.init(config.drives, now_us);
+  next_status_us_ = now_us;
+  next_heartbeat_us_ = now_us;
+  return ok && config.bus_cycle_divider > 0;
+}
+
+void ExecutorNode::onHostFrame(const protocol::CanFrame& f, std::uint64_t now_us) {
+  ++counters_.host_frames;
+  protocol::ExecutorCommand cmd;
+  if (protocol::parseExecutorCommand(f, cmd)) {
+    if (cmd == protocol::ExecutorCommand::kResetFaults) reset_requested_ = true;
+    return;
+  }
+  if (reassembler_.accept(f) != protocol::PlanReassembler::Result::kComplete) return;
+  ++counters_.plans_received;
+  last_verdict_ =
+      executor_.submitPlan(reassembler_.plan(), now_us, drives_.positions(), drives_.velocities());
+  if (last_verdict_ != PlanVerdict::kAccepted) ++counters_.plans_rejected;
+}
+
+void ExecutorNode::onArmFrame(const protocol::CanFrame& f, std::uint64_t now_us) {
+  drives_.onFrame(f, now_us);
+}
+
+void ExecutorNode::sendEmcy(std::uint16_t code, std::uint8_t flags, std::uint8_t joint,
+                            HostTxQueue& tx) {
+  canopen::Emcy e;
+  e.error_code = code;
+  e.error_register = 0x01;  // generic error
+  e.vendor[0] = flags;
+  e.vendor[1] = joint;
+  e.vendor[2] = static_cast<std::uint8_t>(executor_.mode());
+  if (!tx.push(canopen::makeEmcy(protocol::kExecutorNode, e))) ++counters_.tx_overflows;
+  ++counters_.emcy_sent;
+}
+
+void ExecutorNode::step(std::uint64_t now_us, ArmTxQueue& arm_tx, HostTxQueue& host_tx) {
+  if (reset_requested_) {
+    reset_requested_ = false;
+    executor_.resetFaults();
+    drives_.requestFaultReset();
+    reported_flags_ = 0;
+  }
+  switch (drives_.takeEvent()) {
+    case DriveEvent::kDriveFault: executor_.quickStop(QuickStopCause::kDriveFault); break;
+    case DriveEvent::kHeartbeatLoss: executor_.quickStop(QuickStopCause::kHeartbeatLoss); break;
+    case DriveEvent::kNone: break;
+  }
+  ExecutorInput in;
+  in.now_us = now_us;
+  in.q_measured = drives_.positions();
+  in.qd_measured = drives_.velocities();
+  executor_.process(in, out_);
+
+  if (step_count_++ % cfg_.bus_cycle_divider == 0) {
+    const std::size_t before = arm_tx.overflows();
+    drives_.process(now_us, out_.qd_command, out_.quick_stop, arm_tx);
+    counters_.tx_overflows += static_cast<std::uint32_t>(arm_tx.overflows() - before);
+  }
+  // New fault flags: one EMCY each (edge), the status frame carries the latched set.
+  const std::uint8_t flags = executor_.faultFlags();
+  const std::uint8_t fresh = static_cast<std::uint8_t>(flags & ~reported_flags_);
+  if (fresh & protocol::kFaultDrive) sendEmcy(protocol::kEmcyDriveFault, flags, 0, host_tx);
+  if (fresh & protocol::kFaultHeartbeat) sendEmcy(protocol::kEmcyHeartbeat, flags, 0, host_tx);
+  if (fresh & protocol::kFaultPlanLoss) sendEmcy(protocol::kEmcyPlanLoss, flags, 0, host_tx);
+  if (fresh & protocol::kFaultPlanRejected) {
+    sendEmcy(protocol::kEmcyPlanRejected, flags, static_cast<std::uint8_t>(last_verdict_), host_tx);
+  }
+  reported_flags_ = flags;
+  if (now_us >= next_status_us_) {
+    protocol::ExecutorStatus s;
+    s.mode = static_cast<std::uint8_t>(out_.mode);
+    s.fault_flags = flags;
+    s.last_plan_id = static_cast<std::uint16_t>(executor_.lastAcceptedId());
+    s.time_ms = static_cast<std::uint16_t>(now_us / 1000);
+    if (!host_tx.push(protocol::makeExecutorStatus(s, status_counter_++))) ++counters_.tx_overflows;
+    next_status_us_ += cfg_.status_period_us;
+    if (next_status_us_ <= now_us) next_status_us_ = now_us + cfg_.status_period_us;
+    // Transient flags (plan rejected, limited) are reported once per status period.
+    executor_.clearTransientFaultFlags();
+    reported_flags_ &= executor_.faultFlags();
+  }
+  if (now_us >= next_heartbeat_us_) {
+    if (!host_tx.push(canopen::makeHeartbeat(protocol::kExecutorNode,
+                                             canopen::NmtState::kOperational))) {
+      ++counters_.tx_overflows;
+    }
+    next_heartbeat_us_ += cfg_.heartbeat_period_us;
+    if (next_heartbeat_us_ <= now_us) next_heartbeat_us_ = now_us + cfg_.heartbeat_period_us;
+  }
+}
+
+}  // namespace hri::firmware

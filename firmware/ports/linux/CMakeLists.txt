@@ -1,0 +1,1 @@
+# Linux port: SocketCAN, RT loop, hri-executor.

@@ -1,0 +1,72 @@
+#include <hri/protocol/bus_budget.hpp>
+
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+namespace hri::protocol {
+namespace {
+
+TEST(BusBudget, ClassicFrameBitsMatchTheTextbookFigures) {
+  EXPECT_EQ(classicFrameBits(8, false).nominal_bits, 111.0);
+  EXPECT_EQ(classicFrameBits(8, true).nominal_bits, 135.0);
+  EXPECT_EQ(classicFrameBits(0, true).nominal_bits, 55.0);
+  EXPECT_EQ(classicFrameBits(6, true).nominal_bits, 115.0);
+  EXPECT_EQ(classicFrameBits(4, true).nominal_bits, 95.0);
+}
+
+TEST(BusBudget, SevenDrivesAtOneKilohertzDoNotFitOneClassicBus) {
+  BusBudgetConfig c;
+  c.cycle_hz = 1000;
+  const BusBudget b = computeBusBudget(c);
+  // SYNC 55 + 7 x (115 + 115 + 95) = 2330 bits per cycle, plus heartbeats.
+  EXPECT_DOUBLE_EQ(b.cycle_bits_worst, 2330.0);
+  EXPECT_GT(b.worst_load, 2.3);
+}
+
+TEST(BusBudget, DefaultConfigurationStaysUnderSixtyPercent) {
+  const BusBudget b = computeBusBudget(BusBudgetConfig{});
+  EXPECT_NEAR(b.worst_load, (2330.0 * 250 + 7 * 10 * 65.0) / 1e6, 1e-12);
+  EXPECT_LE(b.worst_load, 0.60);
+  EXPECT_LT(b.nominal_load, b.worst_load);
+}
+
+TEST(BusBudget, MoreBusesAndFdReduceTheLoad) {
+  BusBudgetConfig c;
+  c.cycle_hz = 1000;
+  const double one = computeBusBudget(c).worst_load;
+  c.buses = 2;
+  const BusBudget two = computeBusBudget(c);
+  EXPECT_EQ(two.drives_on_busiest, 4);
+  EXPECT_LT(two.worst_load, one);
+  c.fd = true;
+  EXPECT_LT(computeBusBudget(c).worst_load, two.worst_load);
+}
+
+TEST(BusBudget, FdFrameArithmetic) {
+  // 64 data bytes: nominal 17 + 4 stuff + 12 = 33; data 5 + 512 + 4 + 21 + 7 + 1 = 550 + 129.
+  const FrameBits b = fdFrameBits(64, true);
+  EXPECT_EQ(b.nominal_bits, 33.0);
+  EXPECT_EQ(b.data_bits, 550.0 + 129.0);
+  EXPECT_EQ(fdFrameBits(10, false).data_bits, fdFrameBits(12, false).data_bits);
+}
+
+TEST(BusBudget, PlansSharingTheBusAreCounted) {
+  BusBudgetConfig c;
+  const double base = computeBusBudget(c).worst_load;
+  c.plan_hz = 10;
+  // 36 classic frames x 135 bits x 10 plans/s = 48 600 bit/s.
+  EXPECT_NEAR(computeBusBudget(c).worst_load - base, 0.0486, 1e-12);
+}
+
+TEST(BusBudget, BadConfigurationGivesNan) {
+  BusBudgetConfig c;
+  c.buses = 0;
+  EXPECT_TRUE(std::isnan(computeBusBudget(c).worst_load));
+  c = BusBudgetConfig{};
+  c.cycle_hz = -1;
+  EXPECT_TRUE(std::isnan(computeBusBudget(c).worst_load));
+}
+
+}  // namespace
+}  // namespace hri::protocol
