@@ -24,8 +24,13 @@ void ExecutorNode::onHostFrame(const protocol::CanFrame& f, std::uint64_t now_us
   }
   if (reassembler_.accept(f) != protocol::PlanReassembler::Result::kComplete) return;
   ++counters_.plans_received;
-  last_verdict_ =
-      executor_.submitPlan(reassembler_.plan(), now_us, drives_.positions(), drives_.velocities());
+  if (!drives_.allEnabled() || !drives_.feedbackFresh(now_us)) {
+    last_verdict_ = PlanVerdict::kDrivesNotReady;
+    executor_.noteRejected(last_verdict_);
+  } else {
+    last_verdict_ = executor_.submitPlan(reassembler_.plan(), now_us, drives_.positions(),
+                                         drives_.velocities());
+  }
   if (last_verdict_ != PlanVerdict::kAccepted) ++counters_.plans_rejected;
 }
 
@@ -80,7 +85,8 @@ void ExecutorNode::step(std::uint64_t now_us, ArmTxQueue& arm_tx, HostTxQueue& h
   reported_flags_ = flags;
   if (now_us >= next_status_us_) {
     protocol::ExecutorStatus s;
-    s.mode = static_cast<std::uint8_t>(out_.mode);
+    s.mode = static_cast<std::uint8_t>(static_cast<std::uint8_t>(out_.mode) |
+                                       (drives_.allEnabled() ? protocol::kStatusDrivesEnabled : 0));
     s.fault_flags = flags;
     s.last_plan_id = static_cast<std::uint16_t>(executor_.lastAcceptedId());
     s.time_ms = static_cast<std::uint16_t>(now_us / 1000);

@@ -29,6 +29,7 @@ const char* toString(PlanVerdict v) {
     case PlanVerdict::kNotEndingAtRest: return "plan does not end at rest";
     case PlanVerdict::kDiscontinuous: return "plan start does not continue the current motion";
     case PlanVerdict::kQuickStopLatched: return "quick stop latched";
+    case PlanVerdict::kDrivesNotReady: return "drives not enabled or feedback stale";
     case PlanVerdict::kCount: break;
   }
   return "?";
@@ -141,11 +142,13 @@ PlanVerdict JointVelocityExecutor::submitPlan(const JointPlan& plan, std::uint64
       ++counters_.accepted;
     }
   }
-  if (v != PlanVerdict::kAccepted) {
-    ++counters_.rejected[static_cast<int>(v)];
-    fault_flags_ |= protocol::kFaultPlanRejected;
-  }
+  if (v != PlanVerdict::kAccepted) noteRejected(v);
   return v;
+}
+
+void JointVelocityExecutor::noteRejected(PlanVerdict v) {
+  ++counters_.rejected[static_cast<int>(v)];
+  fault_flags_ |= protocol::kFaultPlanRejected;
 }
 
 void JointVelocityExecutor::quickStop(QuickStopCause cause) {

@@ -43,6 +43,7 @@ enum class PlanVerdict : std::uint8_t {
   kNotEndingAtRest,
   kDiscontinuous,  // start state does not continue the current reference / measured state
   kQuickStopLatched,
+  kDrivesNotReady,  // (ExecutorNode) drives not all in Operation Enabled with fresh feedback
   kCount
 };
 const char* toString(PlanVerdict v);
@@ -84,6 +85,8 @@ class JointVelocityExecutor {
                          const JointVector& q_measured, const JointVector& qd_measured);
   void process(const ExecutorInput& in, ExecutorOutput& out);
   void quickStop(QuickStopCause cause);
+  // Counts a plan refused before validation (e.g. by the node: drives not ready).
+  void noteRejected(PlanVerdict v);
   // Leaves quick stop (only at rest command); the executor then ramps / holds until a new plan.
   void resetFaults();
 

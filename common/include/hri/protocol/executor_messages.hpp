@@ -17,6 +17,11 @@ inline constexpr std::uint32_t kExecutorEmcyId = 0x080 + kExecutorNode;
 inline constexpr std::uint32_t kExecutorHeartbeatId = 0x700 + kExecutorNode;
 inline constexpr std::uint32_t kExecutorCommandId = 0x200 + kExecutorNode;
 
+// Status byte 2: executor mode (0 no plan, 1 tracking, 2 holding, 3 quick stop) in bits 0..3,
+// bit 7 set when all drives are in Operation Enabled.
+inline constexpr std::uint8_t kStatusDrivesEnabled = 0x80;
+inline constexpr std::uint8_t kStatusModeMask = 0x0F;
+
 // Fault flags (status byte 3) and EMCY vendor byte 0.
 enum FaultFlag : std::uint8_t {
   kFaultPlanLoss = 1u << 0,

@@ -1,0 +1,48 @@
+#include "armsim/simulated_arm.hpp"
+
+namespace hri::armsim {
+
+void SimulatedArm::init(const ArmModel& model, bus::CanBus& bus, std::uint64_t now_us) {
+  bus_ = &bus;
+  last_us_ = now_us;
+  joints_ = model.joints < 1 ? 1 : (model.joints > kNumJoints ? kNumJoints : model.joints);
+  const JointLimits lim = JointLimits::frankaPanda();
+  for (int j = 0; j < joints_; ++j) {
+    DriveModel m = model.drive;
+    if (model.hard_stops_from_limits) {
+      m.q_min = lim.q_min[j] - 0.05;
+      m.q_max = lim.q_max[j] + 0.05;
+    }
+    drives_[j].init(static_cast<std::uint8_t>(model.first_node + j), m, model.q0[j]);
+  }
+}
+
+void SimulatedArm::process(std::uint64_t now_us) {
+  if (now_us > last_us_) {
+    const double dt = (now_us - last_us_) * 1e-6;
+    for (int j = 0; j < joints_; ++j) drives_[j].advance(dt);
+    last_us_ = now_us;
+  }
+  protocol::CanFrame f;
+  while (bus_->receive(f, 0) == bus::BusStatus::kOk) {
+    for (int j = 0; j < joints_; ++j) drives_[j].onFrame(f, out_);
+  }
+  for (int j = 0; j < joints_; ++j) drives_[j].tick(now_us, out_);
+  while (out_.pop(f)) {
+    if (bus_->send(f) != bus::BusStatus::kOk) ++send_errors_;
+  }
+}
+
+JointVector SimulatedArm::positions() const {
+  JointVector q = JointVector::Zero();
+  for (int j = 0; j < joints_; ++j) q[j] = drives_[j].position();
+  return q;
+}
+
+JointVector SimulatedArm::velocities() const {
+  JointVector v = JointVector::Zero();
+  for (int j = 0; j < joints_; ++j) v[j] = drives_[j].velocity();
+  return v;
+}
+
+}  // namespace hri::armsim

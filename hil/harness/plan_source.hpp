@@ -1,0 +1,26 @@
+#pragma once
+// PlanSource: whatever produces rest-ending plans for the executor (the scripted planner here,
+// the host MPC later). The harness asks for a plan at each re-planning instant and tells the
+// source which plan the executor last acknowledged, so the next plan continues that one.
+#include <cstdint>
+
+#include <hri/common/joint_plan.hpp>
+
+namespace hri::harness {
+
+struct PlanRequest {
+  std::uint64_t now_us = 0;
+  std::uint64_t start_us = 0;  // when the new plan should begin (now + transmission lead)
+  // The plan the executor plays at start_us as far as the host knows (from the acknowledged id);
+  // null before the first acknowledgement.
+  const PlanTrajectory* base = nullptr;
+};
+
+class PlanSource {
+ public:
+  virtual ~PlanSource() = default;
+  // false: no plan this time (the source has stopped).
+  virtual bool nextPlan(const PlanRequest& request, JointPlan& out) = 0;
+};
+
+}  // namespace hri::harness

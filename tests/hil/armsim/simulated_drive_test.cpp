@@ -1,0 +1,124 @@
+#include "armsim/simulated_drive.hpp"
+
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+namespace hri::armsim {
+namespace {
+
+using canopen::DriveState;
+
+class DriveTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    drive.init(3, DriveModel{}, 0.25);
+    drive.tick(0, out);
+  }
+  void cycle(std::uint16_t cw, double target, double dt = 0.001) {
+    drive.onFrame(canopen::makeRpdo1(3, {cw, canopen::toFixed32(target, 1e-6)}), out);
+    drive.onFrame(canopen::makeSync(), out);
+    drive.advance(dt);
+    t_us += static_cast<std::uint64_t>(dt * 1e6);
+    drive.tick(t_us, out);
+  }
+  void enable() {
+    drive.onFrame(canopen::makeNmt(canopen::NmtCommand::kStart, 0), out);
+    cycle(canopen::kCwShutdown, 0);
+    cycle(canopen::kCwSwitchOn, 0);
+    cycle(canopen::kCwEnableOperation, 0);
+    ASSERT_EQ(drive.state(), DriveState::kOperationEnabled);
+  }
+  SimulatedDrive drive;
+  DriveTxQueue out;
+  std::uint64_t t_us = 0;
+};
+
+TEST_F(DriveTest, BootsWithABootUpMessageAndAnswersSyncOnlyWhenOperational) {
+  protocol::CanFrame f;
+  ASSERT_TRUE(out.pop(f));
+  std::uint8_t node;
+  canopen::NmtState st;
+  ASSERT_TRUE(canopen::parseHeartbeat(f, node, st));
+  EXPECT_EQ(st, canopen::NmtState::kBootUp);
+  out.clear();
+  drive.onFrame(canopen::makeSync(), out);
+  EXPECT_TRUE(out.empty());  // pre-operational: no PDOs
+  drive.onFrame(canopen::makeNmt(canopen::NmtCommand::kStart, 3), out);
+  drive.onFrame(canopen::makeSync(), out);
+  ASSERT_EQ(out.size(), 2u);
+  canopen::DriveTpdo1 t;
+  ASSERT_TRUE(canopen::parseTpdo1(out[0], node, t));
+  EXPECT_EQ(node, 3);
+  EXPECT_EQ(canopen::decodeStatusword(t.statusword), DriveState::kSwitchOnDisabled);
+  EXPECT_NEAR(t.position * 1e-6, 0.25, 1e-5);
+}
+
+TEST_F(DriveTest, VelocityServoTracksWithLagAndQuantisedFeedback) {
+  enable();
+  for (int i = 0; i < 300; ++i) cycle(canopen::kCwEnableOperation, 1.0);
+  EXPECT_NEAR(drive.velocity(), 1.0, 1e-3);  // settled after 0.3 s
+  SimulatedDrive fresh;
+  fresh.init(3, DriveModel{}, 0.0);
+  // One step after a step change the drive has not yet reached the target (motor lag).
+  out.clear();
+  cycle(canopen::kCwEnableOperation, 0.0);
+  EXPECT_GT(drive.velocity(), 0.5);
+  out.clear();
+  drive.onFrame(canopen::makeSync(), out);
+  std::uint8_t node;
+  std::int32_t v;
+  ASSERT_TRUE(canopen::parseTpdo2(out[1], node, v));
+  EXPECT_EQ(v % 100, 0);  // 1e-4 rad/s resolution
+}
+
+TEST_F(DriveTest, AccelerationIsSaturated) {
+  enable();
+  cycle(canopen::kCwEnableOperation, 3.0, 0.01);
+  EXPECT_LE(drive.velocity(), DriveModel{}.max_accel * 0.01 + 1e-9);
+}
+
+TEST_F(DriveTest, QuickStopDeceleratesThenDisables) {
+  enable();
+  for (int i = 0; i < 300; ++i) cycle(canopen::kCwEnableOperation, 1.0);
+  cycle(canopen::kCwQuickStop, 1.0);
+  EXPECT_EQ(drive.state(), DriveState::kQuickStopActive);
+  for (int i = 0; i < 200; ++i) cycle(canopen::kCwQuickStop, 0.0);
+  EXPECT_EQ(drive.state(), DriveState::kSwitchOnDisabled);
+  EXPECT_EQ(drive.velocity(), 0.0);
+}
+
+TEST_F(DriveTest, InjectedFaultSendsEmcyAndNeedsAResetEdge) {
+  enable();
+  out.clear();
+  drive.injectFault(0x2310);
+  cycle(canopen::kCwEnableOperation, 0.0);
+  bool emcy = false;
+  protocol::CanFrame f;
+  while (out.pop(f)) {
+    std::uint8_t node;
+    canopen::Emcy e;
+    emcy |= canopen::parseEmcy(f, node, e) && e.error_code == 0x2310;
+  }
+  EXPECT_TRUE(emcy);
+  for (int i = 0; i < 10; ++i) cycle(canopen::kCwEnableOperation, 0.0);
+  EXPECT_EQ(drive.state(), DriveState::kFault);
+  cycle(canopen::kCwFaultReset, 0.0);
+  EXPECT_EQ(drive.state(), DriveState::kFault);  // cause still present
+  drive.clearFaultCause();
+  cycle(canopen::kCwDisableVoltage, 0.0);
+  cycle(canopen::kCwFaultReset, 0.0);
+  EXPECT_EQ(drive.state(), DriveState::kSwitchOnDisabled);
+}
+
+TEST_F(DriveTest, SilentDriveSendsNothingButStillObeys) {
+  enable();
+  drive.setSilent(true);
+  out.clear();
+  for (int i = 0; i < 200; ++i) cycle(canopen::kCwEnableOperation, 0.5);
+  EXPECT_TRUE(out.empty());
+  EXPECT_NEAR(drive.velocity(), 0.5, 1e-2);
+}
+
+}  // namespace
+}  // namespace hri::armsim
