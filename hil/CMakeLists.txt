@@ -25,3 +25,12 @@ add_library(hri_loopback_harness STATIC
 target_include_directories(hri_loopback_harness PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(hri_loopback_harness PUBLIC hri_armsim hri_can_bus hri_executor_core
                       PRIVATE hri_warnings)
+
+# hri-armsim: the simulated drives on a SocketCAN interface.
+if(CMAKE_SYSTEM_NAME STREQUAL "Linux")
+  find_package(CLI11 REQUIRED)
+  add_library(hri_armsim_app STATIC armsim/armsim_app.cpp)
+  target_link_libraries(hri_armsim_app PUBLIC hri_armsim PRIVATE CLI11::CLI11 hri_warnings)
+  add_executable(hri-armsim armsim/main.cpp)
+  target_link_libraries(hri-armsim PRIVATE hri_armsim_app hri_warnings)
+endif()

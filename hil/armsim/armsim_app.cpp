@@ -1,0 +1,72 @@
+#include "armsim/armsim_app.hpp"
+
+#include <time.h>
+
+#include <CLI/CLI.hpp>
+
+#include <cmath>
+#include <cstdio>
+
+#include "armsim/simulated_arm.hpp"
+#include "bus/socketcan_bus.hpp"
+
+namespace hri::armsim {
+namespace {
+
+std::uint64_t nowUs() {
+  timespec ts{};
+  ::clock_gettime(CLOCK_MONOTONIC, &ts);
+  return static_cast<std::uint64_t>(ts.tv_sec) * 1000000u + static_cast<std::uint64_t>(ts.tv_nsec) / 1000u;
+}
+
+}  // namespace
+
+int runArmsimMain(int argc, char** argv) {
+  CLI::App app{"hri-armsim: simulated CiA 402 joint drives on a SocketCAN interface"};
+  std::string ifname;
+  int joints = kNumJoints;
+  double rate_hz = 2000, duration_s = 0, fault_at_s = -1;
+  int fault_joint = -1;
+  app.add_option("--bus", ifname, "SocketCAN interface (e.g. vcan0)")->required();
+  app.add_option("--joints", joints, "number of drives (nodes 1..joints)")->check(CLI::Range(1, 7));
+  app.add_option("--rate", rate_hz, "simulation / polling rate in Hz")->check(CLI::Range(10.0, 20000.0));
+  app.add_option("--duration", duration_s, "stop after this many seconds (0: forever)")
+      ->check(CLI::Range(0.0, 1e7));
+  app.add_option("--fault-joint", fault_joint, "joint (0-based) to fault")->check(CLI::Range(0, 6));
+  app.add_option("--fault-at", fault_at_s, "seconds after start to inject the fault");
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e) == 0 ? 0 : 2;
+  }
+  bus::SocketCanBus bus;
+  std::string error;
+  if (!bus.open(ifname, false, &error)) {
+    std::fprintf(stderr, "hri-armsim: %s\n", error.c_str());
+    return 1;
+  }
+  ArmModel model;
+  model.joints = joints;
+  model.q0 << 0.0, -0.3, 0.0, -2.0, 0.0, 1.8, 0.8;
+  SimulatedArm arm;
+  const std::uint64_t start = nowUs();
+  arm.init(model, bus, start);
+  const auto poll_us = static_cast<std::int64_t>(1e6 / rate_hz);
+  bool faulted = false;
+  for (;;) {
+    const std::uint64_t now = nowUs();
+    if (duration_s > 0 && now - start > duration_s * 1e6) break;
+    if (!faulted && fault_joint >= 0 && fault_at_s >= 0 && now - start > fault_at_s * 1e6) {
+      arm.drive(fault_joint).injectFault();
+      faulted = true;
+    }
+    arm.process(now);
+    timespec ts{0, static_cast<long>(poll_us * 1000)};
+    ::nanosleep(&ts, nullptr);
+  }
+  std::printf("hri-armsim: done, send errors %llu\n",
+              static_cast<unsigned long long>(arm.sendErrors()));
+  return 0;
+}
+
+}  // namespace hri::armsim

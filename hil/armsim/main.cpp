@@ -1,0 +1,3 @@
+#include "armsim/armsim_app.hpp"
+
+int main(int argc, char** argv) { return hri::armsim::runArmsimMain(argc, argv); }
