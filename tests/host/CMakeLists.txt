@@ -1,1 +1,4 @@
 # One add_subdirectory per host module under test.
+add_subdirectory(robot)
+add_subdirectory(prediction)
+add_subdirectory(planning)
