@@ -22,10 +22,13 @@ TEST(DecoderRobustness, RandomFramesNeverCrashAndNeverYieldAnInvalidPlan) {
     for (auto& b : bytes) b = static_cast<std::uint8_t>(rng());
     // Bias toward plan ids so that the reassembler's deeper paths are reached.
     if (i % 2 == 0) bytes[0] = 0xC0 | (bytes[0] & 0x3F), bytes[1] = 0x04;
-    completes += fuzzOneFrame(r, bytes, sizeof bytes);
+    completes += fuzzOneFrame(r, bytes, sizeof bytes, /*seal=*/i % 4 == 0);
   }
   EXPECT_EQ(completes, 0);  // random bytes never pass CRC-8 x n + CRC-16
   EXPECT_GT(r.counters().crc_errors, 1000u);
+  // Sealed frames got past the CRC-8 into slots, counters and header checks.
+  EXPECT_GT(r.counters().format_errors + r.counters().payload_errors + r.counters().abandoned,
+            100u);
 }
 
 }  // namespace

@@ -2,6 +2,8 @@
 // with the in-process drives and scripted planner: wake-up latency p50 / p99 / max in µs.
 #include <benchmark/benchmark.h>
 
+#include <cstdlib>
+
 #include "harness/closed_loop.hpp"
 #include "harness/scripted_planner.hpp"
 #include "ports/linux/periodic_loop.hpp"
@@ -10,7 +12,9 @@ namespace {
 
 void BM_ExecutorLoopJitter(benchmark::State& state) {
   using namespace hri;
-  const auto cycles = static_cast<std::uint64_t>(state.range(0));
+  // HRI_LOOP_CYCLES overrides the short default of the ctest smoke run (2500 cycles = 10 s).
+  const char* env = std::getenv("HRI_LOOP_CYCLES");
+  const auto cycles = env ? std::strtoull(env, nullptr, 10) : 25ull;
   hri::firmware::linux_port::configureRealtime(true, 80);
   for (auto _ : state) {
     JointVector home;
@@ -32,8 +36,7 @@ void BM_ExecutorLoopJitter(benchmark::State& state) {
     state.counters["misses"] = static_cast<double>(stats.misses());
   }
 }
-// 25 cycles for the ctest smoke run; use --benchmark_filter=.*/2500 for the recorded figures.
-BENCHMARK(BM_ExecutorLoopJitter)->Arg(25)->Arg(2500)->Iterations(1)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ExecutorLoopJitter)->Iterations(1)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 
