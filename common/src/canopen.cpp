@@ -11,7 +11,9 @@ CanFrame frame(std::uint32_t id, std::uint8_t len) {
   f.len = len;
   return f;
 }
-bool classic(const CanFrame& f) { return !f.fd && !f.extended; }
+bool classic(const CanFrame& f) {
+  return !f.fd && !f.extended;
+}
 // Node id from a "base + node" COB-ID, 1..127.
 bool nodeOf(const CanFrame& f, std::uint32_t base, std::uint8_t& node) {
   if (!classic(f) || f.id <= base || f.id > base + 127) return false;
@@ -23,15 +25,24 @@ bool nodeOf(const CanFrame& f, std::uint32_t base, std::uint8_t& node) {
 
 const char* toString(DriveState s) {
   switch (s) {
-    case DriveState::kNotReadyToSwitchOn: return "not ready to switch on";
-    case DriveState::kSwitchOnDisabled: return "switch on disabled";
-    case DriveState::kReadyToSwitchOn: return "ready to switch on";
-    case DriveState::kSwitchedOn: return "switched on";
-    case DriveState::kOperationEnabled: return "operation enabled";
-    case DriveState::kQuickStopActive: return "quick stop active";
-    case DriveState::kFaultReactionActive: return "fault reaction active";
-    case DriveState::kFault: return "fault";
-    case DriveState::kUnknown: return "unknown";
+    case DriveState::kNotReadyToSwitchOn:
+      return "not ready to switch on";
+    case DriveState::kSwitchOnDisabled:
+      return "switch on disabled";
+    case DriveState::kReadyToSwitchOn:
+      return "ready to switch on";
+    case DriveState::kSwitchedOn:
+      return "switched on";
+    case DriveState::kOperationEnabled:
+      return "operation enabled";
+    case DriveState::kQuickStopActive:
+      return "quick stop active";
+    case DriveState::kFaultReactionActive:
+      return "fault reaction active";
+    case DriveState::kFault:
+      return "fault";
+    case DriveState::kUnknown:
+      return "unknown";
   }
   return "?";
 }
@@ -51,27 +62,37 @@ DriveState decodeStatusword(std::uint16_t sw) {
 std::uint16_t encodeStatusword(DriveState s) {
   constexpr std::uint16_t kVoltage = 0x0010, kRemote = 0x0200;
   switch (s) {
-    case DriveState::kNotReadyToSwitchOn: return kRemote;
-    case DriveState::kSwitchOnDisabled: return 0x0040 | kRemote;
-    case DriveState::kReadyToSwitchOn: return 0x0021 | kVoltage | kRemote;
-    case DriveState::kSwitchedOn: return 0x0023 | kVoltage | kRemote;
-    case DriveState::kOperationEnabled: return 0x0027 | kVoltage | kRemote;
-    case DriveState::kQuickStopActive: return 0x0007 | kVoltage | kRemote;
-    case DriveState::kFaultReactionActive: return 0x000F | kVoltage | kRemote;
-    case DriveState::kFault: return 0x0008 | kRemote;
-    case DriveState::kUnknown: return 0xFFFF;
+    case DriveState::kNotReadyToSwitchOn:
+      return kRemote;
+    case DriveState::kSwitchOnDisabled:
+      return 0x0040 | kRemote;
+    case DriveState::kReadyToSwitchOn:
+      return 0x0021 | kVoltage | kRemote;
+    case DriveState::kSwitchedOn:
+      return 0x0023 | kVoltage | kRemote;
+    case DriveState::kOperationEnabled:
+      return 0x0027 | kVoltage | kRemote;
+    case DriveState::kQuickStopActive:
+      return 0x0007 | kVoltage | kRemote;
+    case DriveState::kFaultReactionActive:
+      return 0x000F | kVoltage | kRemote;
+    case DriveState::kFault:
+      return 0x0008 | kRemote;
+    case DriveState::kUnknown:
+      return 0xFFFF;
   }
   return 0xFFFF;
 }
 
 DriveState nextDriveState(DriveState s, std::uint16_t cw, bool fault_reset_edge) {
-  const bool disable_voltage = (cw & 0x0002) == 0;             // xxxx xx0x
-  const bool quick_stop = (cw & 0x0006) == 0x0002;             // xxxx x01x
-  const bool shutdown = (cw & 0x0087) == 0x0006;               // 0xxx x110
-  const bool switch_on = (cw & 0x008F) == 0x0007;              // 0xxx 0111
-  const bool enable = (cw & 0x008F) == 0x000F;                 // 0xxx 1111
+  const bool disable_voltage = (cw & 0x0002) == 0;  // xxxx xx0x
+  const bool quick_stop = (cw & 0x0006) == 0x0002;  // xxxx x01x
+  const bool shutdown = (cw & 0x0087) == 0x0006;    // 0xxx x110
+  const bool switch_on = (cw & 0x008F) == 0x0007;   // 0xxx 0111
+  const bool enable = (cw & 0x008F) == 0x000F;      // 0xxx 1111
   switch (s) {
-    case DriveState::kNotReadyToSwitchOn: return DriveState::kSwitchOnDisabled;
+    case DriveState::kNotReadyToSwitchOn:
+      return DriveState::kSwitchOnDisabled;
     case DriveState::kSwitchOnDisabled:
       return shutdown ? DriveState::kReadyToSwitchOn : s;
     case DriveState::kReadyToSwitchOn:
@@ -93,10 +114,12 @@ DriveState nextDriveState(DriveState s, std::uint16_t cw, bool fault_reset_edge)
     case DriveState::kQuickStopActive:
       if (disable_voltage) return DriveState::kSwitchOnDisabled;
       return s;  // the drive leaves it by itself once stopped
-    case DriveState::kFaultReactionActive: return s;
+    case DriveState::kFaultReactionActive:
+      return s;
     case DriveState::kFault:
       return fault_reset_edge ? DriveState::kSwitchOnDisabled : s;
-    case DriveState::kUnknown: return s;
+    case DriveState::kUnknown:
+      return s;
   }
   return s;
 }
@@ -112,7 +135,9 @@ std::uint16_t Cia402Master::next(DriveState state, bool want_enabled, bool quick
     case DriveState::kOperationEnabled:
       cw = quick_stop ? kCwQuickStop : (want_enabled ? kCwEnableOperation : kCwShutdown);
       break;
-    case DriveState::kQuickStopActive: cw = kCwQuickStop; break;
+    case DriveState::kQuickStopActive:
+      cw = kCwQuickStop;
+      break;
     case DriveState::kSwitchOnDisabled:
       cw = (want_enabled && !quick_stop) ? kCwShutdown : kCwDisableVoltage;
       break;
@@ -122,7 +147,9 @@ std::uint16_t Cia402Master::next(DriveState state, bool want_enabled, bool quick
     case DriveState::kSwitchedOn:
       cw = (want_enabled && !quick_stop) ? kCwEnableOperation : kCwShutdown;
       break;
-    default: cw = kCwDisableVoltage; break;
+    default:
+      cw = kCwDisableVoltage;
+      break;
   }
   last_ = cw;
   return cw;
@@ -134,7 +161,9 @@ CanFrame makeNmt(NmtCommand cmd, std::uint8_t node) {
   f.data[1] = node;
   return f;
 }
-CanFrame makeSync() { return frame(kSyncId, 0); }
+CanFrame makeSync() {
+  return frame(kSyncId, 0);
+}
 CanFrame makeHeartbeat(std::uint8_t node, NmtState state) {
   CanFrame f = frame(kHeartbeatBase + node, 1);
   f.data[0] = static_cast<std::uint8_t>(state);
@@ -174,7 +203,9 @@ bool parseNmt(const CanFrame& f, NmtCommand& cmd, std::uint8_t& node) {
   node = f.data[1];
   return true;
 }
-bool isSync(const CanFrame& f) { return classic(f) && f.id == kSyncId && f.len <= 1; }
+bool isSync(const CanFrame& f) {
+  return classic(f) && f.id == kSyncId && f.len <= 1;
+}
 bool parseHeartbeat(const CanFrame& f, std::uint8_t& node, NmtState& state) {
   if (!nodeOf(f, kHeartbeatBase, node) || f.len != 1) return false;
   const std::uint8_t s = f.data[0] & 0x7F;  // bit 7: toggle bit (node guarding only)

@@ -19,23 +19,34 @@ bool toInt(double value, double lsb, double lo, double hi, std::int64_t& out) {
 
 const char* toString(EncodeStatus s) {
   switch (s) {
-    case EncodeStatus::kOk: return "ok";
-    case EncodeStatus::kBadShape: return "plan has 0 or more than 20 steps, or dt = 0";
-    case EncodeStatus::kNotFinite: return "plan holds NaN or infinity";
-    case EncodeStatus::kOutOfRange: return "plan value outside its fixed-point range";
+    case EncodeStatus::kOk:
+      return "ok";
+    case EncodeStatus::kBadShape:
+      return "plan has 0 or more than 20 steps, or dt = 0";
+    case EncodeStatus::kNotFinite:
+      return "plan holds NaN or infinity";
+    case EncodeStatus::kOutOfRange:
+      return "plan value outside its fixed-point range";
   }
   return "?";
 }
 
 const char* toString(DecodeStatus s) {
   switch (s) {
-    case DecodeStatus::kOk: return "ok";
-    case DecodeStatus::kTooShort: return "payload shorter than a plan header";
-    case DecodeStatus::kBadVersion: return "unknown plan version";
-    case DecodeStatus::kBadSteps: return "step count not in 1..20";
-    case DecodeStatus::kBadLength: return "payload length does not match the step count";
-    case DecodeStatus::kBadCrc: return "plan CRC-16 mismatch";
-    case DecodeStatus::kBadDt: return "dt is zero";
+    case DecodeStatus::kOk:
+      return "ok";
+    case DecodeStatus::kTooShort:
+      return "payload shorter than a plan header";
+    case DecodeStatus::kBadVersion:
+      return "unknown plan version";
+    case DecodeStatus::kBadSteps:
+      return "step count not in 1..20";
+    case DecodeStatus::kBadLength:
+      return "payload length does not match the step count";
+    case DecodeStatus::kBadCrc:
+      return "plan CRC-16 mismatch";
+    case DecodeStatus::kBadDt:
+      return "dt is zero";
   }
   return "?";
 }
@@ -121,14 +132,19 @@ DecodeStatus deserializePlan(const std::uint8_t* in, std::size_t len, JointPlan&
 }
 
 std::uint8_t frameCrc(const CanFrame& f) {
-  const std::uint8_t id[2] = {static_cast<std::uint8_t>(f.id), static_cast<std::uint8_t>(f.id >> 8)};
+  const std::uint8_t id[2] = {static_cast<std::uint8_t>(f.id),
+                              static_cast<std::uint8_t>(f.id >> 8)};
   std::uint8_t reg = crc8J1850Update(0xFF, id, 2);
   const std::size_t len = f.len > kFdMaxLen ? kFdMaxLen : f.len;
   if (len > 1) reg = crc8J1850Update(reg, f.data.data() + 1, len - 1);
   return static_cast<std::uint8_t>(reg ^ 0xFF);
 }
-void sealFrame(CanFrame& f) { f.data[0] = frameCrc(f); }
-bool frameCrcOk(const CanFrame& f) { return f.len >= 2 && f.data[0] == frameCrc(f); }
+void sealFrame(CanFrame& f) {
+  f.data[0] = frameCrc(f);
+}
+bool frameCrcOk(const CanFrame& f) {
+  return f.len >= 2 && f.data[0] == frameCrc(f);
+}
 
 EncodeStatus encodePlan(const JointPlan& plan, FrameFormat format, std::uint8_t counter_base,
                         PlanFrames& out, JointPlan* sent) {
@@ -227,8 +243,8 @@ PlanReassembler::Result PlanReassembler::tryComplete(Slot& s) {
   const int steps = s.bytes[1];
   if (steps < 1 || steps > kMaxPlanSteps || s.bytes[0] != kPlanVersion) {
     ++counters_.payload_errors;
-    last_decode_ = steps < 1 || steps > kMaxPlanSteps ? DecodeStatus::kBadSteps
-                                                      : DecodeStatus::kBadVersion;
+    last_decode_ =
+        steps < 1 || steps > kMaxPlanSteps ? DecodeStatus::kBadSteps : DecodeStatus::kBadVersion;
     s.used = false;
     return Result::kRejected;
   }

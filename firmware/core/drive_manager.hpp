@@ -19,7 +19,7 @@ struct DriveManagerConfig {
   std::uint32_t heartbeat_consumer_us = 300000;  // 3 x the drives' 100 ms producer time
   std::uint32_t boot_timeout_us = 2000000;       // first heartbeat must come within this
   std::uint32_t nmt_retry_us = 100000;
-  std::uint32_t feedback_timeout_us = 50000;     // TPDOs older than this: feedback stale
+  std::uint32_t feedback_timeout_us = 50000;  // TPDOs older than this: feedback stale
 };
 
 struct DriveStatus {

@@ -58,9 +58,14 @@ void ExecutorNode::step(std::uint64_t now_us, ArmTxQueue& arm_tx, HostTxQueue& h
     reported_flags_ = 0;
   }
   switch (drives_.takeEvent()) {
-    case DriveEvent::kDriveFault: executor_.quickStop(QuickStopCause::kDriveFault); break;
-    case DriveEvent::kHeartbeatLoss: executor_.quickStop(QuickStopCause::kHeartbeatLoss); break;
-    case DriveEvent::kNone: break;
+    case DriveEvent::kDriveFault:
+      executor_.quickStop(QuickStopCause::kDriveFault);
+      break;
+    case DriveEvent::kHeartbeatLoss:
+      executor_.quickStop(QuickStopCause::kHeartbeatLoss);
+      break;
+    case DriveEvent::kNone:
+      break;
   }
   ExecutorInput in;
   in.now_us = now_us;
@@ -98,8 +103,8 @@ void ExecutorNode::step(std::uint64_t now_us, ArmTxQueue& arm_tx, HostTxQueue& h
     reported_flags_ &= executor_.faultFlags();
   }
   if (now_us >= next_heartbeat_us_) {
-    if (!host_tx.push(canopen::makeHeartbeat(protocol::kExecutorNode,
-                                             canopen::NmtState::kOperational))) {
+    if (!host_tx.push(
+            canopen::makeHeartbeat(protocol::kExecutorNode, canopen::NmtState::kOperational))) {
       ++counters_.tx_overflows;
     }
     next_heartbeat_us_ += cfg_.heartbeat_period_us;

@@ -19,15 +19,15 @@ using HostTxQueue = protocol::FrameQueue<8>;
 struct ExecutorNodeConfig {
   ExecutorConfig executor{};
   DriveManagerConfig drives{};
-  std::uint32_t bus_cycle_divider = 1;       // drive PDOs + SYNC every Nth control step
-  std::uint32_t status_period_us = 10000;    // status frame to the host
+  std::uint32_t bus_cycle_divider = 1;     // drive PDOs + SYNC every Nth control step
+  std::uint32_t status_period_us = 10000;  // status frame to the host
   std::uint32_t heartbeat_period_us = 100000;
 };
 
 struct ExecutorNodeCounters {
   std::uint32_t host_frames = 0;
-  std::uint32_t plans_received = 0;   // complete and intact
-  std::uint32_t plans_rejected = 0;   // by the executor's validation
+  std::uint32_t plans_received = 0;  // complete and intact
+  std::uint32_t plans_rejected = 0;  // by the executor's validation
   std::uint32_t emcy_sent = 0;
   std::uint32_t tx_overflows = 0;
 };

@@ -8,29 +8,46 @@ namespace hri::firmware {
 
 const char* toString(ExecutorMode m) {
   switch (m) {
-    case ExecutorMode::kNoPlan: return "no-plan";
-    case ExecutorMode::kTracking: return "tracking";
-    case ExecutorMode::kHolding: return "holding";
-    case ExecutorMode::kQuickStop: return "quick-stop";
+    case ExecutorMode::kNoPlan:
+      return "no-plan";
+    case ExecutorMode::kTracking:
+      return "tracking";
+    case ExecutorMode::kHolding:
+      return "holding";
+    case ExecutorMode::kQuickStop:
+      return "quick-stop";
   }
   return "?";
 }
 
 const char* toString(PlanVerdict v) {
   switch (v) {
-    case PlanVerdict::kAccepted: return "accepted";
-    case PlanVerdict::kBadShape: return "bad shape (steps not in 1..20 or dt = 0)";
-    case PlanVerdict::kNotFinite: return "NaN or infinity in the plan";
-    case PlanVerdict::kStaleId: return "plan id not newer than the last accepted";
-    case PlanVerdict::kExpired: return "plan already over";
-    case PlanVerdict::kPositionLimit: return "plan leaves the position limits";
-    case PlanVerdict::kVelocityLimit: return "plan exceeds the velocity limits";
-    case PlanVerdict::kAccelerationLimit: return "plan exceeds the acceleration limits";
-    case PlanVerdict::kNotEndingAtRest: return "plan does not end at rest";
-    case PlanVerdict::kDiscontinuous: return "plan start does not continue the current motion";
-    case PlanVerdict::kQuickStopLatched: return "quick stop latched";
-    case PlanVerdict::kDrivesNotReady: return "drives not enabled or feedback stale";
-    case PlanVerdict::kCount: break;
+    case PlanVerdict::kAccepted:
+      return "accepted";
+    case PlanVerdict::kBadShape:
+      return "bad shape (steps not in 1..20 or dt = 0)";
+    case PlanVerdict::kNotFinite:
+      return "NaN or infinity in the plan";
+    case PlanVerdict::kStaleId:
+      return "plan id not newer than the last accepted";
+    case PlanVerdict::kExpired:
+      return "plan already over";
+    case PlanVerdict::kPositionLimit:
+      return "plan leaves the position limits";
+    case PlanVerdict::kVelocityLimit:
+      return "plan exceeds the velocity limits";
+    case PlanVerdict::kAccelerationLimit:
+      return "plan exceeds the acceleration limits";
+    case PlanVerdict::kNotEndingAtRest:
+      return "plan does not end at rest";
+    case PlanVerdict::kDiscontinuous:
+      return "plan start does not continue the current motion";
+    case PlanVerdict::kQuickStopLatched:
+      return "quick stop latched";
+    case PlanVerdict::kDrivesNotReady:
+      return "drives not enabled or feedback stale";
+    case PlanVerdict::kCount:
+      break;
   }
   return "?";
 }
@@ -156,8 +173,8 @@ void JointVelocityExecutor::quickStop(QuickStopCause cause) {
     if (cause == QuickStopCause::kDriveFault) ++counters_.drive_faults;
     if (cause == QuickStopCause::kHeartbeatLoss) ++counters_.heartbeat_losses;
   }
-  fault_flags_ |= cause == QuickStopCause::kHeartbeatLoss ? protocol::kFaultHeartbeat
-                                                          : protocol::kFaultDrive;
+  fault_flags_ |=
+      cause == QuickStopCause::kHeartbeatLoss ? protocol::kFaultHeartbeat : protocol::kFaultDrive;
   mode_ = ExecutorMode::kQuickStop;
   has_active_ = has_next_ = false;
 }
@@ -191,8 +208,8 @@ void JointVelocityExecutor::process(const ExecutorInput& in, ExecutorOutput& out
     has_active_ = true;
     has_next_ = false;
   }
-  if (any_accepted_ && !plan_loss_reported_ && in.now_us > last_plan_rx_us_ + cfg_.plan_timeout_us &&
-      mode_ != ExecutorMode::kQuickStop) {
+  if (any_accepted_ && !plan_loss_reported_ &&
+      in.now_us > last_plan_rx_us_ + cfg_.plan_timeout_us && mode_ != ExecutorMode::kQuickStop) {
     plan_loss_reported_ = true;
     ++counters_.plan_loss;
     fault_flags_ |= protocol::kFaultPlanLoss;

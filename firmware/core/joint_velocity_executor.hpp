@@ -17,15 +17,15 @@ namespace hri::firmware {
 
 struct ExecutorConfig {
   JointLimits limits = JointLimits::frankaPanda();
-  double velocity_scale = 1.0;        // fraction of qd_max the executor allows
-  double continuity_q_tol = 2e-3;     // rad: plan start vs the reference it replaces
-  double continuity_qd_tol = 2e-2;    // rad/s
-  double start_q_tol = 2e-2;          // rad: first plan vs the measured state
-  double start_qd_tol = 5e-2;         // rad/s
-  double rest_tol = 2e-3;             // rad/s: |q̇_N| allowed for "ends at rest"
-  double accel_tol = 5e-3;            // rad/s^2 over qdd_max (fixed-point rounding)
+  double velocity_scale = 1.0;             // fraction of qd_max the executor allows
+  double continuity_q_tol = 2e-3;          // rad: plan start vs the reference it replaces
+  double continuity_qd_tol = 2e-2;         // rad/s
+  double start_q_tol = 2e-2;               // rad: first plan vs the measured state
+  double start_qd_tol = 5e-2;              // rad/s
+  double rest_tol = 2e-3;                  // rad/s: |q̇_N| allowed for "ends at rest"
+  double accel_tol = 5e-3;                 // rad/s^2 over qdd_max (fixed-point rounding)
   std::uint32_t plan_timeout_us = 300000;  // no plan for this long: a plan-loss event
-  std::uint32_t max_dt_us = 20000;    // δt is clamped to this (a stalled loop must not jump)
+  std::uint32_t max_dt_us = 20000;         // δt is clamped to this (a stalled loop must not jump)
 };
 
 enum class ExecutorMode : std::uint8_t { kNoPlan = 0, kTracking = 1, kHolding = 2, kQuickStop = 3 };
@@ -33,10 +33,10 @@ const char* toString(ExecutorMode m);
 
 enum class PlanVerdict : std::uint8_t {
   kAccepted,
-  kBadShape,       // 0 or > 20 steps, dt = 0
-  kNotFinite,      // NaN / inf
-  kStaleId,        // id not greater than the last accepted
-  kExpired,        // ends before now
+  kBadShape,   // 0 or > 20 steps, dt = 0
+  kNotFinite,  // NaN / inf
+  kStaleId,    // id not greater than the last accepted
+  kExpired,    // ends before now
   kPositionLimit,
   kVelocityLimit,
   kAccelerationLimit,
@@ -61,14 +61,14 @@ struct ExecutorOutput {
   JointReference reference;  // what the plan asks for now (zero velocity when holding)
   ExecutorMode mode = ExecutorMode::kNoPlan;
   bool quick_stop = false;
-  bool limited = false;      // a limit changed the command this step
+  bool limited = false;  // a limit changed the command this step
 };
 
 struct ExecutorCounters {
   std::uint32_t steps = 0;
   std::uint32_t accepted = 0;
   std::uint32_t rejected[static_cast<int>(PlanVerdict::kCount)] = {};
-  std::uint32_t plan_loss = 0;       // plan_timeout_us passed without a new plan (per episode)
+  std::uint32_t plan_loss = 0;  // plan_timeout_us passed without a new plan (per episode)
   std::uint32_t drive_faults = 0;
   std::uint32_t heartbeat_losses = 0;
   std::uint32_t velocity_limited = 0;
@@ -81,8 +81,8 @@ class JointVelocityExecutor {
  public:
   // Returns false (and keeps the defaults) when the configuration is unusable.
   bool init(const ExecutorConfig& config);
-  PlanVerdict submitPlan(const JointPlan& plan, std::uint64_t now_us,
-                         const JointVector& q_measured, const JointVector& qd_measured);
+  PlanVerdict submitPlan(const JointPlan& plan, std::uint64_t now_us, const JointVector& q_measured,
+                         const JointVector& qd_measured);
   void process(const ExecutorInput& in, ExecutorOutput& out);
   void quickStop(QuickStopCause cause);
   // Counts a plan refused before validation (e.g. by the node: drives not ready).

@@ -16,7 +16,8 @@ namespace {
 std::uint64_t nowUs() {
   timespec ts{};
   ::clock_gettime(CLOCK_MONOTONIC, &ts);
-  return static_cast<std::uint64_t>(ts.tv_sec) * 1000000u + static_cast<std::uint64_t>(ts.tv_nsec) / 1000u;
+  return static_cast<std::uint64_t>(ts.tv_sec) * 1000000u +
+         static_cast<std::uint64_t>(ts.tv_nsec) / 1000u;
 }
 
 }  // namespace
@@ -29,7 +30,8 @@ int runArmsimMain(int argc, char** argv) {
   int fault_joint = -1;
   app.add_option("--bus", ifname, "SocketCAN interface (e.g. vcan0)")->required();
   app.add_option("--joints", joints, "number of drives (nodes 1..joints)")->check(CLI::Range(1, 7));
-  app.add_option("--rate", rate_hz, "simulation / polling rate in Hz")->check(CLI::Range(10.0, 20000.0));
+  app.add_option("--rate", rate_hz, "simulation / polling rate in Hz")
+      ->check(CLI::Range(10.0, 20000.0));
   app.add_option("--duration", duration_s, "stop after this many seconds (0: forever)")
       ->check(CLI::Range(0.0, 1e7));
   app.add_option("--fault-joint", fault_joint, "joint (0-based) to fault")->check(CLI::Range(0, 6));

@@ -1,3 +1,5 @@
 #include "armsim/armsim_app.hpp"
 
-int main(int argc, char** argv) { return hri::armsim::runArmsimMain(argc, argv); }
+int main(int argc, char** argv) {
+  return hri::armsim::runArmsimMain(argc, argv);
+}

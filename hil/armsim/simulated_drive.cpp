@@ -46,9 +46,15 @@ void SimulatedDrive::onFrame(const protocol::CanFrame& f, DriveTxQueue& out) {
   if (canopen::parseNmt(f, cmd, node)) {
     if (node != 0 && node != node_) return;
     switch (cmd) {
-      case canopen::NmtCommand::kStart: nmt_ = NmtState::kOperational; break;
-      case canopen::NmtCommand::kStop: nmt_ = NmtState::kStopped; break;
-      case canopen::NmtCommand::kEnterPreOperational: nmt_ = NmtState::kPreOperational; break;
+      case canopen::NmtCommand::kStart:
+        nmt_ = NmtState::kOperational;
+        break;
+      case canopen::NmtCommand::kStop:
+        nmt_ = NmtState::kStopped;
+        break;
+      case canopen::NmtCommand::kEnterPreOperational:
+        nmt_ = NmtState::kPreOperational;
+        break;
       case canopen::NmtCommand::kResetNode:
       case canopen::NmtCommand::kResetCommunication:
         nmt_ = NmtState::kBootUp;
@@ -120,7 +126,9 @@ void SimulatedDrive::advance(double dt_s) {
     double ref = 0;
     bool servo = true;
     switch (state_) {
-      case DriveState::kOperationEnabled: ref = target_; break;
+      case DriveState::kOperationEnabled:
+        ref = target_;
+        break;
       case DriveState::kQuickStopActive:
       case DriveState::kFaultReactionActive: {
         const double dv = m_.quick_stop_decel * h;
@@ -132,7 +140,9 @@ void SimulatedDrive::advance(double dt_s) {
         }
         break;
       }
-      default: servo = false; break;  // power stage off, holding brake closed
+      default:
+        servo = false;
+        break;  // power stage off, holding brake closed
     }
     if (!servo) {
       qd_ = accel_ = integral_ = 0;

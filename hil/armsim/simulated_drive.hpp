@@ -14,18 +14,18 @@ namespace hri::armsim {
 using DriveTxQueue = protocol::FrameQueue<64>;
 
 struct DriveModel {
-  double kp = 120.0;             // 1/s: acceleration per velocity error
-  double ki = 3000.0;            // 1/s^2
-  double motor_lag_s = 0.002;    // torque (acceleration) loop lag
-  double max_accel = 40.0;       // rad/s^2 the motor delivers
-  double max_velocity = 3.0;     // rad/s
-  double q_min = -1e9;           // hard stops (a drive fault when reached)
+  double kp = 120.0;           // 1/s: acceleration per velocity error
+  double ki = 3000.0;          // 1/s^2
+  double motor_lag_s = 0.002;  // torque (acceleration) loop lag
+  double max_accel = 40.0;     // rad/s^2 the motor delivers
+  double max_velocity = 3.0;   // rad/s
+  double q_min = -1e9;         // hard stops (a drive fault when reached)
   double q_max = 1e9;
   double encoder_lsb = 6.283185307179586 / (1 << 20);  // 20-bit encoder, rad
-  double velocity_lsb = 1e-4;    // rad/s, drive's velocity estimate resolution
-  double quick_stop_decel = 20.0;  // 0x6085
+  double velocity_lsb = 1e-4;                  // rad/s, drive's velocity estimate resolution
+  double quick_stop_decel = 20.0;              // 0x6085
   std::uint32_t heartbeat_period_us = 100000;  // 0x1017
-  double substep_s = 1e-4;       // servo loop period of the simulation
+  double substep_s = 1e-4;                     // servo loop period of the simulation
 };
 
 class SimulatedDrive {

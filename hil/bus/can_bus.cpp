@@ -4,12 +4,18 @@ namespace hri::bus {
 
 const char* toString(BusStatus s) {
   switch (s) {
-    case BusStatus::kOk: return "ok";
-    case BusStatus::kTimeout: return "timeout";
-    case BusStatus::kBusOff: return "bus off";
-    case BusStatus::kQueueFull: return "queue full";
-    case BusStatus::kError: return "error";
-    case BusStatus::kUnsupported: return "unsupported";
+    case BusStatus::kOk:
+      return "ok";
+    case BusStatus::kTimeout:
+      return "timeout";
+    case BusStatus::kBusOff:
+      return "bus off";
+    case BusStatus::kQueueFull:
+      return "queue full";
+    case BusStatus::kError:
+      return "error";
+    case BusStatus::kUnsupported:
+      return "unsupported";
   }
   return "?";
 }

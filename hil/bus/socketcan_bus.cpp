@@ -24,7 +24,8 @@ bool SocketCanBus::open(const std::string& ifname, bool fd, std::string* error) 
     fd_ = -1;
     return false;
   };
-  if (ifname.empty() || ifname.size() >= IFNAMSIZ) return fail("bad interface name '" + ifname + "'");
+  if (ifname.empty() || ifname.size() >= IFNAMSIZ)
+    return fail("bad interface name '" + ifname + "'");
   fd_ = ::socket(PF_CAN, SOCK_RAW, CAN_RAW);
   if (fd_ < 0) {
     const int e = errno;
@@ -43,7 +44,8 @@ bool SocketCanBus::open(const std::string& ifname, bool fd, std::string* error) 
   if (fd) {
     const int on = 1;
     if (::setsockopt(fd_, SOL_CAN_RAW, CAN_RAW_FD_FRAMES, &on, sizeof on) < 0) {
-      return fail("interface '" + ifname + "' does not take CAN FD frames: " + std::strerror(errno));
+      return fail("interface '" + ifname +
+                  "' does not take CAN FD frames: " + std::strerror(errno));
     }
   }
   sockaddr_can addr{};

@@ -15,16 +15,16 @@
 namespace hri::harness {
 
 struct ClosedLoopConfig {
-  std::uint32_t period_us = 4000;     // executor / bus cycle (250 Hz)
-  std::uint32_t replan_us = 100000;   // a new plan every 0.1 s
-  std::uint32_t lead_us = 12000;      // plans start this long after they are made
+  std::uint32_t period_us = 4000;    // executor / bus cycle (250 Hz)
+  std::uint32_t replan_us = 100000;  // a new plan every 0.1 s
+  std::uint32_t lead_us = 12000;     // plans start this long after they are made
   std::uint64_t t0_us = 1000000;
   bus::FaultInjection host_faults{};
   bus::FaultInjection arm_faults{};
   HostPlanLinkConfig link{};
   firmware::ExecutorNodeConfig node{};
   armsim::ArmModel arm{};
-  std::string log_path;               // candump log of both buses, empty: none
+  std::string log_path;  // candump log of both buses, empty: none
 };
 
 class ClosedLoop {
@@ -40,7 +40,10 @@ class ClosedLoop {
 
   std::uint64_t now() const { return now_; }
   bool planning() const { return planning_; }
-  void stopPlanning() { planning_ = false; stopped_ = true; }
+  void stopPlanning() {
+    planning_ = false;
+    stopped_ = true;
+  }
   firmware::ExecutorNode& node() { return node_; }
   armsim::SimulatedArm& arm() { return arm_; }
   HostPlanLink& link() { return link_; }

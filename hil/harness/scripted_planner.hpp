@@ -18,8 +18,8 @@ struct ScriptedPlannerConfig {
   int steps = 10;
   std::uint32_t dt_us = 100000;
   int brake_steps = 3;
-  std::uint64_t t0_us = 0;             // nominal motion starts here
-  double stop_after_s = 1e9;           // stop producing plans after this (plan loss on purpose)
+  std::uint64_t t0_us = 0;    // nominal motion starts here
+  double stop_after_s = 1e9;  // stop producing plans after this (plan loss on purpose)
   JointLimits limits = JointLimits::frankaPanda();
 };
 

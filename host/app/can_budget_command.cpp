@@ -22,7 +22,9 @@ int runCanBudget(int argc, char** argv) {
   cli.add_option("--buses", c.buses, "arm buses, drives split evenly")
       ->check(CLI::Range(1, 7))
       ->capture_default_str();
-  cli.add_option("--drives", c.drives, "number of drives")->check(CLI::Range(1, 127))->capture_default_str();
+  cli.add_option("--drives", c.drives, "number of drives")
+      ->check(CLI::Range(1, 127))
+      ->capture_default_str();
   cli.add_option("--bitrate", c.nominal_bps, "nominal bit rate, bit/s")
       ->check(CLI::Range(10e3, 1e6))
       ->capture_default_str();
@@ -33,7 +35,9 @@ int runCanBudget(int argc, char** argv) {
                  "plans per second sharing the busiest bus (0: plans on a separate host bus)")
       ->check(CLI::Range(0.0, 1000.0))
       ->capture_default_str();
-  cli.add_option("--plan-steps", c.plan_steps, "steps per plan")->check(CLI::Range(1, 20))->capture_default_str();
+  cli.add_option("--plan-steps", c.plan_steps, "steps per plan")
+      ->check(CLI::Range(1, 20))
+      ->capture_default_str();
   cli.add_option("--plan-copies", c.plan_copies, "times each plan is sent")
       ->check(CLI::Range(1, 5))
       ->capture_default_str();

@@ -54,7 +54,8 @@ int runLoopback(const Options& o, const ExecutorFileConfig& fc, std::uint64_t pe
     loop->tick();
     const ExecutorOutput& out = loop->node().lastOutput();
     if (out.mode == ExecutorMode::kTracking) {
-      max_err = std::fmax(max_err, (loop->arm().positions() - out.reference.q).cwiseAbs().maxCoeff());
+      max_err =
+          std::fmax(max_err, (loop->arm().positions() - out.reference.q).cwiseAbs().maxCoeff());
     }
     return true;
   });
@@ -114,18 +115,21 @@ int runSocketCan(const Options& o, const ExecutorFileConfig& fc, std::uint64_t p
 }  // namespace
 
 int runExecutorMain(int argc, char** argv) {
-  CLI::App app{"hri-executor: the joint-velocity executor (plans from the host bus, CiA 402 drives "
-               "on the arm bus)"};
+  CLI::App app{
+      "hri-executor: the joint-velocity executor (plans from the host bus, CiA 402 drives "
+      "on the arm bus)"};
   Options o;
   app.add_option("--host-bus", o.host_bus, "SocketCAN interface carrying plans (e.g. can0)");
-  app.add_option("--arm-bus", o.arm_bus, "SocketCAN interface of the drives (may equal --host-bus)");
+  app.add_option("--arm-bus", o.arm_bus,
+                 "SocketCAN interface of the drives (may equal --host-bus)");
   app.add_option("--bus", o.bus, "'loopback': in-process simulated drives and scripted planner")
       ->check(CLI::IsMember({"loopback"}));
   app.add_option("--rate", o.rate_hz, "executor / bus cycle rate in Hz (default 250)")
       ->check(CLI::Range(1.0, 10000.0));
   app.add_option("--config", o.config, "key = value configuration file");
-  app.add_option("--duration", o.duration_s, "stop after this many seconds (default: run forever; "
-                                             "loopback: 5 s)")
+  app.add_option("--duration", o.duration_s,
+                 "stop after this many seconds (default: run forever; "
+                 "loopback: 5 s)")
       ->check(CLI::Range(0.0, 1e7));
   app.add_flag("--fd", o.fd, "use CAN FD frames");
   app.add_option("--rt-priority", o.rt_priority, "SCHED_FIFO priority, 0 = do not ask")

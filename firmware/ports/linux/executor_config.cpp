@@ -41,9 +41,7 @@ bool parseExecutorConfig(const std::string& text, ExecutorFileConfig& out, std::
     if (value.empty() || end == nullptr || *end != '\0' || !std::isfinite(v)) {
       return fail("value of '" + key + "' is not a finite number: '" + value + "'");
     }
-    auto positive = [&](double lo, double hi) {
-      return v >= lo && v <= hi;
-    };
+    auto positive = [&](double lo, double hi) { return v >= lo && v <= hi; };
     if (key == "rate_hz") {
       if (!positive(1, 10000)) return fail("rate_hz must be in 1..10000");
       c.rate_hz = v;

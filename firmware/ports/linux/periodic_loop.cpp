@@ -53,7 +53,9 @@ void sleepUntilNs(std::int64_t deadline_ns) {
 }
 }  // namespace detail
 
-std::uint64_t monotonicNowUs() { return static_cast<std::uint64_t>(detail::monotonicNs() / 1000); }
+std::uint64_t monotonicNowUs() {
+  return static_cast<std::uint64_t>(detail::monotonicNs() / 1000);
+}
 
 void JitterStats::add(std::int64_t latency_ns, bool missed) {
   if (latency_ns < 0) latency_ns = 0;

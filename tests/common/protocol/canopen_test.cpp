@@ -25,7 +25,9 @@ TEST(CanOpenGolden, Nmt) {
   EXPECT_EQ(wire(makeNmt(NmtCommand::kStart, 0)), "000#0100");
   EXPECT_EQ(wire(makeNmt(NmtCommand::kResetCommunication, 5)), "000#8205");
 }
-TEST(CanOpenGolden, Sync) { EXPECT_EQ(wire(makeSync()), "080#"); }
+TEST(CanOpenGolden, Sync) {
+  EXPECT_EQ(wire(makeSync()), "080#");
+}
 TEST(CanOpenGolden, Heartbeat) {
   EXPECT_EQ(wire(makeHeartbeat(3, NmtState::kOperational)), "703#05");
   EXPECT_EQ(wire(makeHeartbeat(7, NmtState::kBootUp)), "707#00");
@@ -45,7 +47,9 @@ TEST(CanOpenGolden, Rpdo1ControlwordAndTargetVelocity) {
 TEST(CanOpenGolden, Tpdo1StatuswordAndPosition) {
   EXPECT_EQ(wire(makeTpdo1(4, {0x0237, -2})), "184#3702FEFFFFFF");
 }
-TEST(CanOpenGolden, Tpdo2Velocity) { EXPECT_EQ(wire(makeTpdo2(6, 256)), "286#00010000"); }
+TEST(CanOpenGolden, Tpdo2Velocity) {
+  EXPECT_EQ(wire(makeTpdo2(6, 256)), "286#00010000");
+}
 TEST(CanOpenGolden, ExecutorStatusAndCommand) {
   protocol::ExecutorStatus s{1, 0x08, 0x1234, 0xBEEF};
   EXPECT_EQ(wire(protocol::makeExecutorStatus(s, 5)), "190#CD0501083412EFBE");

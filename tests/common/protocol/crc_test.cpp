@@ -7,7 +7,9 @@ namespace {
 
 const std::uint8_t kCheck[] = {'1', '2', '3', '4', '5', '6', '7', '8', '9'};
 
-TEST(Crc, Crc8J1850MatchesTheCatalogueCheckValue) { EXPECT_EQ(crc8J1850(kCheck, 9), 0x4B); }
+TEST(Crc, Crc8J1850MatchesTheCatalogueCheckValue) {
+  EXPECT_EQ(crc8J1850(kCheck, 9), 0x4B);
+}
 
 TEST(Crc, Crc16CcittFalseMatchesTheCatalogueCheckValue) {
   EXPECT_EQ(crc16Ccitt(kCheck, 9), 0x29B1);

@@ -39,7 +39,8 @@ class ExecutorNodeTest : public ::testing::Test {
       while (host.pop(f)) {
         std::uint8_t n;
         canopen::Emcy e;
-        if (canopen::parseEmcy(f, n, e) && n == protocol::kExecutorNode) emcy.push_back(e.error_code);
+        if (canopen::parseEmcy(f, n, e) && n == protocol::kExecutorNode)
+          emcy.push_back(e.error_code);
         protocol::ExecutorStatus s;
         if (protocol::parseExecutorStatus(f, s)) ++status_frames;
       }
@@ -79,7 +80,7 @@ TEST_F(ExecutorNodeTest, AcceptsAPlanFromFramesAndCommandsTheDrives) {
   ASSERT_TRUE(canopen::parseRpdo1(arm[0], n, c));
   EXPECT_EQ(c.controlword, canopen::kCwEnableOperation);
   EXPECT_GT(c.target_velocity, 100000);  // 0.1 rad/s and more after 0.16 s at 1 rad/s^2
-  EXPECT_EQ(status_frames, 20);  // every 10 ms for 200 ms
+  EXPECT_EQ(status_frames, 20);          // every 10 ms for 200 ms
 }
 
 TEST_F(ExecutorNodeTest, DriveFaultQuickStopsAllDrivesAndSendsEmcy) {

@@ -179,9 +179,9 @@ TEST_F(ExecutorTest, VelocityAndAccelerationLimitsBoundTheCommand) {
     const ExecutorOutput out = step(time);
     EXPECT_TRUE((out.qd_command.array().abs() <= cfg.limits.qd_max.array() * 0.1 + 1e-12).all());
   }
-  EXPECT_EQ(exec.submitPlan(restEndingPlan(2, p.endTimeUs(), arm.q, 2.0), p.endTimeUs(), arm.q,
-                            arm.qd),
-            PlanVerdict::kVelocityLimit);
+  EXPECT_EQ(
+      exec.submitPlan(restEndingPlan(2, p.endTimeUs(), arm.q, 2.0), p.endTimeUs(), arm.q, arm.qd),
+      PlanVerdict::kVelocityLimit);
 }
 
 TEST_F(ExecutorTest, QuickStopLatchesRefusesPlansAndRampsToZero) {

@@ -8,9 +8,10 @@ namespace {
 TEST(ExecutorConfig, ParsesKnownKeysWithComments) {
   ExecutorFileConfig c;
   std::string error;
-  ASSERT_TRUE(parseExecutorConfig("# executor\nrate_hz = 500\nvelocity_scale=0.5  # half\n"
-                                  "plan_timeout_ms = 250\nfirst_node = 11\n",
-                                  c, &error))
+  ASSERT_TRUE(
+      parseExecutorConfig("# executor\nrate_hz = 500\nvelocity_scale=0.5  # half\n"
+                          "plan_timeout_ms = 250\nfirst_node = 11\n",
+                          c, &error))
       << error;
   EXPECT_EQ(c.rate_hz, 500);
   EXPECT_EQ(c.node.executor.velocity_scale, 0.5);

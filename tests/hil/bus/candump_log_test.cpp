@@ -27,7 +27,8 @@ TEST(Candump, FormatsClassicAndFdLikeCandump) {
   fd.brs = true;
   fd.len = 12;
   fd.data[11] = 0xAB;
-  EXPECT_EQ(formatCandump(1000000, "can1", fd), "(0000000001.000000) can1 4C0##10000000000000000000000AB");
+  EXPECT_EQ(formatCandump(1000000, "can1", fd),
+            "(0000000001.000000) can1 4C0##10000000000000000000000AB");
 }
 
 TEST(Candump, ParsesWhatItWritesAndRejectsMalformedLines) {

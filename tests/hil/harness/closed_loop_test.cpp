@@ -51,16 +51,18 @@ Tracking run(ClosedLoop& loop, const ScriptedPlanner& planner, std::uint64_t unt
     if (loop.now() < 1500000) continue;  // start-up
     const JointVector q = loop.arm().positions();
     if (out.mode == firmware::ExecutorMode::kTracking) {
-      t.max_vs_reference = std::fmax(t.max_vs_reference, (q - out.reference.q).cwiseAbs().maxCoeff());
+      t.max_vs_reference =
+          std::fmax(t.max_vs_reference, (q - out.reference.q).cwiseAbs().maxCoeff());
     }
     t.max_vs_nominal =
         std::fmax(t.max_vs_nominal, (q - planner.nominal(loop.now()).q).cwiseAbs().maxCoeff());
   }
   // Figures for docs/firmware.md.
-  std::printf("[ figures  ] max |q - q_ref| = %.2e rad, max |q - q_nominal| = %.2e rad, "
-              "plans sent %u, accepted %u\n",
-              t.max_vs_reference, t.max_vs_nominal, loop.plansSent(),
-              loop.node().executor().counters().accepted);
+  std::printf(
+      "[ figures  ] max |q - q_ref| = %.2e rad, max |q - q_nominal| = %.2e rad, "
+      "plans sent %u, accepted %u\n",
+      t.max_vs_reference, t.max_vs_nominal, loop.plansSent(),
+      loop.node().executor().counters().accepted);
   return t;
 }
 
@@ -152,8 +154,7 @@ TEST(ClosedLoop, DriveFaultQuickStopsEveryJoint) {
                        : s == canopen::DriveState::kSwitchOnDisabled)
         << j << " " << canopen::toString(s);
   }
-  EXPECT_EQ(loop.link().lastEmcyCode() == protocol::kEmcyDriveFault ||
-                loop.link().emcyCount() > 0,
+  EXPECT_EQ(loop.link().lastEmcyCode() == protocol::kEmcyDriveFault || loop.link().emcyCount() > 0,
             true);
 }
 

@@ -16,23 +16,23 @@ FrameBits classicFrameBits(int data_bytes, bool worst_case_stuffing);
 FrameBits fdFrameBits(int data_bytes, bool worst_case_stuffing);  // rounds up to a valid FD length
 
 struct BusBudgetConfig {
-  double cycle_hz = 250;        // SYNC / PDO cycle
-  int buses = 1;                // arm buses; drives split as evenly as possible
+  double cycle_hz = 250;  // SYNC / PDO cycle
+  int buses = 1;          // arm buses; drives split as evenly as possible
   bool fd = false;
   int drives = 7;
   double nominal_bps = 1e6;
-  double data_bps = 5e6;        // FD data phase
-  double heartbeat_hz = 10;     // per drive (producer time 100 ms)
-  double plan_hz = 0;           // plans sharing bus 0 (0: plans on a separate host bus)
+  double data_bps = 5e6;     // FD data phase
+  double heartbeat_hz = 10;  // per drive (producer time 100 ms)
+  double plan_hz = 0;        // plans sharing bus 0 (0: plans on a separate host bus)
   int plan_steps = 10;
   int plan_copies = 1;
 };
 struct BusBudget {
-  double worst_load = 0;        // of the busiest bus, 0..1+
-  double nominal_load = 0;      // without stuff bits
+  double worst_load = 0;    // of the busiest bus, 0..1+
+  double nominal_load = 0;  // without stuff bits
   int drives_on_busiest = 0;
-  double cycle_bits_worst = 0;  // bits-equivalent at the nominal rate per cycle on the busiest bus
-  double frames_per_second = 0; // busiest bus
+  double cycle_bits_worst = 0;   // bits-equivalent at the nominal rate per cycle on the busiest bus
+  double frames_per_second = 0;  // busiest bus
 };
 // Per cycle on each bus: one SYNC (0 bytes), per drive one RPDO1 (6 bytes), one TPDO1 (6 bytes)
 // and, classic only, one TPDO2 (4 bytes); with FD the feedback is one 10 -> 12 byte TPDO.

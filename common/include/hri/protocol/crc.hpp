@@ -1,6 +1,7 @@
 #pragma once
 // CRCs of the plan protocol (docs/protocol.md):
-//  - CRC-8/SAE-J1850 per frame (poly 0x1D, init 0xFF, no reflection, xorout 0xFF; check("123456789")
+//  - CRC-8/SAE-J1850 per frame (poly 0x1D, init 0xFF, no reflection, xorout 0xFF;
+//  check("123456789")
 //    = 0x4B), the CRC of AUTOSAR E2E profile 1.
 //  - CRC-16/CCITT-FALSE over a whole plan (poly 0x1021, init 0xFFFF, no reflection, xorout 0;
 //    check = 0x29B1).

@@ -24,7 +24,8 @@
 
 namespace hri::protocol {
 
-inline constexpr std::uint32_t kPlanBaseId = 0x4C0;  // ..0x4FF: TPDO4 ids of unused nodes 0x40..0x7F
+inline constexpr std::uint32_t kPlanBaseId =
+    0x4C0;  // ..0x4FF: TPDO4 ids of unused nodes 0x40..0x7F
 inline constexpr std::uint8_t kPlanVersion = 1;
 inline constexpr std::size_t kPlanHeaderBytes = 18;
 inline constexpr std::size_t kMaxPlanPayload = 76 + 14 * kMaxPlanSteps;  // 356
@@ -35,8 +36,12 @@ inline constexpr double kAccelerationLsb = 1e-3;  // rad/s^2
 
 enum class FrameFormat : std::uint8_t { kClassic, kFd };
 
-constexpr std::size_t planPayloadBytes(int steps) { return 76 + 14 * static_cast<std::size_t>(steps); }
-constexpr std::size_t chunkBytes(FrameFormat f) { return f == FrameFormat::kFd ? 62 : 6; }
+constexpr std::size_t planPayloadBytes(int steps) {
+  return 76 + 14 * static_cast<std::size_t>(steps);
+}
+constexpr std::size_t chunkBytes(FrameFormat f) {
+  return f == FrameFormat::kFd ? 62 : 6;
+}
 constexpr std::size_t planFrameCount(int steps, FrameFormat f) {
   return (planPayloadBytes(steps) + chunkBytes(f) - 1) / chunkBytes(f);
 }
@@ -58,8 +63,15 @@ EncodeStatus encodePlan(const JointPlan& plan, FrameFormat format, std::uint8_t 
 // Payload level (used by the encoder, the reassembler and tests).
 EncodeStatus serializePlan(const JointPlan& plan, std::uint8_t* out, std::size_t& len,
                            JointPlan* sent);
-enum class DecodeStatus : std::uint8_t { kOk, kTooShort, kBadVersion, kBadSteps, kBadLength,
-                                          kBadCrc, kBadDt };
+enum class DecodeStatus : std::uint8_t {
+  kOk,
+  kTooShort,
+  kBadVersion,
+  kBadSteps,
+  kBadLength,
+  kBadCrc,
+  kBadDt
+};
 const char* toString(DecodeStatus s);
 DecodeStatus deserializePlan(const std::uint8_t* in, std::size_t len, JointPlan& out);
 
@@ -70,13 +82,13 @@ bool frameCrcOk(const CanFrame& f);
 
 struct ReassemblyCounters {
   std::uint32_t frames = 0;
-  std::uint32_t crc_errors = 0;        // per-frame CRC-8
-  std::uint32_t format_errors = 0;     // wrong length / index beyond the plan
-  std::uint32_t conflicts = 0;         // same index, different content
-  std::uint32_t payload_errors = 0;    // CRC-16 or header of the complete payload
+  std::uint32_t crc_errors = 0;      // per-frame CRC-8
+  std::uint32_t format_errors = 0;   // wrong length / index beyond the plan
+  std::uint32_t conflicts = 0;       // same index, different content
+  std::uint32_t payload_errors = 0;  // CRC-16 or header of the complete payload
   std::uint32_t duplicates = 0;
   std::uint32_t completed = 0;
-  std::uint32_t abandoned = 0;         // incomplete plan evicted by newer frames
+  std::uint32_t abandoned = 0;  // incomplete plan evicted by newer frames
 };
 
 // Collects plan frames; a plan comes out only when every frame is present, each passed its CRC-8
@@ -102,7 +114,7 @@ class PlanReassembler {
     std::uint8_t base = 0;
     std::uint8_t chunk = 0;
     std::uint32_t touched = 0;
-    std::uint64_t received = 0;  // bit per frame index
+    std::uint64_t received = 0;                            // bit per frame index
     std::array<std::uint8_t, kMaxPlanFrames * 6> bytes{};  // classic: 64 x 6; FD: 6 x 62 fits
   };
   Slot* slotFor(std::uint8_t base, std::uint8_t chunk);
