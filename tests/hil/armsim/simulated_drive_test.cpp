@@ -58,8 +58,6 @@ TEST_F(DriveTest, VelocityServoTracksWithLagAndQuantisedFeedback) {
   enable();
   for (int i = 0; i < 300; ++i) cycle(canopen::kCwEnableOperation, 1.0);
   EXPECT_NEAR(drive.velocity(), 1.0, 1e-3);  // settled after 0.3 s
-  SimulatedDrive fresh;
-  fresh.init(3, DriveModel{}, 0.0);
   // One step after a step change the drive has not yet reached the target (motor lag).
   out.clear();
   cycle(canopen::kCwEnableOperation, 0.0);
