@@ -2,3 +2,4 @@
 # Libraries first (in data-flow order), the hri CLI last.
 add_library(hri_host_includes INTERFACE)
 target_include_directories(hri_host_includes INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
+add_subdirectory(perception)

@@ -1,0 +1,205 @@
+#include "perception/camera_calibration.hpp"
+
+#include <cmath>
+#include <filesystem>
+
+#include <Eigen/LU>
+#include <opencv2/core/eigen.hpp>
+
+namespace hri::perception {
+
+namespace {
+
+bool allFinite(const cv::Mat& m) {
+  return cv::checkRange(m, true, nullptr, -1e12, 1e12);
+}
+
+Status validateIntrinsics(const CameraIntrinsics& in, const std::string& prefix) {
+  if (in.width <= 0 || in.height <= 0 || in.width > 16384 || in.height > 16384) {
+    return Status::failure(prefix + "image_width/image_height must be in 1..16384, got " +
+                           std::to_string(in.width) + "x" + std::to_string(in.height));
+  }
+  const cv::Mat k(in.camera_matrix);
+  if (!allFinite(k)) return Status::failure(prefix + "camera_matrix has non-finite entries");
+  if (!(in.fx() > 0.0) || !(in.fy() > 0.0)) {
+    return Status::failure(prefix + "camera_matrix must have positive focal lengths fx, fy");
+  }
+  if (in.camera_matrix(1, 0) != 0.0 || in.camera_matrix(2, 0) != 0.0 ||
+      in.camera_matrix(2, 1) != 0.0 || in.camera_matrix(2, 2) != 1.0) {
+    return Status::failure(prefix + "camera_matrix must be [fx s cx; 0 fy cy; 0 0 1]");
+  }
+  if (in.cx() < 0.0 || in.cx() > in.width || in.cy() < 0.0 || in.cy() > in.height) {
+    return Status::failure(prefix + "camera_matrix principal point lies outside the image");
+  }
+  const int n = static_cast<int>(in.distortion.total());
+  if (!in.distortion.empty()) {
+    if (in.distortion.type() != CV_64F || (in.distortion.rows != 1 && in.distortion.cols != 1)) {
+      return Status::failure(prefix + "distortion_coefficients must be a 1xN double matrix");
+    }
+    if (n != 4 && n != 5 && n != 8 && n != 12 && n != 14) {
+      return Status::failure(prefix + "distortion_coefficients must have 4, 5, 8, 12 or 14 " +
+                             "entries, got " + std::to_string(n));
+    }
+    if (!allFinite(in.distortion)) {
+      return Status::failure(prefix + "distortion_coefficients has non-finite entries");
+    }
+  }
+  return Status::success();
+}
+
+Status readIntrinsics(const cv::FileStorage& fs, const std::string& prefix, CameraIntrinsics& out) {
+  cv::Mat k;
+  fs[prefix + "camera_matrix"] >> k;
+  if (k.empty()) return Status::failure("missing key '" + prefix + "camera_matrix'");
+  if (k.rows != 3 || k.cols != 3) {
+    return Status::failure("'" + prefix + "camera_matrix' must be 3x3, got " +
+                           std::to_string(k.rows) + "x" + std::to_string(k.cols));
+  }
+  k.convertTo(k, CV_64F);
+  out.camera_matrix = cv::Matx33d(k);
+  cv::Mat d;
+  fs[prefix + "distortion_coefficients"] >> d;
+  if (d.empty()) {
+    out.distortion = cv::Mat::zeros(1, 5, CV_64F);
+  } else {
+    d.convertTo(d, CV_64F);
+    out.distortion = d.reshape(1, 1).clone();
+  }
+  const cv::FileNode w = fs[prefix + "image_width"];
+  const cv::FileNode h = fs[prefix + "image_height"];
+  if (w.empty() || !w.isInt()) {
+    return Status::failure("missing or non-integer key '" + prefix + "image_width'");
+  }
+  if (h.empty() || !h.isInt()) {
+    return Status::failure("missing or non-integer key '" + prefix + "image_height'");
+  }
+  out.width = static_cast<int>(w);
+  out.height = static_cast<int>(h);
+  return Status::success();
+}
+
+Status readTransform(const cv::FileStorage& fs, const std::string& key, bool required,
+                     Eigen::Matrix4d& out) {
+  cv::Mat t;
+  fs[key] >> t;
+  if (t.empty()) {
+    if (required) return Status::failure("missing key '" + key + "' (4x4 transform)");
+    return Status::success();
+  }
+  if (t.rows != 4 || t.cols != 4) {
+    return Status::failure("'" + key + "' must be 4x4, got " + std::to_string(t.rows) + "x" +
+                           std::to_string(t.cols));
+  }
+  t.convertTo(t, CV_64F);
+  cv::cv2eigen(t, out);
+  return validateRigidTransform(out, key);
+}
+
+void writeIntrinsics(cv::FileStorage& fs, const std::string& prefix, const CameraIntrinsics& in) {
+  fs << prefix + "camera_matrix" << cv::Mat(in.camera_matrix);
+  fs << prefix + "distortion_coefficients" << in.distortion;
+  fs << prefix + "image_width" << in.width;
+  fs << prefix + "image_height" << in.height;
+}
+
+}  // namespace
+
+CameraIntrinsics pinholeIntrinsics(int width, int height, double fx, double fy, double cx,
+                                   double cy) {
+  CameraIntrinsics in;
+  in.camera_matrix = cv::Matx33d(fx, 0, cx, 0, fy, cy, 0, 0, 1);
+  in.distortion = cv::Mat::zeros(1, 5, CV_64F);
+  in.width = width;
+  in.height = height;
+  return in;
+}
+
+Status validateRigidTransform(const Eigen::Matrix4d& transform, const std::string& name) {
+  if (!transform.allFinite()) return Status::failure("'" + name + "' has non-finite entries");
+  if (transform.row(3) != Eigen::RowVector4d(0, 0, 0, 1)) {
+    return Status::failure("'" + name + "' last row must be [0 0 0 1]");
+  }
+  const Eigen::Matrix3d r = transform.topLeftCorner<3, 3>();
+  if ((r.transpose() * r - Eigen::Matrix3d::Identity()).norm() > 1e-4 ||
+      std::abs(r.determinant() - 1.0) > 1e-4) {
+    return Status::failure("'" + name + "' rotation part is not a proper rotation (R^T R != I " +
+                           "or det(R) != 1)");
+  }
+  return Status::success();
+}
+
+Status validateCalibration(const CameraCalibration& c) {
+  if (Status s = validateIntrinsics(c.colour, ""); !s.ok()) return s;
+  if (c.depth) {
+    if (Status s = validateIntrinsics(*c.depth, "depth_"); !s.ok()) return s;
+  }
+  if (Status s = validateRigidTransform(c.camera_to_base, "camera_to_base"); !s.ok()) return s;
+  if (Status s = validateRigidTransform(c.depth_to_colour, "depth_to_colour"); !s.ok()) return s;
+  if (!(c.depth_scale > 0.0) || c.depth_scale > 1.0) {
+    return Status::failure("depth_scale must be in (0, 1] metres per unit");
+  }
+  return Status::success();
+}
+
+Status loadCalibration(const std::string& path, CameraCalibration& calibration) {
+  if (!std::filesystem::is_regular_file(path)) {
+    return Status::failure("calibration file '" + path + "' does not exist");
+  }
+  CameraCalibration c;
+  try {
+    cv::FileStorage fs(path, cv::FileStorage::READ);
+    if (!fs.isOpened()) return Status::failure("cannot open calibration file '" + path + "'");
+    if (Status s = readIntrinsics(fs, "", c.colour); !s.ok()) {
+      return Status::failure(path + ": " + s.message());
+    }
+    if (!fs["depth_camera_matrix"].empty()) {
+      CameraIntrinsics d;
+      if (Status s = readIntrinsics(fs, "depth_", d); !s.ok()) {
+        return Status::failure(path + ": " + s.message());
+      }
+      c.depth = d;
+    }
+    if (Status s = readTransform(fs, "camera_to_base", true, c.camera_to_base); !s.ok()) {
+      return Status::failure(path + ": " + s.message());
+    }
+    if (Status s = readTransform(fs, "depth_to_colour", false, c.depth_to_colour); !s.ok()) {
+      return Status::failure(path + ": " + s.message());
+    }
+    const cv::FileNode scale = fs["depth_scale"];
+    if (!scale.empty()) {
+      if (!scale.isReal() && !scale.isInt()) {
+        return Status::failure(path + ": 'depth_scale' must be a number");
+      }
+      c.depth_scale = static_cast<double>(scale);
+    }
+  } catch (const cv::Exception& e) {
+    return Status::failure("calibration file '" + path +
+                           "' is not valid OpenCV FileStorage: " + e.err);
+  }
+  if (Status s = validateCalibration(c); !s.ok()) return Status::failure(path + ": " + s.message());
+  calibration = c;
+  return Status::success();
+}
+
+Status saveCalibration(const std::string& path, const CameraCalibration& c) {
+  if (Status s = validateCalibration(c); !s.ok()) return s;
+  try {
+    cv::FileStorage fs(path, cv::FileStorage::WRITE);
+    if (!fs.isOpened()) return Status::failure("cannot write calibration file '" + path + "'");
+    writeIntrinsics(fs, "", c.colour);
+    cv::Mat t;
+    cv::eigen2cv(c.camera_to_base, t);
+    fs << "camera_to_base" << t;
+    fs << "depth_scale" << c.depth_scale;
+    if (c.depth) {
+      writeIntrinsics(fs, "depth_", *c.depth);
+      cv::eigen2cv(c.depth_to_colour, t);
+      fs << "depth_to_colour" << t;
+    }
+  } catch (const cv::Exception& e) {
+    return Status::failure("cannot write calibration file '" + path + "': " + e.err);
+  }
+  return Status::success();
+}
+
+}  // namespace hri::perception
