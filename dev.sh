@@ -12,7 +12,7 @@ PACKAGES=(
   libeigen3-dev libgtest-dev libgmock-dev libbenchmark-dev
   libcli11-dev nlohmann-json3-dev libyaml-cpp-dev
   libccd-dev liburdfdom-dev libtinyxml2-dev
-  libopencv-dev libopencv-contrib-dev
+  libopencv-dev libopencv-contrib-dev libopenni2-dev
   clang libclang-rt-14-dev clang-format
 )
 

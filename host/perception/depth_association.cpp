@@ -104,22 +104,35 @@ void registerDepthToColour(const cv::Mat& depth, const CameraIntrinsics& depth_i
   cv::projectPoints(points, cv::Vec3d(0, 0, 0), cv::Vec3d(0, 0, 0),
                     cv::Mat(colour_intrinsics.camera_matrix), colour_intrinsics.distortion,
                     projected);
-  const int s = std::max(1, splat);
+  // Pass 1: each point to its nearest colour pixel, nearest surface wins (z-buffer).
   for (std::size_t i = 0; i < projected.size(); ++i) {
-    // Block of s x s pixels whose centres are nearest the projected point.
+    const int u = static_cast<int>(std::lround(projected[i].x));
+    const int v = static_cast<int>(std::lround(projected[i].y));
+    if (u < 0 || v < 0 || u >= registered.cols || v >= registered.rows) continue;
+    std::uint16_t& out = registered.at<std::uint16_t>(v, u);
+    if (out == 0 || values[i] < out) out = values[i];
+  }
+  if (splat <= 1) return;
+  // Pass 2: close the gaps (colour finer than depth) from the splat x splat block around each
+  // point, only where pass 1 left nothing, so surfaces are not biased towards the nearest.
+  cv::Mat filled = registered.clone();
+  const int s = splat;
+  for (std::size_t i = 0; i < projected.size(); ++i) {
     const int u0 = static_cast<int>(std::floor(projected[i].x + 0.5f - (s - 1) * 0.5f));
     const int v0 = static_cast<int>(std::floor(projected[i].y + 0.5f - (s - 1) * 0.5f));
     for (int dv = 0; dv < s; ++dv) {
       const int v = v0 + dv;
       if (v < 0 || v >= registered.rows) continue;
-      std::uint16_t* row = registered.ptr<std::uint16_t>(v);
+      const std::uint16_t* first = registered.ptr<std::uint16_t>(v);
+      std::uint16_t* row = filled.ptr<std::uint16_t>(v);
       for (int du = 0; du < s; ++du) {
         const int u = u0 + du;
-        if (u < 0 || u >= registered.cols) continue;
+        if (u < 0 || u >= registered.cols || first[u] != 0) continue;
         if (row[u] == 0 || values[i] < row[u]) row[u] = values[i];
       }
     }
   }
+  registered = filled;
 }
 
 }  // namespace hri::perception

@@ -29,7 +29,8 @@ HandDetection2D GloveHandDetector::detect(const cv::Mat& bgr, double t) {
     if (area < config_.min_area_px || area <= best_area) continue;
     if (gated) {
       const cv::Point2d c(centroids_.at<double>(i, 0), centroids_.at<double>(i, 1));
-      if (cv::norm(c - last_pixel_) > config_.gate_radius_px) continue;
+      const double gate = config_.gate_radius_px + config_.gate_growth_px_per_s * (t - last_t_);
+      if (cv::norm(c - last_pixel_) > gate) continue;
     }
     best = i;
     best_area = area;

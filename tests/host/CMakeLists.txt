@@ -1,1 +1,2 @@
 # One add_subdirectory per host module under test.
+add_subdirectory(perception)
