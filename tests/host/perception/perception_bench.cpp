@@ -3,6 +3,8 @@
 //   build/release/bin/hri_perception_bench --benchmark_min_time=2
 #include <benchmark/benchmark.h>
 
+#include <opencv2/core/utility.hpp>
+
 #include "perception/aruco_hand_detector.hpp"
 #include "perception/glove_hand_detector.hpp"
 #include "perception/hand_localizer.hpp"
@@ -84,4 +86,12 @@ BENCHMARK(BM_RenderFrame640x480)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace hri::perception
-BENCHMARK_MAIN();
+// One core: OpenCV's own worker threads off, so CPU time is all the work.
+int main(int argc, char** argv) {
+  cv::setNumThreads(1);
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}
