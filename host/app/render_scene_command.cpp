@@ -25,6 +25,7 @@ int runRenderScene(int argc, char** argv) {
   int width = 640;
   int height = 480;
   std::uint64_t seed = 1;
+  double correlated = -1.0;
   cli.add_option("--out", out,
                  "output folder (rgb/, depth/, rgb.txt, depth.txt, calibration.yml, "
                  "groundtruth_hand.csv)")
@@ -39,6 +40,10 @@ int runRenderScene(int argc, char** argv) {
   cli.add_option("--width", width, "image width")->check(CLI::Range(64, 4096));
   cli.add_option("--height", height, "image height")->check(CLI::Range(48, 4096));
   cli.add_option("--seed", seed, "noise seed");
+  cli.add_option("--correlated", correlated,
+                 "share of the depth noise variance that is spatially correlated (l515 default "
+                 "0.1)")
+      ->check(CLI::Range(0.0, 1.0));
   if (auto code = parseOrExit(cli, argc, argv)) return *code;
 
   SyntheticSceneConfig scene;
@@ -46,6 +51,7 @@ int runRenderScene(int argc, char** argv) {
   scene.appearance = hand == "glove" ? HandAppearance::kGlove : HandAppearance::kMarker;
   scene.noise = noise == "none" ? noiselessDepth() : l515DepthNoise();
   if (noise == "none") scene.colour_noise_sigma = 0.0;
+  if (correlated >= 0.0) scene.noise.correlated_variance_fraction = correlated;
   scene.seed = seed;
   std::vector<HandTrajectorySample> trajectory;
   if (!trajectory_file.empty()) {
