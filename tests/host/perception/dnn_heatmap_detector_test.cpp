@@ -135,3 +135,47 @@ TEST_F(TinyOnnxModel, LocalisesTheRenderedGlove) {
 
 }  // namespace
 }  // namespace hri::perception
+
+namespace hri::perception {
+namespace {
+
+// The Caffe path (as for OpenPose-hand): a weight-free prototxt whose max-pooling output serves as
+// three heatmaps (one per colour channel).
+TEST(DnnHeatmapDetector, LoadsACaffePrototxt) {
+  const std::string path = test::freshFolder("dnn_caffe") + "/tiny_pool.prototxt";
+  std::ofstream(path) << R"(name: "tiny_pool"
+input: "data"
+input_shape { dim: 1 dim: 3 dim: 240 dim: 320 }
+layer {
+  name: "pool" type: "Pooling" bottom: "data" top: "heatmaps"
+  pooling_param { pool: MAX kernel_size: 4 stride: 4 }
+}
+)";
+  DnnHeatmapDetector detector;
+  DnnHeatmapDetectorConfig config;
+  config.model_path = path;
+  config.peak_threshold = 0.5;
+  config.min_keypoints = 3;
+  const Status s = detector.init(config);
+  ASSERT_TRUE(s.ok()) << s.message();
+  cv::Mat img(240, 320, CV_8UC3, cv::Scalar(40, 40, 40));
+  const cv::Point2d spot(201.0, 77.0);
+  for (int r = 10; r >= 1; --r) {
+    cv::circle(img, spot, r, cv::Scalar::all(100 + 15 * (10 - r)), cv::FILLED);
+  }
+  const HandDetection2D d = detector.detect(img, 0.0);
+  ASSERT_TRUE(d.detected);
+  ASSERT_EQ(detector.keypoints().size(), 3u);
+  EXPECT_LT(cv::norm(d.pixel - spot), 2.5);
+  // A .caffemodel without its .prototxt is refused with a message.
+  const std::string weights = test::freshFolder("dnn_caffe_weights") + "/net.caffemodel";
+  std::ofstream(weights) << "x";
+  config.model_path = weights;
+  config.config_path = weights + ".prototxt";
+  const Status missing = detector.init(config);
+  ASSERT_FALSE(missing.ok());
+  EXPECT_NE(missing.message().find("prototxt"), std::string::npos) << missing.message();
+}
+
+}  // namespace
+}  // namespace hri::perception
