@@ -24,8 +24,13 @@ namespace hri::perception {
 
 enum class HandAppearance { kMarker, kGlove };
 
+// The default camera: 640x480 (or the given size), fx = fy = 600 * width / 640, no distortion,
+// 1.7 m in front of the robot base at 0.75 m height, looking at (0.4, 0, 0.1).
+CameraCalibration defaultSyntheticCalibration(int width = 640, int height = 480);
+
 struct SyntheticSceneConfig {
-  CameraCalibration calibration;  // colour camera (+ optional separate depth camera), pose
+  // Colour camera (+ optional separate depth camera) and its pose; default: see above.
+  CameraCalibration calibration = defaultSyntheticCalibration();
   HandAppearance appearance = HandAppearance::kMarker;
   int marker_id = 7;
   double marker_side_m = 0.07;  // black square; the white plate is 8/6 of it
@@ -35,10 +40,6 @@ struct SyntheticSceneConfig {
   double colour_noise_sigma = 2.0;  // grey levels
   std::uint64_t seed = 1;
 };
-
-// The default camera: 640x480 (or the given size), fx = fy = 600 * width / 640, no distortion,
-// 1.7 m in front of the robot base at 0.75 m height, looking at (0.4, 0, 0.1).
-CameraCalibration defaultSyntheticCalibration(int width = 640, int height = 480);
 
 // Rigid transform of a camera at `eye` looking at `target` (optical frame: x right, y down,
 // z forward), world up = +z.

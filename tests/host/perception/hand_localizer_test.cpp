@@ -157,3 +157,27 @@ TEST(ErrorStatistics, NearestRankPercentiles) {
 
 }  // namespace
 }  // namespace hri::perception
+
+namespace hri::perception {
+namespace {
+
+// The simulation's entry point with nothing but defaults: 640x480 L515-like camera, marker.
+TEST(SyntheticPerception, WorksStepByStepWithTheDefaultScene) {
+  SyntheticPerception perception;
+  ASSERT_TRUE(perception.init(SyntheticSceneConfig{}, std::make_unique<ArucoHandDetector>()).ok());
+  HandTrajectorySample s;
+  s.position = Eigen::Vector3d(0.9, 0.1, 0.35);  // over the table, 0.9 m from the camera
+  HandMeasurement m;
+  ASSERT_TRUE(perception.measure(s, m).ok());
+  ASSERT_TRUE(m.detected) << perception.localizer().lastMiss();
+  EXPECT_LT((m.position - s.position).norm(), 0.015);
+  EXPECT_EQ(perception.lastFrame().colour.size(), cv::Size(640, 480));
+  s.t = 1.0 / 30.0;
+  s.depth_dropout = true;
+  ASSERT_TRUE(perception.measure(s, m).ok());
+  EXPECT_FALSE(m.detected);
+  EXPECT_EQ(perception.localizer().lastMiss(), "no valid depth on the hand");
+}
+
+}  // namespace
+}  // namespace hri::perception
