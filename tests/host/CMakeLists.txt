@@ -1,4 +1,5 @@
 # One add_subdirectory per host module under test.
+add_subdirectory(perception)
 add_subdirectory(robot)
 add_subdirectory(prediction)
 add_subdirectory(planning)
