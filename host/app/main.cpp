@@ -8,6 +8,7 @@
 namespace hri::app {
 // One line per subcommand, defined in <name>_command.cpp.
 int runQp(int argc, char** argv);
+int runPredictEval(int argc, char** argv);
 }  // namespace hri::app
 
 namespace {
@@ -15,6 +16,8 @@ using hri::app::Command;
 constexpr Command kCommands[] = {
     {"qp", "solve QP files with our active-set solver (hri qp solve PATH... [--warm])",
      hri::app::runQp},
+    {"predict-eval", "score hand-motion predictors on recorded trajectories (ADE/FDE/p95 in mm)",
+     hri::app::runPredictEval},
 };
 
 void usage(std::FILE* out) {

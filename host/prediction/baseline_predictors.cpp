@@ -15,7 +15,7 @@ bool FilteredPredictorBase::ready(double dt, int steps, const Eigen::Vector3d* o
 bool ZeroVelocityPredictor::predict(double dt, int steps, Eigen::Vector3d* out) {
   if (!ready(dt, steps, out, 0.0)) return false;
   LineFit f;
-  if (!history_.fit(history_.lastValidTime(), kFitHalfwidthS, &f)) return false;
+  if (!history_.fit(history_.lastValidTime(), fit_halfwidth_s_, &f)) return false;
   for (int k = 0; k < steps; ++k) out[k] = f.position;
   return true;
 }
@@ -25,7 +25,7 @@ bool ConstantVelocityPredictor::predict(double dt, int steps, Eigen::Vector3d* o
   if (!ready(dt, steps, out, 0.1)) return false;
   const double t_ref = history_.lastValidTime();
   LineFit f;
-  if (!history_.fit(t_ref, kFitHalfwidthS, &f)) return false;
+  if (!history_.fit(t_ref, fit_halfwidth_s_, &f)) return false;
   const double t0 = history_.lastTime() - t_ref;
   for (int k = 0; k < steps; ++k) out[k] = f.position + f.velocity * (t0 + dt * (k + 1));
   return true;

@@ -31,17 +31,30 @@ class FilteredPredictorBase : public HandPredictor {
 // The hand stays where the filter says it is now.
 class ZeroVelocityPredictor final : public FilteredPredictorBase {
  public:
+  // Tuned on Human1: 0.1 s 9.08 mm, 0.2 s 8.92, 0.3 s 8.87, 0.5 s 8.95 ADE at 0.5 s.
   static constexpr double kFitHalfwidthS = 0.2;
+  explicit ZeroVelocityPredictor(double fit_halfwidth_s = kFitHalfwidthS)
+      : fit_halfwidth_s_(fit_halfwidth_s) {}
   const char* name() const override { return "zero"; }
   bool predict(double dt, int steps, Eigen::Vector3d* out) override;
+
+ private:
+  double fit_halfwidth_s_;
 };
 
 // Position and velocity from a robust line fit over the last kFitHalfwidthS, extrapolated.
 class ConstantVelocityPredictor final : public FilteredPredictorBase {
  public:
-  static constexpr double kFitHalfwidthS = 0.3;
+  // Tuned on the training person (Human1): 0.2 s 15.8 mm, 0.3 s 13.5, 0.5 s 11.5, 0.8 s 11.4
+  // ADE at 0.5 s; longer windows lag behind reaches.
+  static constexpr double kFitHalfwidthS = 0.5;
+  explicit ConstantVelocityPredictor(double fit_halfwidth_s = kFitHalfwidthS)
+      : fit_halfwidth_s_(fit_halfwidth_s) {}
   const char* name() const override { return "cv"; }
   bool predict(double dt, int steps, Eigen::Vector3d* out) override;
+
+ private:
+  double fit_halfwidth_s_;
 };
 
 // Worst-case reach mode: the hand stays at its filtered position but may be anywhere within
@@ -65,8 +78,9 @@ class ReachBoundPredictor final : public FilteredPredictorBase {
 class ConstantAccelerationKalmanPredictor final : public HandPredictor {
  public:
   struct Params {
-    double jerk_psd = 20.0;          // m^2/s^5, white-jerk spectral density
-    double measurement_sigma = 0.01;  // m
+    // Tuned on the training person (Human1) over jerk_psd 0.001..20, sigma 0.005..0.08.
+    double jerk_psd = 0.02;           // m^2/s^5, white-jerk spectral density
+    double measurement_sigma = 0.02;  // m
     double gate_sigma = 4.0;          // innovation gate
     int max_rejections = 3;
   };

@@ -14,6 +14,22 @@ double quantile(std::vector<double> values, double q) {
   return values[i] + (pos - static_cast<double>(i)) * (values[i + 1] - values[i]);
 }
 
+bool targetAt(const HandTrajectory& traj, double t, double median_halfwidth_s, Eigen::Vector3d* out) {
+  if (median_halfwidth_s <= 0.0) return interpolateRaw(traj, t, out);
+  if (traj.t.empty() || t < traj.t.front() || t > traj.t.back()) return false;
+  const auto lo = std::lower_bound(traj.t.begin(), traj.t.end(), t - median_halfwidth_s);
+  const auto hi = std::upper_bound(traj.t.begin(), traj.t.end(), t + median_halfwidth_s);
+  std::vector<double> axis[3];
+  for (auto it = lo; it != hi; ++it) {
+    const size_t i = static_cast<size_t>(it - traj.t.begin());
+    if (!traj.valid[i]) continue;
+    for (int a = 0; a < 3; ++a) axis[a].push_back(traj.p[i][a]);
+  }
+  if (axis[0].empty()) return false;
+  for (int a = 0; a < 3; ++a) (*out)[a] = quantile(axis[a], 0.5);
+  return true;
+}
+
 PredictorScores evaluatePredictor(HandPredictor& predictor,
                                   const std::vector<HandTrajectory>& data,
                                   const EvaluationConfig& config) {
@@ -33,7 +49,9 @@ PredictorScores evaluatePredictor(HandPredictor& predictor,
       if (t - t0 < config.warmup_s || t + steps * config.dt > t_end + 1e-9) continue;
       // Score only instants whose whole raw future is known.
       bool known = true;
-      for (int k = 0; k < steps && known; ++k) known = interpolateRaw(traj, t + (k + 1) * config.dt, &truth[k]);
+      for (int k = 0; k < steps && known; ++k) {
+        known = targetAt(traj, t + (k + 1) * config.dt, config.target_median_halfwidth_s, &truth[k]);
+      }
       if (!known) continue;
       const auto start = std::chrono::steady_clock::now();
       const bool ok = predictor.predict(config.dt, steps, pred);

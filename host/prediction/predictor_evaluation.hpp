@@ -13,6 +13,10 @@ struct EvaluationConfig {
   double dt = 0.1;        // planner step (s)
   int steps = 5;          // horizon in steps
   double warmup_s = 1.2;  // history every predictor gets before it is scored (LSTM needs 1.0 s)
+  // 0: score against the raw future samples (the figure that counts). > 0: against the centred
+  // per-axis median of the raw samples within this half-width (a diagnostic that separates
+  // motion-prediction skill from unpredictable camera noise).
+  double target_median_halfwidth_s = 0.0;
 };
 
 struct PredictorScores {
@@ -28,6 +32,9 @@ struct PredictorScores {
 PredictorScores evaluatePredictor(HandPredictor& predictor,
                                   const std::vector<HandTrajectory>& data,
                                   const EvaluationConfig& config);
+
+// Target at time t as configured (raw interpolation or centred median); false if unknown.
+bool targetAt(const HandTrajectory& traj, double t, double median_halfwidth_s, Eigen::Vector3d* out);
 
 // q-quantile (0..1) of the values, linear between order statistics; 0 for no values.
 double quantile(std::vector<double> values, double q);

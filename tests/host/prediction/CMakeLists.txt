@@ -10,3 +10,22 @@ if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
   # Same GCC 12 / AVX-512 false positive as hri_prediction_training (Eigen dynamic products).
   target_compile_options(prediction_lstm_test PRIVATE -Wno-maybe-uninitialized)
 endif()
+
+# The hri predict-eval command end to end (csv input, JSON report) and a bad flag.
+if(TARGET hri)
+  add_test(NAME hri_predict_eval_csv
+           COMMAND hri predict-eval --data ${PROJECT_SOURCE_DIR}/tests/data/prediction/right_wrist_human2_task1.csv
+                   --format csv --horizon-s 1.0 --report ${CMAKE_CURRENT_BINARY_DIR}/predict_eval.json)
+  set_tests_properties(hri_predict_eval_csv PROPERTIES LABELS unit
+                       PASS_REGULAR_EXPRESSION "lstm +[0-9.]+.*cv +[0-9.]+.*ca +[0-9.]+.*zero +[0-9.]+")
+  add_test(NAME hri_predict_eval_bad_horizon
+           COMMAND hri predict-eval --data ${PROJECT_SOURCE_DIR}/tests/data/prediction/right_wrist_human2_task1.csv
+                   --format csv --horizon-s 0.25)
+  set_tests_properties(hri_predict_eval_bad_horizon PROPERTIES LABELS unit
+                       PASS_REGULAR_EXPRESSION "not a multiple of 0.1")
+  add_test(NAME hri_predict_eval_bad_weights
+           COMMAND hri predict-eval --data ${PROJECT_SOURCE_DIR}/tests/data/prediction/right_wrist_human2_task1.csv
+                   --format csv --weights ${PROJECT_SOURCE_DIR}/tests/data/prediction/right_wrist_human2_task1.csv)
+  set_tests_properties(hri_predict_eval_bad_weights PROPERTIES LABELS unit
+                       PASS_REGULAR_EXPRESSION "not an hri LSTM weights file")
+endif()
