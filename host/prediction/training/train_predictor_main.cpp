@@ -40,6 +40,9 @@ int main(int argc, char** argv) {
   app.add_option("--val-person", val_person, "held-out person to validate on");
   app.add_option("--holdout-task", holdout_task,
                  "task of the training person left out of training and reported as a dev set");
+  std::string val_task;
+  app.add_option("--val-task", val_task,
+                 "split by task instead: train on the other tasks of both people, validate on this");
   app.add_option("--epochs", cfg.epochs)->check(CLI::PositiveNumber);
   app.add_option("--batch", cfg.batch)->check(CLI::PositiveNumber);
   app.add_option("--lr", cfg.learning_rate)->check(CLI::PositiveNumber);
@@ -55,10 +58,15 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "hri-train-predictor: %s\n", loaded.error.c_str());
     return 2;
   }
-  const auto train = select(loaded.trajectories, train_person, holdout_task, false);
+  auto train = select(loaded.trajectories, train_person, holdout_task, false);
   const auto dev = holdout_task.empty() ? std::vector<HandTrajectory>{}
                                         : select(loaded.trajectories, train_person, holdout_task, true);
-  const auto val = select(loaded.trajectories, val_person, "", false);
+  auto val = select(loaded.trajectories, val_person, "", false);
+  if (!val_task.empty()) {  // task split: both people in training, one task held out
+    train.clear();
+    val.clear();
+    for (const auto& t : loaded.trajectories) (t.task == val_task ? val : train).push_back(t);
+  }
   if (train.empty() || val.empty()) {
     std::fprintf(stderr, "hri-train-predictor: no trajectories for person '%s' or '%s'\n",
                  train_person.c_str(), val_person.c_str());
@@ -87,9 +95,11 @@ int main(int argc, char** argv) {
   model.meta["command"] = cmd.str();
   model.meta["data"] = "human-assembly wrists (tests/data/human-assembly), both wrists";
   model.meta["rate_hz"] = std::to_string(rate);
-  model.meta["split"] = "train=" + train_person +
-                        (holdout_task.empty() ? "" : " without " + holdout_task) +
-                        " validate=" + val_person;
+  model.meta["split"] = !val_task.empty()
+                            ? "by task: train=all tasks but " + val_task + " (both people) validate=" + val_task
+                            : "by person: train=" + train_person +
+                                  (holdout_task.empty() ? "" : " without " + holdout_task) +
+                                  " validate=" + val_person;
   model.meta["seed"] = std::to_string(cfg.seed);
   model.meta["training"] = "own BPTT (Eigen), Adam lr=" + std::to_string(cfg.learning_rate) +
                            " decay=" + std::to_string(cfg.lr_decay) + " batch=" +
