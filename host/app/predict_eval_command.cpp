@@ -75,9 +75,9 @@ int runPredictEval(int argc, char** argv) {
                  person.c_str(), data.c_str());
     return kExitBadInput;
   }
-  const std::vector<std::string> names =
-      which == "all" ? std::vector<std::string>{"lstm", "cv", "ca", "zero"}
-                     : std::vector<std::string>{which};
+  const std::vector<std::string> names = which == "all"
+                                             ? std::vector<std::string>{"lstm", "cv", "ca", "zero"}
+                                             : std::vector<std::string>{which};
   prediction::lstm::ModelFile model;
   bool have_model = false;
   if (which == "all" || which == "lstm") {

@@ -100,9 +100,9 @@ class ConstantAccelerationKalmanPredictor final : public HandPredictor {
   UncertaintyTable uncertainty_;
   Eigen::Matrix3d x_ = Eigen::Matrix3d::Zero();  // columns: axes; rows: p, v, a
   Eigen::Matrix3d P_ = Eigen::Matrix3d::Zero();  // shared covariance (same model on every axis)
-  double t_state_ = 0.0;   // time of x_
-  double t_last_ = 0.0;    // latest observe() time
-  double t_valid_ = 0.0;   // latest valid observation
+  double t_state_ = 0.0;                         // time of x_
+  double t_last_ = 0.0;                          // latest observe() time
+  double t_valid_ = 0.0;                         // latest valid observation
   int updates_ = 0;
   int rejections_ = 0;
   bool initialised_ = false;

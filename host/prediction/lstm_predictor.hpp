@@ -14,9 +14,9 @@ namespace lstm {
 inline constexpr double kGridFitHalfwidthS = 0.2;
 
 struct EncodedInput {
-  InputWindow x;                 // normalised increments, oldest -> newest
-  Eigen::Vector3d anchor;        // filtered position at t_ref (m)
-  double t_ref = 0.0;            // time of the latest valid sample
+  InputWindow x;           // normalised increments, oldest -> newest
+  Eigen::Vector3d anchor;  // filtered position at t_ref (m)
+  double t_ref = 0.0;      // time of the latest valid sample
 };
 
 // Window of filtered positions at t_ref - j·kGridS (j = 0..kWindow) turned into increments.

@@ -142,8 +142,8 @@ LoadResult loadModelFile(const std::string& path, ModelFile* out) {
       for (int j = 0; j < cols; ++j) {
         double v;
         if (!(vs >> v)) {
-          return fail(lineno, "tensor '" + name + "' row " + std::to_string(i) + " has fewer than " +
-                                  std::to_string(cols) + " numbers");
+          return fail(lineno, "tensor '" + name + "' row " + std::to_string(i) +
+                                  " has fewer than " + std::to_string(cols) + " numbers");
         }
         if (!std::isfinite(v)) {
           return fail(lineno, "tensor '" + name + "' holds a non-finite value");
@@ -164,7 +164,8 @@ LoadResult loadModelFile(const std::string& path, ModelFile* out) {
       model.uncertainty_p95[name.substr(12)] = values;
     } else {
       for (int i = 0; i < rows; ++i)
-        for (int j = 0; j < cols; ++j) slot->data[j * rows + i] = values[static_cast<size_t>(i) * cols + j];
+        for (int j = 0; j < cols; ++j)
+          slot->data[j * rows + i] = values[static_cast<size_t>(i) * cols + j];
       slot->seen = true;
     }
   }

@@ -14,7 +14,8 @@ double quantile(std::vector<double> values, double q) {
   return values[i] + (pos - static_cast<double>(i)) * (values[i + 1] - values[i]);
 }
 
-bool targetAt(const HandTrajectory& traj, double t, double median_halfwidth_s, Eigen::Vector3d* out) {
+bool targetAt(const HandTrajectory& traj, double t, double median_halfwidth_s,
+              Eigen::Vector3d* out) {
   if (median_halfwidth_s <= 0.0) return interpolateRaw(traj, t, out);
   if (traj.t.empty() || t < traj.t.front() || t > traj.t.back()) return false;
   const auto lo = std::lower_bound(traj.t.begin(), traj.t.end(), t - median_halfwidth_s);
@@ -30,8 +31,7 @@ bool targetAt(const HandTrajectory& traj, double t, double median_halfwidth_s, E
   return true;
 }
 
-PredictorScores evaluatePredictor(HandPredictor& predictor,
-                                  const std::vector<HandTrajectory>& data,
+PredictorScores evaluatePredictor(HandPredictor& predictor, const std::vector<HandTrajectory>& data,
                                   const EvaluationConfig& config) {
   const int steps = std::clamp(config.steps, 1, kMaxPredictionSteps);
   PredictorScores s;
@@ -50,7 +50,8 @@ PredictorScores evaluatePredictor(HandPredictor& predictor,
       // Score only instants whose whole raw future is known.
       bool known = true;
       for (int k = 0; k < steps && known; ++k) {
-        known = targetAt(traj, t + (k + 1) * config.dt, config.target_median_halfwidth_s, &truth[k]);
+        known =
+            targetAt(traj, t + (k + 1) * config.dt, config.target_median_halfwidth_s, &truth[k]);
       }
       if (!known) continue;
       const auto start = std::chrono::steady_clock::now();

@@ -21,20 +21,20 @@ struct EvaluationConfig {
 
 struct PredictorScores {
   // Per horizon step k (0-based, time (k+1)·dt), metres.
-  std::vector<double> ade;  // mean over instants of the mean error over steps 0..k
-  std::vector<double> fde;  // mean error at step k
-  std::vector<double> p95;  // 95th percentile of the error at step k
+  std::vector<double> ade;    // mean over instants of the mean error over steps 0..k
+  std::vector<double> fde;    // mean error at step k
+  std::vector<double> p95;    // 95th percentile of the error at step k
   double inference_us = 0.0;  // mean wall time of one predict() call
   std::size_t instants = 0;   // scored prediction instants
   std::size_t failures = 0;   // instants where predict() returned false (not scored)
 };
 
-PredictorScores evaluatePredictor(HandPredictor& predictor,
-                                  const std::vector<HandTrajectory>& data,
+PredictorScores evaluatePredictor(HandPredictor& predictor, const std::vector<HandTrajectory>& data,
                                   const EvaluationConfig& config);
 
 // Target at time t as configured (raw interpolation or centred median); false if unknown.
-bool targetAt(const HandTrajectory& traj, double t, double median_halfwidth_s, Eigen::Vector3d* out);
+bool targetAt(const HandTrajectory& traj, double t, double median_halfwidth_s,
+              Eigen::Vector3d* out);
 
 // q-quantile (0..1) of the values, linear between order statistics; 0 for no values.
 double quantile(std::vector<double> values, double q);

@@ -10,7 +10,8 @@
 namespace hri::prediction {
 
 // Path of the shipped weights inside the source tree.
-inline constexpr const char* kShippedWeightsRelativePath = "host/prediction/weights/lstm_hand_predictor.txt";
+inline constexpr const char* kShippedWeightsRelativePath =
+    "host/prediction/weights/lstm_hand_predictor.txt";
 
 // nullptr with *error for an unknown name or "lstm" without a model.
 std::unique_ptr<HandPredictor> makePredictor(const std::string& name, const lstm::ModelFile* model,

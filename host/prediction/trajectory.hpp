@@ -7,11 +7,11 @@
 namespace hri::prediction {
 
 struct HandTrajectory {
-  std::string name;  // e.g. "Task1/Human2/trial1/right"
-  std::string person;  // e.g. "Human2" ("" for csv)
-  std::string task;    // e.g. "Task1"
-  std::vector<double> t;  // s, increasing
-  std::vector<Eigen::Vector3d> p;  // m, raw samples (NaN where not detected)
+  std::string name;                  // e.g. "Task1/Human2/trial1/right"
+  std::string person;                // e.g. "Human2" ("" for csv)
+  std::string task;                  // e.g. "Task1"
+  std::vector<double> t;             // s, increasing
+  std::vector<Eigen::Vector3d> p;    // m, raw samples (NaN where not detected)
   std::vector<unsigned char> valid;  // 0: the camera lost the wrist ("nan" in the file)
 };
 
@@ -22,7 +22,8 @@ struct TrajectoryLoadResult {
 };
 
 // human-assembly layout: root/TaskN/HumanM/trialK.txt, 6 or 18 numbers per line (left wrist xyz,
-// right wrist xyz, ...; "nan" marks a lost detection). Each wrist becomes one trajectory; time = index / rate_hz.
+// right wrist xyz, ...; "nan" marks a lost detection). Each wrist becomes one trajectory; time =
+// index / rate_hz.
 TrajectoryLoadResult loadHumanAssembly(const std::string& root, double rate_hz);
 // csv: header "t,x,y,z" then one row per sample (seconds, metres), time strictly increasing.
 TrajectoryLoadResult loadCsvTrajectory(const std::string& path);

@@ -14,7 +14,8 @@ inline constexpr double kDefaultStepS = 0.1;
 class UncertaintyTable {
  public:
   UncertaintyTable() {
-    for (int k = 0; k < kMaxPredictionSteps; ++k) radius_[k] = kHumanReachSpeed * kDefaultStepS * (k + 1);
+    for (int k = 0; k < kMaxPredictionSteps; ++k)
+      radius_[k] = kHumanReachSpeed * kDefaultStepS * (k + 1);
   }
   // Sets radii for steps 0..n-1; later steps grow with the last increment (never shrink).
   void set(const double* radii, int n) {

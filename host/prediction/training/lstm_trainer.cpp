@@ -25,9 +25,13 @@ std::uint64_t nextRandom(std::uint64_t* s) {
   z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
   return z ^ (z >> 31);
 }
-double uniform01(std::uint64_t* s) { return (nextRandom(s) >> 11) * (1.0 / 9007199254740992.0); }
+double uniform01(std::uint64_t* s) {
+  return (nextRandom(s) >> 11) * (1.0 / 9007199254740992.0);
+}
 
-constexpr int cellSize(int in) { return kGates * in + kGates * kHidden + kGates; }
+constexpr int cellSize(int in) {
+  return kGates * in + kGates * kHidden + kGates;
+}
 constexpr int kEnc0 = 0;
 constexpr int kEnc1 = kEnc0 + cellSize(kInput);
 constexpr int kDec0 = kEnc1 + cellSize(kHidden);
@@ -39,19 +43,25 @@ constexpr int kTotal = kOutB + kInput;
 struct CellParams {
   Map<const MatrixXd> wx, wh, b;
   CellParams(const double* p, int in)
-      : wx(p, kGates, in), wh(p + kGates * in, kGates, kHidden), b(p + kGates * (in + kHidden), kGates, 1) {}
+      : wx(p, kGates, in),
+        wh(p + kGates * in, kGates, kHidden),
+        b(p + kGates * (in + kHidden), kGates, 1) {}
 };
 struct CellGrads {
   Map<MatrixXd> wx, wh, b;
   CellGrads(double* p, int in)
-      : wx(p, kGates, in), wh(p + kGates * in, kGates, kHidden), b(p + kGates * (in + kHidden), kGates, 1) {}
+      : wx(p, kGates, in),
+        wh(p + kGates * in, kGates, kHidden),
+        b(p + kGates * (in + kHidden), kGates, 1) {}
 };
 
 struct CellCache {
   MatrixXd x, hprev, cprev, i, f, g, o, c, tc;
 };
 
-MatrixXd sigmoid(const MatrixXd& z) { return (1.0 / (1.0 + (-z.array()).exp())).matrix(); }
+MatrixXd sigmoid(const MatrixXd& z) {
+  return (1.0 / (1.0 + (-z.array()).exp())).matrix();
+}
 
 void cellForward(const CellParams& w, const MatrixXd& x, MatrixXd* h, MatrixXd* c, CellCache* k) {
   const int B = static_cast<int>(x.cols());
@@ -102,11 +112,16 @@ struct LstmTrainer::Forward {
   MatrixXd pos[kSteps];  // cumulative positions (3 x B)
 };
 
-int LstmTrainer::parameterCount() { return kTotal; }
+int LstmTrainer::parameterCount() {
+  return kTotal;
+}
 
 LstmTrainer::LstmTrainer(const TrainerConfig& config)
-    : config_(config), theta_(kTotal), adam_m_(Eigen::VectorXd::Zero(kTotal)),
-      adam_v_(Eigen::VectorXd::Zero(kTotal)), rng_state_(config.seed) {
+    : config_(config),
+      theta_(kTotal),
+      adam_m_(Eigen::VectorXd::Zero(kTotal)),
+      adam_v_(Eigen::VectorXd::Zero(kTotal)),
+      rng_state_(config.seed) {
   const double a = 1.0 / std::sqrt(static_cast<double>(kHidden));
   for (int i = 0; i < kTotal; ++i) theta_[i] = (2.0 * uniform01(&rng_state_) - 1.0) * a;
   // Forget-gate biases at 1 (remember by default); output bias at zero.

@@ -49,7 +49,8 @@ class LstmTrainer {
   void fromNetwork(const lstm::NetworkWeights& w);
 
   // Mean Huber loss over the batch (and its gradient w.r.t. the parameters when grad != null).
-  double lossAndGradient(const std::vector<const TrainingSample*>& batch, Eigen::VectorXd* grad) const;
+  double lossAndGradient(const std::vector<const TrainingSample*>& batch,
+                         Eigen::VectorXd* grad) const;
   double meanLoss(const std::vector<TrainingSample>& samples) const;
   // The trainer's forward pass for one window (used to check the inference code against it).
   void forward(const lstm::InputWindow& x, lstm::OutputSequence* y) const;

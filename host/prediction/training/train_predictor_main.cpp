@@ -15,8 +15,9 @@
 using namespace hri::prediction;
 
 namespace {
-std::vector<HandTrajectory> select(const std::vector<HandTrajectory>& all, const std::string& person,
-                                   const std::string& task, bool want_task) {
+std::vector<HandTrajectory> select(const std::vector<HandTrajectory>& all,
+                                   const std::string& person, const std::string& task,
+                                   bool want_task) {
   std::vector<HandTrajectory> out;
   for (const auto& t : all) {
     if (t.person != person) continue;
@@ -35,20 +36,23 @@ int main(int argc, char** argv) {
   double rate = 15.0;
   training::TrainerConfig cfg;
   app.add_option("--data", data, "human-assembly root (TaskN/HumanM/trialK.txt)");
-  app.add_option("--rate", rate, "assumed sampling rate of the recordings (Hz)")->check(CLI::PositiveNumber);
+  app.add_option("--rate", rate, "assumed sampling rate of the recordings (Hz)")
+      ->check(CLI::PositiveNumber);
   app.add_option("--train-person", train_person, "person to train on");
   app.add_option("--val-person", val_person, "held-out person to validate on");
   app.add_option("--holdout-task", holdout_task,
                  "task of the training person left out of training and reported as a dev set");
   std::string val_task;
-  app.add_option("--val-task", val_task,
-                 "split by task instead: train on the other tasks of both people, validate on this");
+  app.add_option(
+      "--val-task", val_task,
+      "split by task instead: train on the other tasks of both people, validate on this");
   app.add_option("--epochs", cfg.epochs)->check(CLI::PositiveNumber);
   app.add_option("--batch", cfg.batch)->check(CLI::PositiveNumber);
   app.add_option("--lr", cfg.learning_rate)->check(CLI::PositiveNumber);
   app.add_option("--lr-decay", cfg.lr_decay)->check(CLI::Range(0.0, 1.0));
   app.add_option("--seed", cfg.seed);
-  app.add_option("--huber", cfg.huber_delta, "Huber loss threshold (normalised units)")->check(CLI::PositiveNumber);
+  app.add_option("--huber", cfg.huber_delta, "Huber loss threshold (normalised units)")
+      ->check(CLI::PositiveNumber);
   app.add_option("--max-batches", cfg.max_batches_per_epoch, "batches per epoch (smoke tests)");
   app.add_option("--out", out_path, "weights file to write");
   CLI11_PARSE(app, argc, argv);
@@ -59,8 +63,9 @@ int main(int argc, char** argv) {
     return 2;
   }
   auto train = select(loaded.trajectories, train_person, holdout_task, false);
-  const auto dev = holdout_task.empty() ? std::vector<HandTrajectory>{}
-                                        : select(loaded.trajectories, train_person, holdout_task, true);
+  const auto dev = holdout_task.empty()
+                       ? std::vector<HandTrajectory>{}
+                       : select(loaded.trajectories, train_person, holdout_task, true);
   auto val = select(loaded.trajectories, val_person, "", false);
   if (!val_task.empty()) {  // task split: both people in training, one task held out
     train.clear();
@@ -95,17 +100,19 @@ int main(int argc, char** argv) {
   model.meta["command"] = cmd.str();
   model.meta["data"] = "human-assembly wrists (tests/data/human-assembly), both wrists";
   model.meta["rate_hz"] = std::to_string(rate);
-  model.meta["split"] = !val_task.empty()
-                            ? "by task: train=all tasks but " + val_task + " (both people) validate=" + val_task
-                            : "by person: train=" + train_person +
-                                  (holdout_task.empty() ? "" : " without " + holdout_task) +
-                                  " validate=" + val_person;
+  model.meta["split"] =
+      !val_task.empty()
+          ? "by task: train=all tasks but " + val_task + " (both people) validate=" + val_task
+          : "by person: train=" + train_person +
+                (holdout_task.empty() ? "" : " without " + holdout_task) +
+                " validate=" + val_person;
   model.meta["seed"] = std::to_string(cfg.seed);
-  model.meta["training"] = "own BPTT (Eigen), Adam lr=" + std::to_string(cfg.learning_rate) +
-                           " decay=" + std::to_string(cfg.lr_decay) + " batch=" +
-                           std::to_string(cfg.batch) + " epochs=" + std::to_string(cfg.epochs) +
-                           " huber_delta=" + std::to_string(cfg.huber_delta);
-  model.meta["normalisation"] = "inputs/outputs = 0.1 s increments of the filtered position / scale";
+  model.meta["training"] =
+      "own BPTT (Eigen), Adam lr=" + std::to_string(cfg.learning_rate) +
+      " decay=" + std::to_string(cfg.lr_decay) + " batch=" + std::to_string(cfg.batch) +
+      " epochs=" + std::to_string(cfg.epochs) + " huber_delta=" + std::to_string(cfg.huber_delta);
+  model.meta["normalisation"] =
+      "inputs/outputs = 0.1 s increments of the filtered position / scale";
   model.meta["train_windows"] = std::to_string(train_samples.size());
 
   // Validate every predictor on the held-out person: ADE table and per-step p95 (inflation radii).
@@ -117,9 +124,11 @@ int main(int argc, char** argv) {
       std::string err;
       auto p = makePredictor(name, &model, &err);
       const PredictorScores s = evaluatePredictor(*p, set, ec);
-      std::printf("%s %-5s ADE@0.5 %.1f mm  FDE@0.5 %.1f mm  ADE@1.0 %.1f mm  p95@0.5 %.1f mm (%zu instants, %zu failed)\n",
-                  label, name, s.ade[4] * 1e3, s.fde[4] * 1e3, s.ade[9] * 1e3, s.p95[4] * 1e3,
-                  s.instants, s.failures);
+      std::printf(
+          "%s %-5s ADE@0.5 %.1f mm  FDE@0.5 %.1f mm  ADE@1.0 %.1f mm  p95@0.5 %.1f mm (%zu "
+          "instants, %zu failed)\n",
+          label, name, s.ade[4] * 1e3, s.fde[4] * 1e3, s.ade[9] * 1e3, s.p95[4] * 1e3, s.instants,
+          s.failures);
       if (store) {
         model.uncertainty_p95[name] = s.p95;
         char buf[64];

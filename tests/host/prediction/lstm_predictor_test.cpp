@@ -104,7 +104,8 @@ TEST(PredictorFactory, BuildsByNameAndRejectsUnknown) {
     ASSERT_NE(p, nullptr) << n;
     EXPECT_STREQ(p->name(), n);
   }
-  EXPECT_DOUBLE_EQ(makePredictor("cv", &m, &err)->uncertaintyRadius(2), m.uncertainty_p95.at("cv")[2]);
+  EXPECT_DOUBLE_EQ(makePredictor("cv", &m, &err)->uncertaintyRadius(2),
+                   m.uncertainty_p95.at("cv")[2]);
   EXPECT_EQ(makePredictor("lstm", nullptr, &err), nullptr);
   EXPECT_EQ(makePredictor("kalman", &m, &err), nullptr);
   EXPECT_NE(err.find("unknown predictor 'kalman'"), std::string::npos);

@@ -85,8 +85,8 @@ TEST(LstmTrainer, SmokeTrainsOnRealWindows) {
 
 TEST(LstmInference, MatchesTheTrainerForwardPass) {
   lstm::ModelFile model;
-  const lstm::LoadResult r = lstm::loadModelFile(
-      std::string(HRI_SOURCE_DIR) + "/" + kShippedWeightsRelativePath, &model);
+  const lstm::LoadResult r =
+      lstm::loadModelFile(std::string(HRI_SOURCE_DIR) + "/" + kShippedWeightsRelativePath, &model);
   ASSERT_TRUE(r.ok) << r.error;
   LstmTrainer t(TrainerConfig{});
   t.fromNetwork(model.weights);

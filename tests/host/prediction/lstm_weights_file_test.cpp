@@ -63,7 +63,8 @@ std::string errorAfter(const std::string& from, const std::string& to) {
 }
 
 TEST(LstmWeightsFile, ErrorsNameTheTensorAndShape) {
-  EXPECT_NE(errorAfter("tensor enc1.wx 96 24", "tensor enc1.wx 96 23").find("'enc1.wx' has shape 96x23, expected 96x24"),
+  EXPECT_NE(errorAfter("tensor enc1.wx 96 24", "tensor enc1.wx 96 23")
+                .find("'enc1.wx' has shape 96x23, expected 96x24"),
             std::string::npos);
   EXPECT_NE(errorAfter("hri-lstm-predictor 1", "hri-lstm-predictor 9").find("version 9"),
             std::string::npos);

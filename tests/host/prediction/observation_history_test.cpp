@@ -36,10 +36,10 @@ TEST(ObservationHistory, RejectsBadInputAndResetsAfterGap) {
   ObservationHistory h;
   const double nan = std::numeric_limits<double>::quiet_NaN();
   EXPECT_TRUE(h.observe(0.0, Eigen::Vector3d(0, 0, 1), true));
-  EXPECT_FALSE(h.observe(0.0, Eigen::Vector3d(0, 0, 1), true));   // time not increasing
+  EXPECT_FALSE(h.observe(0.0, Eigen::Vector3d(0, 0, 1), true));  // time not increasing
   EXPECT_FALSE(h.observe(nan, Eigen::Vector3d(0, 0, 1), true));
   EXPECT_FALSE(h.observe(0.1, Eigen::Vector3d(nan, 0, 1), true));  // NaN position
-  EXPECT_TRUE(h.observe(0.2, Eigen::Vector3d(0, 0, 1), false));   // no detection: time only
+  EXPECT_TRUE(h.observe(0.2, Eigen::Vector3d(0, 0, 1), false));    // no detection: time only
   EXPECT_EQ(h.size(), 1);
   EXPECT_DOUBLE_EQ(h.lastTime(), 0.2);
   EXPECT_TRUE(h.observe(2.0, Eigen::Vector3d(1, 0, 1), true));  // after a long gap

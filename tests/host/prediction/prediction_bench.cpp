@@ -29,7 +29,8 @@ void run(benchmark::State& state, HandPredictor& p) {
 
 void BM_LstmPredict(benchmark::State& state) {
   lstm::ModelFile m;
-  const auto r = lstm::loadModelFile(std::string(HRI_SOURCE_DIR) + "/" + kShippedWeightsRelativePath, &m);
+  const auto r =
+      lstm::loadModelFile(std::string(HRI_SOURCE_DIR) + "/" + kShippedWeightsRelativePath, &m);
   if (!r.ok) {
     state.SkipWithError(r.error.c_str());
     return;
