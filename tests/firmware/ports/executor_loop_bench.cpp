@@ -15,7 +15,8 @@ void BM_ExecutorLoopJitter(benchmark::State& state) {
   // HRI_LOOP_CYCLES overrides the short default of the ctest smoke run (2500 cycles = 10 s).
   const char* env = std::getenv("HRI_LOOP_CYCLES");
   const auto cycles = env ? std::strtoull(env, nullptr, 10) : 25ull;
-  // SCHED_FIFO when permitted; no mlockall (a low RLIMIT_MEMLOCK would make later allocations fail).
+  // SCHED_FIFO when permitted; no mlockall (a low RLIMIT_MEMLOCK would make later allocations
+  // fail).
   hri::firmware::linux_port::configureRealtime(false, 80);
   for (auto _ : state) {
     JointVector home;
