@@ -21,8 +21,7 @@ using planning::JointTrajectory;
 using planning::JointVector;
 
 void IdealArm::reset(const JointState& s) {
-  plan_ = JointTrajectory{};
-  plan_.steps = 0;
+  plan_.steps = 0;  // no plan: sample() holds the state
   plan_.q[0] = s.q;
   plan_.qd[0] = s.qd;
   t_in_plan_ = 0.0;
