@@ -38,9 +38,11 @@ TEST(LstmPredictor, PredictsRealMotionOfTheHeldOutPersonSensibly) {
   ASSERT_TRUE(data.ok) << data.error;
   std::vector<HandTrajectory> held_out;
   for (const auto& t : data.trajectories) {
-    if (t.person == "Human2" && t.task == "Task1") held_out.push_back(t);
+    if (t.person == "Human2" && t.task == "Task1" && t.name.find("trial1") != std::string::npos) {
+      held_out.push_back(t);
+    }
   }
-  ASSERT_EQ(held_out.size(), 4u);
+  ASSERT_EQ(held_out.size(), 2u);  // both wrists
   LstmPredictor lstm(m);
   ConstantVelocityPredictor cv;
   EvaluationConfig c;

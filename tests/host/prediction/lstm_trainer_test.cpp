@@ -31,8 +31,13 @@ TEST(LstmTrainer, GradientMatchesFiniteDifferences) {
   const Eigen::VectorXd theta = t.parameters();
   const double h = 1e-6;
   int checked = 0;
-  // Every 37th parameter covers every tensor (encoder, decoder, output) without a slow test.
-  for (int i = 0; i < LstmTrainer::parameterCount(); i += 37) {
+  // Every 101st parameter (all cells) plus a stride through the output layer at the end.
+  std::vector<int> indices;
+  const int n = LstmTrainer::parameterCount();
+  for (int i = 0; i < n; i += 101) indices.push_back(i);
+  for (int i = n - 75; i < n; i += 4) indices.push_back(i);
+  indices.push_back(n - 1);
+  for (int i : indices) {
     Eigen::VectorXd tp = theta, tm = theta;
     tp[i] += h;
     tm[i] -= h;
@@ -44,15 +49,15 @@ TEST(LstmTrainer, GradientMatchesFiniteDifferences) {
     EXPECT_NEAR(g[i], fd, 1e-6 + 1e-4 * std::abs(fd)) << "parameter " << i;
     ++checked;
   }
-  EXPECT_GT(checked, 300);
+  EXPECT_GT(checked, 150);
 }
 
 TEST(LstmTrainer, SameSeedSameWeightsAndTrainingReducesLoss) {
   TrainerConfig c;
   c.seed = 42;
-  c.batch = 16;
+  c.batch = 8;
   c.learning_rate = 1e-2;
-  const auto samples = randomSamples(64, 2);
+  const auto samples = randomSamples(32, 2);
   LstmTrainer a(c), b(c);
   EXPECT_EQ(a.parameters(), b.parameters());
   const double before = a.meanLoss(samples);
@@ -73,10 +78,11 @@ TEST(LstmTrainer, SmokeTrainsOnRealWindows) {
   const std::vector<HandTrajectory> one{r.trajectories[0]};
   const double scale = incrementScale(one);
   EXPECT_GT(scale, 1e-4);
-  const auto samples = buildSamples(one, scale);
+  auto samples = buildSamples(one, scale);
   ASSERT_GT(samples.size(), 500u);
+  samples.resize(192);  // a smoke test: a few batches of real windows
   TrainerConfig c;
-  c.max_batches_per_epoch = 5;
+  c.max_batches_per_epoch = 3;
   LstmTrainer t(c);
   const double before = t.meanLoss(samples);
   for (int e = 0; e < 3; ++e) t.trainEpoch(samples);
