@@ -8,16 +8,40 @@
 namespace hri::app {
 // One line per subcommand, defined in <name>_command.cpp.
 int runQp(int argc, char** argv);
+int runBehaviours(int argc, char** argv);
+int runSim(int argc, char** argv);
+int runExperiment1(int argc, char** argv);
+int runCampaign(int argc, char** argv);
+int runRobot(int argc, char** argv);
+int runCanBudget(int argc, char** argv);
+int runPerceive(int argc, char** argv);
+int runRenderScene(int argc, char** argv);
 int runPredictEval(int argc, char** argv);
 }  // namespace hri::app
 
 namespace {
 using hri::app::Command;
+// In data-flow order: camera -> hand -> prediction -> planning -> simulation -> wire.
 constexpr Command kCommands[] = {
-    {"qp", "solve QP files with our active-set solver (hri qp solve PATH... [--warm])",
-     hri::app::runQp},
+    {"render-scene", "synthetic RGB-D sequence with ground truth (hri render-scene --out DIR)",
+     hri::app::runRenderScene},
+    {"perceive", "hand position from an RGB-D sequence (hri perceive --tum DIR --calib FILE)",
+     hri::app::runPerceive},
     {"predict-eval", "score hand-motion predictors on recorded trajectories (ADE/FDE/p95 in mm)",
      hri::app::runPredictEval},
+    {"robot", "load an arm (URDF; default Panda): joints, limits, capsules, FK, clearance",
+     hri::app::runRobot},
+    {"qp", "solve QP files with our active-set solver (hri qp solve PATH... [--warm])",
+     hri::app::runQp},
+    {"behaviours", "list the behaviour presets B1-B4", hri::app::runBehaviours},
+    {"sim", "closed-loop simulation: simulated arm and human, Algorithm-1 planner",
+     hri::app::runSim},
+    {"experiment1", "the four behaviours on the standard scenario (paper's Experiment 1)",
+     hri::app::runExperiment1},
+    {"campaign", "randomised passive-safety campaign (all behaviours, many seeds)",
+     hri::app::runCampaign},
+    {"can-budget", "worst-case CAN load of the drive buses ([--rate HZ] [--fd] [--buses K])",
+     hri::app::runCanBudget},
 };
 
 void usage(std::FILE* out) {
