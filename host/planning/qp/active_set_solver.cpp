@@ -53,6 +53,8 @@ ActiveSetSolver::ActiveSetSolver(int max_variables, int max_rows, QpSettings set
       work_n2_(nmax_),
       g_prox_(nmax_),
       x_prev_(nmax_),
+      row_copy_(nmax_, nmax_),
+      raw_row_(nmax_),
       active_(nmax_),
       previous_(nmax_),
       guess_copy_(nmax_ + mmax_),
@@ -115,6 +117,8 @@ QpStatus ActiveSetSolver::factorizeHessian(const double* H, int n) {
   n_ = n;
   factorized_ = true;
   previous_count_ = 0;
+  reusable_ = false;
+  q_ = 0;
   return QpStatus::kOptimal;
 }
 
@@ -165,9 +169,12 @@ void ActiveSetSolver::mapNormal(const QpView& p, int idx) {
   const int n = p.n;
   if (idx < n) {  // simple bound: L⁻¹ eᵢ is a column of L⁻¹, no product needed
     mapped_.head(n) = Linv_.col(idx).head(n);
+    raw_is_row_ = false;
     return;
   }
   RowMap A(p.A, p.m, n);
+  raw_row_.head(n) = A.row(idx - n).transpose();
+  raw_is_row_ = true;
   mapped_.head(n).noalias() =
       Linv_.topLeftCorner(n, n).triangularView<Eigen::Lower>() * A.row(idx - n).transpose();
 }
@@ -203,6 +210,7 @@ bool ActiveSetSolver::appendActive(int idx, ConstraintSide side, double y0) {
   active_[q] = {idx, side};
   y_[q] = y0;
   side_of_[idx] = side;
+  if (raw_is_row_) row_copy_.col(q).head(n) = raw_row_.head(n);
   ++q_;
   return true;
 }
@@ -238,6 +246,7 @@ void ActiveSetSolver::removeActive(int k) {
   for (int c = k; c < q - 1; ++c) {
     active_[c] = active_[c + 1];
     y_[c] = y_[c + 1];
+    if (active_[c].index >= n) row_copy_.col(c).head(n) = row_copy_.col(c + 1).head(n);
   }
   --q_;
 }
@@ -364,22 +373,67 @@ double ActiveSetSolver::maxViolation(const QpView& p, int& worst) const {
   return worst_v;
 }
 
+void ActiveSetSolver::reuseWorkingSet(const QpView& p) {
+  const int n = p.n;
+  const int total = n + p.m;
+  RowMap A(p.A, p.m, n);
+  // Drop entries that no longer fit or whose row changed (from the back, so that earlier
+  // positions stay put); remember the changed ones to re-add with their new normals.
+  int readd = 0;
+  for (int k = q_ - 1; k >= 0; --k) {
+    const ActiveConstraint c = active_[k];
+    bool keep = c.index < total;
+    bool changed = false;
+    if (keep) {
+      const double lo = c.index < n ? (p.lb ? p.lb[c.index] : -kInfinity) : p.lbA[c.index - n];
+      const double hi = c.index < n ? (p.ub ? p.ub[c.index] : kInfinity) : p.ubA[c.index - n];
+      const bool eq = boundsEqual(lo, hi);
+      if (c.side == ConstraintSide::kEquality) keep = eq;
+      else if (eq) keep = false;  // re-added as an equality below
+      else if (c.side == ConstraintSide::kLower) keep = lo > -kInfinity;
+      else keep = hi < kInfinity;
+      if (keep && c.index >= n) {
+        if (row_scale_[c.index - n] == 0.0) {
+          keep = false;
+        } else if (A.row(c.index - n).transpose() != row_copy_.col(k).head(n)) {
+          keep = false;
+          changed = c.side != ConstraintSide::kEquality;
+        }
+      }
+    }
+    if (!keep) {
+      if (changed) guess_copy_[readd++] = c;
+      removeActive(k);
+    }
+  }
+  std::fill(side_of_.begin(), side_of_.begin() + total, ConstraintSide::kInactive);
+  for (int k = 0; k < q_; ++k) side_of_[active_[k].index] = active_[k].side;
+  for (int k = readd - 1; k >= 0 && q_ < n; --k) {  // original order
+    mapNormal(p, guess_copy_[k].index);
+    appendActive(guess_copy_[k].index, guess_copy_[k].side, 0.0);
+  }
+  y_.head(q_).setZero();  // zero multipliers: dual feasible for any working set
+}
+
 QpResult ActiveSetSolver::solve(const QpView& problem, WarmStart warm) {
+  if (warm == WarmStart::kPrevious && reusable_ && problem.H == nullptr && problem.n == n_) {
+    return solveFrom(problem, nullptr, 0, true);  // keep the last working set and its Q, R
+  }
   if (warm == WarmStart::kPrevious && previous_count_ > 0) {
     std::copy(previous_.begin(), previous_.begin() + previous_count_, guess_copy_.begin());
-    return solveFrom(problem, guess_copy_.data(), previous_count_);
+    return solveFrom(problem, guess_copy_.data(), previous_count_, false);
   }
-  return solveFrom(problem, nullptr, 0);
+  return solveFrom(problem, nullptr, 0, false);
 }
 
 QpResult ActiveSetSolver::solve(const QpView& problem, ActiveSetView guess) {
   const int count = std::min<int>(guess.size, static_cast<int>(guess_copy_.size()));
   std::copy(guess.items, guess.items + count, guess_copy_.begin());
-  return solveFrom(problem, guess_copy_.data(), count);
+  return solveFrom(problem, guess_copy_.data(), count, false);
 }
 
 QpResult ActiveSetSolver::solveFrom(const QpView& p, const ActiveConstraint* guess,
-                                    int guess_count) {
+                                    int guess_count, bool reuse) {
   QpResult r;
   if (!validate(p, r)) return r;
   if (p.H != nullptr) {
@@ -415,7 +469,7 @@ QpResult ActiveSetSolver::solveFrom(const QpView& p, const ActiveConstraint* gue
   }
 
   if (!regularised_) {
-    r = solveOnce(p, p.g, guess, guess_count);
+    r = solveOnce(p, p.g, guess, guess_count, reuse);
   } else {
     // Proximal point iterations on H + δI: x_{k+1} = argmin f(x) + δ/2‖x - x_k‖², which converge
     // to a solution of the semidefinite problem.
@@ -423,7 +477,7 @@ QpResult ActiveSetSolver::solveFrom(const QpView& p, const ActiveConstraint* gue
     int total = 0;
     for (int k = 0; k < settings_.max_proximal_iterations; ++k) {
       g_prox_.head(n) = VecMap(p.g, n) - delta_ * x_prev_.head(n);
-      r = solveOnce(p, g_prox_.data(), guess, guess_count);
+      r = solveOnce(p, g_prox_.data(), guess, guess_count, reuse);
       total += r.iterations;
       if (r.status != QpStatus::kOptimal) break;
       const double step = (x_.head(n) - x_prev_.head(n)).lpNorm<Eigen::Infinity>();
@@ -449,15 +503,19 @@ QpResult ActiveSetSolver::solveFrom(const QpView& p, const ActiveConstraint* gue
 }
 
 QpResult ActiveSetSolver::solveOnce(const QpView& p, const double* g,
-                                    const ActiveConstraint* guess, int guess_count) {
+                                    const ActiveConstraint* guess, int guess_count, bool reuse) {
   QpResult r;
   const int n = p.n;
   const int total = n + p.m;
   const int max_iter =
       settings_.max_iterations > 0 ? settings_.max_iterations : 5 * total + 100;
   v_.head(n).noalias() = Linv_.topLeftCorner(n, n).triangularView<Eigen::Lower>() * VecMap(g, n);
-  std::fill(side_of_.begin(), side_of_.begin() + total, ConstraintSide::kInactive);
-  q_ = 0;
+  if (reuse && reusable_) {
+    reuseWorkingSet(p);
+  } else {
+    std::fill(side_of_.begin(), side_of_.begin() + total, ConstraintSide::kInactive);
+    q_ = 0;
+  }
 
   auto lowerOf = [&](int i) {
     return i < n ? (p.lb ? p.lb[i] : -kInfinity) : p.lbA[i - n];
@@ -469,7 +527,7 @@ QpResult ActiveSetSolver::solveOnce(const QpView& p, const double* g,
   // inconsistent with the others, shows up as violated below (reported infeasible).
   for (int i = 0; i < total; ++i) {
     if (i >= n && row_scale_[i - n] == 0.0) continue;  // zero row: checked at the end
-    if (boundsEqual(lowerOf(i), upperOf(i))) {
+    if (side_of_[i] == ConstraintSide::kInactive && boundsEqual(lowerOf(i), upperOf(i))) {
       mapNormal(p, i);
       appendActive(i, ConstraintSide::kEquality, 0.0);
     }
@@ -595,6 +653,7 @@ QpResult ActiveSetSolver::solveOnce(const QpView& p, const double* g,
     }
   }
   r.iterations = it;
+  reusable_ = true;  // Q, R match active_ whatever the outcome
   if (r.status != QpStatus::kOptimal && r.status != QpStatus::kInfeasible) {
     int worst = -1;
     r.max_violation = maxViolation(p, worst);

@@ -75,9 +75,13 @@ class ActiveSetSolver {
   QpSettings& settings() { return settings_; }
 
  private:
-  QpResult solveFrom(const QpView& p, const ActiveConstraint* guess, int guess_count);
+  QpResult solveFrom(const QpView& p, const ActiveConstraint* guess, int guess_count,
+                     bool reuse_factorization);
   QpResult solveOnce(const QpView& p, const double* g, const ActiveConstraint* guess,
-                     int guess_count);
+                     int guess_count, bool reuse_factorization);
+  // Keeps the working set of the last solve and its Q, R for the entries whose normals are
+  // unchanged in `p`; the others are dropped and re-added (warm start without a rebuild).
+  void reuseWorkingSet(const QpView& p);
   bool validate(const QpView& p, QpResult& r) const;
   // Normal of constraint `idx` mapped by L⁻¹ into mapped_ (n entries).
   void mapNormal(const QpView& p, int idx);
@@ -108,6 +112,10 @@ class ActiveSetSolver {
   Eigen::VectorXd v_;     // L⁻¹ g
   Eigen::VectorXd x_, ax_, row_scale_, y_, ystar_, rhs_, coef_, mapped_, work_n_, work_n2_;
   Eigen::VectorXd g_prox_, x_prev_;
+  Eigen::MatrixXd row_copy_;  // column k: the A row of working-set entry k (rows only)
+  Eigen::VectorXd raw_row_;   // the A row last mapped by mapNormal
+  bool raw_is_row_ = false;
+  bool reusable_ = false;     // Q, R and active_ belong to the current factorisation
   std::vector<ActiveConstraint> active_;       // working set, q_ entries used
   std::vector<ActiveConstraint> previous_;     // active set saved for WarmStart::kPrevious
   std::vector<ActiveConstraint> guess_copy_;   // scratch for warm starts

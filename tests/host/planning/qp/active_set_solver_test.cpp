@@ -297,7 +297,10 @@ TEST(ActiveSetSolver, WarmStartOnMpcSequenceMatchesColdStart) {
   test::MpcShapedSequence seq({.horizon = 10, .vertices = 12, .seed = 3});
   const int n = seq.problem().n();
   const int m = seq.problem().m();
-  ActiveSetSolver warm(n, m), cold(n, m), shifted(n, m);
+  ActiveSetSolver warm(n, m), cold(n, m), shifted(n, m), reuse(n, m);
+  // `reuse` keeps its factorisation (H is the same every cycle, as in the MPC) and so keeps the
+  // working set's Q, R between solves for the rows that did not change.
+  ASSERT_EQ(reuse.factorizeHessian(seq.problem().H.data(), n), QpStatus::kOptimal);
   int warm_iters = 0, cold_iters = 0, optimal = 0;
   std::vector<ActiveConstraint> shifted_set;
   for (int cycle = 0; cycle < 60; ++cycle) {
@@ -308,6 +311,10 @@ TEST(ActiveSetSolver, WarmStartOnMpcSequenceMatchesColdStart) {
                                                               static_cast<int>(shifted_set.size())});
     ASSERT_EQ(rc.status, rw.status) << "cycle " << cycle;
     ASSERT_EQ(rc.status, rs.status) << "cycle " << cycle;
+    QpView no_h = p.view();
+    no_h.H = nullptr;
+    const QpResult rr = reuse.solve(no_h, WarmStart::kPrevious);
+    ASSERT_EQ(rc.status, rr.status) << "cycle " << cycle;
     if (rc.status != QpStatus::kOptimal) {
       seq.advance(Eigen::VectorXd::Zero(n));
       continue;
@@ -315,6 +322,10 @@ TEST(ActiveSetSolver, WarmStartOnMpcSequenceMatchesColdStart) {
     ++optimal;
     EXPECT_LT((warm.x() - cold.x()).lpNorm<Eigen::Infinity>(), 1e-8) << "cycle " << cycle;
     EXPECT_LT((shifted.x() - cold.x()).lpNorm<Eigen::Infinity>(), 1e-8) << "cycle " << cycle;
+    EXPECT_LT((reuse.x() - cold.x()).lpNorm<Eigen::Infinity>(), 1e-8) << "cycle " << cycle;
+    // The same problem again: the kept working set is already optimal.
+    EXPECT_EQ(reuse.solve(no_h, WarmStart::kPrevious).iterations, 1) << "cycle " << cycle;
+    EXPECT_LT((reuse.x() - cold.x()).lpNorm<Eigen::Infinity>(), 1e-8) << "cycle " << cycle;
     EXPECT_NEAR(rw.objective, rc.objective, 1e-8 * std::max(1.0, std::abs(rc.objective)));
     warm_iters += rw.iterations;
     cold_iters += rc.iterations;
