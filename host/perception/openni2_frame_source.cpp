@@ -6,7 +6,26 @@
 
 #include <opencv2/imgproc.hpp>
 
+#if defined(HRI_SANITIZED)
+#include <sanitizer/lsan_interface.h>
+#endif
+
 namespace hri::perception {
+
+namespace {
+// OpenNI2 loads its device drivers with dlopen and they leak on load/unload (LeakSanitizer sees
+// only "<unknown module>" frames): not ours to fix, so leak checking pauses around those calls.
+struct DriverLeakCheckPause {
+#if defined(HRI_SANITIZED)
+  DriverLeakCheckPause() {
+    __lsan_disable();
+  }
+  ~DriverLeakCheckPause() {
+    __lsan_enable();
+  }
+#endif
+};
+}  // namespace
 
 struct OpenNi2FrameSource::Impl {
   bool initialised = false;
@@ -17,6 +36,7 @@ struct OpenNi2FrameSource::Impl {
   bool open = false;
 
   ~Impl() {
+    const DriverLeakCheckPause pause;
     if (open) {
       colour.stop();
       depth.stop();
@@ -37,6 +57,7 @@ bool OpenNi2FrameSource::depthRegisteredToColour() const {
 
 Status OpenNi2FrameSource::open(const std::string& uri) {
   if (impl_->open) return Status::success();
+  const DriverLeakCheckPause pause;
   if (!impl_->initialised) {
     if (openni::OpenNI::initialize() != openni::STATUS_OK) {
       return Status::failure(std::string("OpenNI2 failed to initialise: ") +

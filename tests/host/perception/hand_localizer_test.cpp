@@ -43,18 +43,18 @@ Outcome runSequence(const SyntheticSceneConfig& scene, std::unique_ptr<HandDetec
   return o;
 }
 
-// Marker path on full-size L515-like frames across 0.5-1.5 m (a few frames to stay fast; the
-// 300-frame figures are in docs/results.md).
+// Marker path on full-size L515-like frames across 0.5-1.5 m (8 frames to stay fast, also under
+// ASan; the 300-frame figures are in docs/results.md).
 TEST(HandLocalizer, MarkerPathMeetsTheAccuracyTarget) {
   const SyntheticSceneConfig scene = test::sceneConfig(HandAppearance::kMarker, 640, 480);
   DefaultTrajectoryOptions o;
-  o.frames = 16;
+  o.frames = 8;  // depths 0.5, 0.69, 1.11, 1.45, 1.45, 1.11, 0.69, 0.5 m
   o.dropout_every = 0;
   o.depth_dropout_every = 0;
   const Outcome r = runSequence(scene, std::make_unique<ArucoHandDetector>(),
                                 defaultHandTrajectory(scene.calibration.camera_to_base, o));
   EXPECT_EQ(r.missed, 0);
-  EXPECT_EQ(r.errors.count, 16);
+  EXPECT_EQ(r.errors.count, 8);
   EXPECT_LE(r.errors.median, 0.005);
   EXPECT_LE(r.errors.p95, 0.015);
 }
@@ -62,7 +62,7 @@ TEST(HandLocalizer, MarkerPathMeetsTheAccuracyTarget) {
 TEST(HandLocalizer, GlovePathIsAccurateToo) {
   const SyntheticSceneConfig scene = test::sceneConfig(HandAppearance::kGlove, 320, 240);
   DefaultTrajectoryOptions o;
-  o.frames = 16;
+  o.frames = 10;
   o.dropout_every = 0;
   o.depth_dropout_every = 0;
   const Outcome r = runSequence(scene, std::make_unique<GloveHandDetector>(),
@@ -78,7 +78,7 @@ TEST(HandLocalizer, DropoutsAreReportedInTheSameFrame) {
   for (const HandAppearance appearance : {HandAppearance::kMarker, HandAppearance::kGlove}) {
     const SyntheticSceneConfig scene = test::sceneConfig(appearance, 320, 240);
     DefaultTrajectoryOptions o;
-    o.frames = 24;
+    o.frames = 16;
     o.far_m = 1.0;  // 320x240 frames: keep the marker large enough
     o.dropout_every = 4;
     o.dropout_length = 1;
@@ -134,7 +134,7 @@ TEST(HandLocalizer, UsesRegisteredDepthWhenIntrinsicsDiffer) {
   scene.calibration.depth = pinholeIntrinsics(320, 240, 290.0, 290.0, 160.0, 120.0);
   scene.calibration.depth_to_colour(0, 3) = -0.025;
   DefaultTrajectoryOptions o;
-  o.frames = 6;
+  o.frames = 4;
   o.far_m = 1.2;
   o.dropout_every = 0;
   o.depth_dropout_every = 0;
