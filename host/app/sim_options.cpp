@@ -21,6 +21,10 @@ void addSimOptions(CLI::App& cli, SimOptions& o) {
       ->capture_default_str();
   cli.add_option("--predictor", o.predictor, "lstm|cv|ca|zero|reach")->capture_default_str();
   cli.add_option("--weights", o.weights, "LSTM weights file (default: the shipped one)");
+  cli.add_option("--perception", o.perception,
+                 "ideal (true hand + noise) | synthetic (rendered RGB-D frames through the "
+                 "perception pipeline)")
+      ->capture_default_str();
 }
 
 bool makeSimConfig(const SimOptions& o, sim::SimConfig& cfg, std::string& error) {
@@ -49,6 +53,7 @@ bool makeSimConfig(const SimOptions& o, sim::SimConfig& cfg, std::string& error)
   cfg.duration_s = o.duration;
   cfg.predictor = o.predictor;
   cfg.weights_path = o.weights;
+  cfg.perception = o.perception;
   return true;
 }
 
@@ -75,6 +80,7 @@ void printSummary(const sim::SimReport& r) {
               opt(r.first_deviation_distance_m).c_str());
   std::printf("%-38s %d (avoidance cycles %d)\n", "infeasible steps", r.infeasible_steps,
               r.avoidance_cycles);
+  std::printf("%-38s %d of %d\n", "camera frames: hand detected", r.frames_detected, r.frames);
   std::printf("%-38s %.3f / %.3f / %.3f ms, %.2f iterations\n", "MPC cycle median / p99 / max",
               r.mpc_median_ms, r.mpc_p99_ms, r.mpc_max_ms, r.mpc_iterations_mean);
 }

@@ -16,6 +16,7 @@ struct SimOptions {
   double duration = 20.0;
   std::string predictor = "cv";
   std::string weights;
+  std::string perception = "ideal";
 };
 
 void addSimOptions(CLI::App& cli, SimOptions& o);

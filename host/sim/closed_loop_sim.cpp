@@ -10,6 +10,8 @@
 #include <cstdlib>
 
 #include "planning/qp/qp_file.hpp"
+#include "perception/aruco_hand_detector.hpp"
+#include "perception/synthetic_perception.hpp"
 #include "prediction/predictor_factory.hpp"
 #include "robot/capsule_clearance.hpp"
 #include "robot/panda.hpp"
@@ -128,6 +130,20 @@ SimReport runSimulation(const SimConfig& cfg, const std::string& scenario_name,
     return rep;
   }
 
+  std::unique_ptr<perception::SyntheticPerception> camera;
+  if (cfg.perception == "synthetic") {
+    camera = std::make_unique<perception::SyntheticPerception>();
+    const perception::Status st = camera->init(perception::SyntheticSceneConfig{},
+                                               std::make_unique<perception::ArucoHandDetector>());
+    if (!st.ok()) {
+      rep.error = "synthetic perception: " + st.message();
+      return rep;
+    }
+  } else if (cfg.perception != "ideal") {
+    rep.error = "unknown perception '" + cfg.perception + "' (known: ideal, synthetic)";
+    return rep;
+  }
+
   planning::MotionPlanner planner(*kin, cfg.planner);
   const auto& lim = kin->limits();
   const planning::BehaviourBounds bb =
@@ -178,8 +194,23 @@ SimReport runSimulation(const SimConfig& cfg, const std::string& scenario_name,
     // Perception: camera-rate observations up to now, noisy; no hand is reported as such.
     while (next_obs <= t + 1e-9) {
       Eigen::Vector3d p;
-      const bool present = scenario->position(next_obs, p);
-      if (present) p += Eigen::Vector3d(noise(rng), noise(rng), noise(rng));
+      bool present = scenario->position(next_obs, p);
+      if (camera) {  // render the frame and detect: what the planner gets is what was detected
+        perception::HandTrajectorySample sample;
+        sample.t = next_obs;
+        sample.position = p;
+        sample.visible = present;
+        perception::HandMeasurement m;
+        const perception::Status st = camera->measure(sample, m);
+        rep.frames += present;
+        present = st.ok() && m.detected;
+        rep.frames_detected += present;
+        p = m.position;
+      } else if (present) {
+        ++rep.frames;
+        ++rep.frames_detected;
+        p += Eigen::Vector3d(noise(rng), noise(rng), noise(rng));
+      }
       predictor->observe(next_obs, p, present);
       last_valid = present;
       if (present) last_obs = p;

@@ -49,6 +49,9 @@ struct SimConfig {
   double hand_radius_m = 0.06;    // the true hand: a sphere (docs/simulation.md)
   double acceleration_scale = 0.5;  // of the arm's acceleration limits, for the MPC
   std::string predictor = "cv";   // prediction::makePredictor name
+  // "ideal": the true hand centre + Gaussian noise; "synthetic": every camera frame is rendered
+  // (RGB-D, L515-like noise, marker on the hand) and goes through the perception pipeline.
+  std::string perception = "ideal";
   std::string weights_path;       // LSTM weights file ("" = shipped)
   unsigned seed = 0;
   bool collect_log = false;
@@ -87,6 +90,7 @@ struct SimReport {
   std::optional<double> first_deviation_distance_m;  // hand distance when the path first deviates
   int infeasible_steps = 0;  // cycles whose plan is not a fresh optimal MPC solution
   int avoidance_cycles = 0;
+  int frames = 0, frames_detected = 0;  // camera frames with the hand in the scene / detected
   double mpc_median_ms = 0, mpc_p99_ms = 0, mpc_max_ms = 0, mpc_iterations_mean = 0;
   double qp_iterations_mean = 0;
   std::vector<LogRow> log;

@@ -34,6 +34,8 @@ nlohmann::json reportJson(const SimReport& r) {
       r.first_deviation_distance_m ? finite(*r.first_deviation_distance_m) : nlohmann::json();
   j["infeasible_steps"] = r.infeasible_steps;
   j["avoidance_cycles"] = r.avoidance_cycles;
+  j["camera_frames_with_hand"] = r.frames;
+  j["camera_frames_detected"] = r.frames_detected;
   j["mpc"] = {{"median_ms", r.mpc_median_ms},
               {"p99_ms", r.mpc_p99_ms},
               {"max_ms", r.mpc_max_ms},

@@ -107,4 +107,21 @@ TEST(HriCli, BehavioursListsFourPresets) {
   }
 }
 
+TEST(HriCli, SimCanSeeTheHandThroughTheCameraPipeline) {
+  // Camera to arm: every frame is rendered and detected; the planner only gets detections.
+  const std::string dir = testing::TempDir() + "/cli_sim_camera";
+  std::filesystem::create_directories(dir);
+  const CliRun r = run("sim --behaviour B2 --perception synthetic --duration 1.5 --report " + dir +
+                       "/r.json");
+  ASSERT_EQ(r.code, 0) << r.out;
+  std::ifstream in(dir + "/r.json");
+  const nlohmann::json j = nlohmann::json::parse(in);
+  EXPECT_GT(j["camera_frames_with_hand"].get<int>(), 40);
+  EXPECT_GE(j["camera_frames_detected"].get<int>(), j["camera_frames_with_hand"].get<int>() - 2);
+  EXPECT_EQ(j["collisions_while_moving"], 0);
+  const CliRun bad = run("sim --perception telepathy --duration 1");
+  EXPECT_EQ(bad.code, 2);
+  EXPECT_NE(bad.out.find("unknown perception 'telepathy'"), std::string::npos) << bad.out;
+}
+
 }  // namespace
