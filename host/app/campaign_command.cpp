@@ -25,11 +25,14 @@ int runCampaign(int argc, char** argv) {
   int threads = 2;
   std::string predictor = "cv", report;
   std::vector<std::string> scenarios = {"reach-across", "pass-by", "hover", "intrusion", "replay"};
-  cli.add_option("--runs", runs, "runs per behaviour")->check(CLI::Range(1, 1000000))
+  cli.add_option("--runs", runs, "runs per behaviour")
+      ->check(CLI::Range(1, 1000000))
       ->capture_default_str();
   cli.add_option("--duration", duration, "simulated seconds per run")
-      ->check(CLI::Range(1.0, 600.0))->capture_default_str();
-  cli.add_option("--threads", threads, "worker threads")->check(CLI::Range(1, 64))
+      ->check(CLI::Range(1.0, 600.0))
+      ->capture_default_str();
+  cli.add_option("--threads", threads, "worker threads")
+      ->check(CLI::Range(1, 64))
       ->capture_default_str();
   cli.add_option("--predictor", predictor, "lstm|cv|ca|zero|reach")->capture_default_str();
   cli.add_option("--scenarios", scenarios, "scenarios to cycle through");

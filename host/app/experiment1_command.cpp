@@ -78,19 +78,21 @@ int runExperiment1(int argc, char** argv) {
     const double ratio = r.nominal_ee_speed_mps > 0
                              ? r.peak_ee_speed_during_avoidance_mps / r.nominal_ee_speed_mps
                              : NAN;
-    const std::string dev = r.first_deviation_distance_m && std::isfinite(*r.first_deviation_distance_m)
-                                ? std::to_string(*r.first_deviation_distance_m).substr(0, 5)
-                                : "-";
-    std::snprintf(row, sizeof(row),
-                  "| %s | %.2f | %.2f | %s | %.3f | %.3f | %.2f | %.3f | %d | %d | %d | %.2f / %.2f |\n",
-                  id, r.vmax, r.dmax, dev.c_str(), r.nominal_ee_speed_mps,
-                  r.peak_ee_speed_during_avoidance_mps, ratio, r.min_distance_m,
-                  r.collisions_while_moving, r.tasks_completed, r.infeasible_steps,
-                  r.mpc_median_ms, r.mpc_p99_ms);
+    const std::string dev =
+        r.first_deviation_distance_m && std::isfinite(*r.first_deviation_distance_m)
+            ? std::to_string(*r.first_deviation_distance_m).substr(0, 5)
+            : "-";
+    std::snprintf(
+        row, sizeof(row),
+        "| %s | %.2f | %.2f | %s | %.3f | %.3f | %.2f | %.3f | %d | %d | %d | %.2f / %.2f |\n", id,
+        r.vmax, r.dmax, dev.c_str(), r.nominal_ee_speed_mps, r.peak_ee_speed_during_avoidance_mps,
+        ratio, r.min_distance_m, r.collisions_while_moving, r.tasks_completed, r.infeasible_steps,
+        r.mpc_median_ms, r.mpc_p99_ms);
     md += row;
   }
-  md += "\nFigures: `B*_speed_vs_distance.png` (EE speed against hand distance while the hand "
-        "approaches), `B*_timeline.png` (EE speed and clearance over time, avoidance shaded).\n";
+  md +=
+      "\nFigures: `B*_speed_vs_distance.png` (EE speed against hand distance while the hand "
+      "approaches), `B*_timeline.png` (EE speed and clearance over time, avoidance shaded).\n";
   std::ofstream(out + "/experiment1.md") << md;
   std::ofstream(out + "/experiment1.json") << all.dump(2) << '\n';
   std::printf("\n%s\nwrote %s/experiment1.md, experiment1.json and 8 figures\n", md.c_str(),

@@ -51,8 +51,8 @@ int runQp(int argc, char** argv) {
   qp::ActiveSetSolver solver(nmax, mmax, settings);
   std::vector<double> times;
   int not_optimal = 0;
-  std::printf("%-40s %-18s %16s %6s %6s %10s\n", "problem", "status", "objective", "iter",
-              "active", "time_us");
+  std::printf("%-40s %-18s %16s %6s %6s %10s\n", "problem", "status", "objective", "iter", "active",
+              "time_us");
   for (std::size_t i = 0; i < problems.size(); ++i) {
     const qp::QpProblem& p = problems[i];
     qp::QpView v = p.view();
@@ -60,7 +60,8 @@ int runQp(int argc, char** argv) {
     const bool same_h = i > 0 && problems[i - 1].n() == p.n() && problems[i - 1].H == p.H;
     if (same_h) v.H = nullptr;
     const auto t0 = std::chrono::steady_clock::now();
-    const qp::QpResult r = solver.solve(v, warm && i > 0 ? qp::WarmStart::kPrevious : qp::WarmStart::kCold);
+    const qp::QpResult r =
+        solver.solve(v, warm && i > 0 ? qp::WarmStart::kPrevious : qp::WarmStart::kCold);
     const auto t1 = std::chrono::steady_clock::now();
     const double us = std::chrono::duration<double, std::micro>(t1 - t0).count();
     times.push_back(us);

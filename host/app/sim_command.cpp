@@ -27,10 +27,11 @@ int runSim(int argc, char** argv) {
   }
   cfg.collect_log = !log.empty() || !plot.empty();
   cfg.dump_qp_dir = dump_qp;
-  std::printf("hri sim: behaviour %s (v_max %.2f m/s, d_max %.2f m), scenario %s, seed %u, %.1f s, "
-              "predictor %s\n",
-              cfg.behaviour.id.c_str(), cfg.behaviour.v_max, cfg.behaviour.d_max,
-              o.scenario.c_str(), cfg.seed, cfg.duration_s, cfg.predictor.c_str());
+  std::printf(
+      "hri sim: behaviour %s (v_max %.2f m/s, d_max %.2f m), scenario %s, seed %u, %.1f s, "
+      "predictor %s\n",
+      cfg.behaviour.id.c_str(), cfg.behaviour.v_max, cfg.behaviour.d_max, o.scenario.c_str(),
+      cfg.seed, cfg.duration_s, cfg.predictor.c_str());
   std::fflush(stdout);
   const sim::SimReport r = sim::runWithNominal(cfg, o.scenario);
   if (!r.error.empty()) {
@@ -51,8 +52,8 @@ int runSim(int argc, char** argv) {
     }
     std::printf("wrote %s\n", path.c_str());
   }
-  const bool safe = r.collisions_while_moving == 0 && r.joint_limit_violations == 0 &&
-                    r.plans_not_at_rest == 0;
+  const bool safe =
+      r.collisions_while_moving == 0 && r.joint_limit_violations == 0 && r.plans_not_at_rest == 0;
   return safe ? kExitOk : kExitFailed;
 }
 

@@ -1,7 +1,7 @@
 #include "planning/behaviour.hpp"
 
-#include <cmath>
 #include <toml++/toml.h>
+#include <cmath>
 
 namespace hri::planning {
 

@@ -10,8 +10,8 @@
 namespace hri::planning {
 
 struct Behaviour {
-  std::string id;    // "B1" ... or "custom"
-  std::string name;  // "Reactive and cautious"
+  std::string id;      // "B1" ... or "custom"
+  std::string name;    // "Reactive and cautious"
   double v_max = 0.0;  // m/s
   double d_max = 0.0;  // m
 };

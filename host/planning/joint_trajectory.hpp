@@ -21,7 +21,7 @@ struct JointTrajectory {
   int steps = 0;
   double dt = 0.1;
   std::array<JointVector, kMaxHorizon> u{};
-  std::array<JointVector, kMaxHorizon + 1> q{};   // q[0] is the start state
+  std::array<JointVector, kMaxHorizon + 1> q{};  // q[0] is the start state
   std::array<JointVector, kMaxHorizon + 1> qd{};
 
   // Recomputes q[1..N], qd[1..N] from q[0], qd[0] and u.

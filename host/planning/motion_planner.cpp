@@ -7,9 +7,12 @@ namespace hri::planning {
 
 const char* toString(PlanSource s) {
   switch (s) {
-    case PlanSource::kOptimal: return "optimal";
-    case PlanSource::kShiftedPrevious: return "shifted-previous";
-    case PlanSource::kBraking: return "braking";
+    case PlanSource::kOptimal:
+      return "optimal";
+    case PlanSource::kShiftedPrevious:
+      return "shifted-previous";
+    case PlanSource::kBraking:
+      return "braking";
   }
   return "unknown";
 }
@@ -58,8 +61,8 @@ void MotionPlanner::solvePlanes(const HandForecast& hand, PlanCycleStats& stats)
       const Eigen::Vector3d& c = hand.center[k + s];
       const double r = hand.radius[k + s];
       for (int corner = 0; corner < 8; ++corner) {
-        hand_pts[h++] = c + r * Eigen::Vector3d(corner & 1 ? 1 : -1, corner & 2 ? 1 : -1,
-                                                corner & 4 ? 1 : -1);
+        hand_pts[h++] =
+            c + r * Eigen::Vector3d(corner & 1 ? 1 : -1, corner & 2 ? 1 : -1, corner & 4 ? 1 : -1);
       }
     }
     int n = 0;
@@ -72,7 +75,8 @@ void MotionPlanner::solvePlanes(const HandForecast& hand, PlanCycleStats& stats)
         plane_solvers_[k]->solve(hand_pts.data(), h, robot_pts.data(), n, guess, planes_[k]);
     stats.plane_iterations += plane_solvers_[k]->lastIterations();
     if (st != qp::QpStatus::kOptimal) ++stats.plane_failures;
-    if (planes_[k].valid) stats.min_plane_margin = std::min(stats.min_plane_margin, planes_[k].margin);
+    if (planes_[k].valid)
+      stats.min_plane_margin = std::min(stats.min_plane_margin, planes_[k].margin);
   }
 }
 
@@ -129,7 +133,7 @@ PlanCycleStats MotionPlanner::plan(double t, const JointState& start, const Task
     solvePlanes(hand, stats);
     input_.linearisation = lin_.data();
     input_.planes = planes_.data();
-    const SafetyMpc::Warm warm = it > 0 ? SafetyMpc::Warm::kPrevious
+    const SafetyMpc::Warm warm = it > 0      ? SafetyMpc::Warm::kPrevious
                                  : mpc_warm_ ? SafetyMpc::Warm::kShifted
                                              : SafetyMpc::Warm::kCold;
     const MpcResult r = mpc_.solve(input_, warm, candidate);

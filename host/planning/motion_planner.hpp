@@ -31,8 +31,8 @@ struct HandForecast {
 struct PlannerSettings {
   MpcSettings mpc;
   PlaneSettings plane;
-  int max_iterations = 3;          // Algorithm 1 cap
-  double convergence_tol = 1e-4;   // ‖U − Uᵖ‖² (rad²/s⁴) to stop early
+  int max_iterations = 3;         // Algorithm 1 cap
+  double convergence_tol = 1e-4;  // ‖U − Uᵖ‖² (rad²/s⁴) to stop early
 };
 
 enum class PlanSource : std::uint8_t { kOptimal, kShiftedPrevious, kBraking };
@@ -44,7 +44,7 @@ struct PlanCycleStats {
   int qp_iterations = 0;     // MPC active-set iterations, summed
   int plane_iterations = 0;  // plane QP iterations, summed
   int plane_failures = 0;
-  int avoidance_active = 0;  // avoidance rows active in the final MPC solution
+  int avoidance_active = 0;       // avoidance rows active in the final MPC solution
   double min_plane_margin = 0.0;  // over the horizon, of the final planes (m)
   qp::QpStatus mpc_status = qp::QpStatus::kInvalidInput;
 };

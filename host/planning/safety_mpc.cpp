@@ -9,7 +9,7 @@ namespace {
 constexpr int J = kJoints;
 constexpr double kMinimumRelaxedMargin = 0.03;  // m
 constexpr int kEeRowsPerStep = 14;
-}
+}  // namespace
 
 SafetyMpc::SafetyMpc(const MpcSettings& settings, int vertex_count)
     : s_(settings),
@@ -17,8 +17,7 @@ SafetyMpc::SafetyMpc(const MpcSettings& settings, int vertex_count)
       V_(std::clamp(vertex_count, 0, robot::kMaxVertices)),
       n_(J * N_),
       m_(0),
-      solver_(J * N_, J * N_ + J * (N_ - 1) + J + kEeRowsPerStep * (N_ - 1) +
-                          V_ * (2 * N_ - 1)) {
+      solver_(J * N_, J * N_ + J * (N_ - 1) + J + kEeRowsPerStep * (N_ - 1) + V_ * (2 * N_ - 1)) {
   pos_ = 0;
   vel_ = pos_ + J * N_;
   term_ = vel_ + J * (N_ - 1);
@@ -58,8 +57,10 @@ SafetyMpc::SafetyMpc(const MpcSettings& settings, int vertex_count)
 }
 
 void SafetyMpc::buildConstantRows() {
-  for (int k = 1; k <= N_; ++k) A_.middleRows(pos_ + (k - 1) * J, J) = Phi_q_.middleRows((k - 1) * J, J);
-  for (int k = 1; k < N_; ++k) A_.middleRows(vel_ + (k - 1) * J, J) = Phi_v_.middleRows((k - 1) * J, J);
+  for (int k = 1; k <= N_; ++k)
+    A_.middleRows(pos_ + (k - 1) * J, J) = Phi_q_.middleRows((k - 1) * J, J);
+  for (int k = 1; k < N_; ++k)
+    A_.middleRows(vel_ + (k - 1) * J, J) = Phi_v_.middleRows((k - 1) * J, J);
   A_.middleRows(term_, J) = Phi_v_.middleRows((N_ - 1) * J, J);
 }
 
@@ -211,9 +212,15 @@ MpcResult SafetyMpc::solve(const MpcInput& in, Warm warm, JointTrajectory& out) 
   const qp::QpView v = lastProblem();
   qp::QpResult r;
   switch (warm) {
-    case Warm::kCold: r = solver_.solve(v); break;
-    case Warm::kPrevious: r = solver_.solve(v, qp::WarmStart::kPrevious); break;
-    case Warm::kShifted: r = solver_.solve(v, qp::ActiveSetView{shifted_.data(), shifted_count_}); break;
+    case Warm::kCold:
+      r = solver_.solve(v);
+      break;
+    case Warm::kPrevious:
+      r = solver_.solve(v, qp::WarmStart::kPrevious);
+      break;
+    case Warm::kShifted:
+      r = solver_.solve(v, qp::ActiveSetView{shifted_.data(), shifted_count_});
+      break;
   }
   res.status = r.status;
   res.iterations = r.iterations;

@@ -17,8 +17,8 @@
 namespace hri::planning {
 
 struct MpcSettings {
-  int horizon = 10;   // N
-  double dt = 0.1;    // s
+  int horizon = 10;  // N
+  double dt = 0.1;   // s
   double weight_position = 100.0;
   double weight_velocity = 1.0;
   double weight_acceleration = 0.01;
@@ -32,8 +32,8 @@ struct MpcBounds {
   // Deceleration of the stop of last resort (no feasible plan, hand on the old path): the arm's
   // own limits, typically above qdd_max, which is kept lower for comfort. Zero: use qdd_max.
   JointVector qdd_brake = JointVector::Zero();
-  double ee_speed_max = qp::kInfinity;        // m/s
-  double d_safe = 0.0;                        // m
+  double ee_speed_max = qp::kInfinity;  // m/s
+  double d_safe = 0.0;                  // m
 };
 
 // The linearisation point at step k (k = 0..N): the previous trajectory's configuration with its

@@ -60,11 +60,12 @@ qp::QpStatus SeparatingPlaneSolver::solve(const Eigen::Vector3d* hand, int nh,
   lbA_[m - 1] = 1.0 - s_.epsilon;
   ubA_[m - 1] = 1.0;
 
-  qp::QpView v{5, m, nullptr, g_.data(), A_.data(), lbA_.data(), ubA_.data(), lb_.data(),
-               ub_.data()};
+  qp::QpView v{5,           m,           nullptr,    g_.data(), A_.data(),
+               lbA_.data(), ubA_.data(), lb_.data(), ub_.data()};
   // The row layout is the same as last time when the counts are: reuse the active set.
   const bool same_layout = nh == last_hand_ && nr == last_robot_;
-  const qp::QpResult r = solver_.solve(v, same_layout ? qp::WarmStart::kPrevious : qp::WarmStart::kCold);
+  const qp::QpResult r =
+      solver_.solve(v, same_layout ? qp::WarmStart::kPrevious : qp::WarmStart::kCold);
   last_hand_ = nh;
   last_robot_ = nr;
   last_iterations_ = r.iterations;

@@ -19,7 +19,7 @@ struct PlaneSettings {
 
 struct SeparatingPlane {
   Eigen::Vector3d a = Eigen::Vector3d::UnitX();  // unit normal, from the hand toward the robot
-  double b = 0.0;                                 // aᵀx = b, in metres (a is unit)
+  double b = 0.0;                                // aᵀx = b, in metres (a is unit)
   double margin = 0.0;  // d after normalisation: min aᵀr − b over the robot vertices
   bool valid = false;
 };

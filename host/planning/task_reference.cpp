@@ -12,7 +12,8 @@ void TaskReference::init(const TaskConfig& config, double t0, const JointVector&
   dwelling_ = false;
   // Start toward the pose nearest after the start (index 0 if q_start is elsewhere).
   next_pose_ = 0;
-  if (!c_.poses.empty() && (q_start - c_.poses[0]).lpNorm<Eigen::Infinity>() < c_.arrive_tolerance_rad) {
+  if (!c_.poses.empty() &&
+      (q_start - c_.poses[0]).lpNorm<Eigen::Infinity>() < c_.arrive_tolerance_rad) {
     next_pose_ = 1 % static_cast<int>(c_.poses.size());
   }
   startSegment(t0, q_start);
@@ -52,9 +53,11 @@ ReferenceSample TaskReference::evaluate(double t) const {
   const double s = std::clamp((t - t_start_) / duration_, 0.0, 1.0);
   // Minimum jerk: p(s) = 10s³ − 15s⁴ + 6s⁵
   const double p = s * s * s * (10 - 15 * s + 6 * s * s);
-  const double dp = (t - t_start_ < 0 || s >= 1.0) ? 0.0 : 30 * s * s * (1 - s) * (1 - s) / duration_;
-  const double ddp =
-      (t - t_start_ < 0 || s >= 1.0) ? 0.0 : 60 * s * (1 - s) * (1 - 2 * s) / (duration_ * duration_);
+  const double dp =
+      (t - t_start_ < 0 || s >= 1.0) ? 0.0 : 30 * s * s * (1 - s) * (1 - s) / duration_;
+  const double ddp = (t - t_start_ < 0 || s >= 1.0)
+                         ? 0.0
+                         : 60 * s * (1 - s) * (1 - 2 * s) / (duration_ * duration_);
   const JointVector delta = goal_ - from_;
   r.q = from_ + p * delta;
   r.qd = dp * delta;

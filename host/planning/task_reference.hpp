@@ -1,8 +1,8 @@
 #pragma once
 // TaskReference: the pick-and-place task the MPC tracks. Moves between configured joint-space poses
 // along minimum-jerk (quintic) segments at a nominal speed; a segment starts when the robot has
-// reached the previous pose and dwelt there (the gripper's time). The reference is the same for every
-// behaviour (docs/behaviours.md): only v_max and d_max change how the robot follows it.
+// reached the previous pose and dwelt there (the gripper's time). The reference is the same for
+// every behaviour (docs/behaviours.md): only v_max and d_max change how the robot follows it.
 #include <vector>
 
 #include "planning/joint_trajectory.hpp"
@@ -10,11 +10,11 @@
 namespace hri::planning {
 
 struct TaskConfig {
-  std::vector<JointVector> poses;       // visited in order, cyclically; at least 2
-  double nominal_joint_speed = 0.8;     // rad/s: peak joint speed of a segment's reference
-  double dwell_s = 0.3;                 // at each pose once reached
-  double arrive_tolerance_rad = 0.02;   // ‖q − pose‖∞ to count as arrived
-  double arrive_speed_rad_s = 0.05;     // and ‖q̇‖∞ below this
+  std::vector<JointVector> poses;      // visited in order, cyclically; at least 2
+  double nominal_joint_speed = 0.8;    // rad/s: peak joint speed of a segment's reference
+  double dwell_s = 0.3;                // at each pose once reached
+  double arrive_tolerance_rad = 0.02;  // ‖q − pose‖∞ to count as arrived
+  double arrive_speed_rad_s = 0.05;    // and ‖q̇‖∞ below this
 };
 
 struct ReferenceSample {

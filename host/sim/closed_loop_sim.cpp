@@ -3,15 +3,15 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <limits>
 #include <random>
-#include <cstdio>
-#include <cstdlib>
 
-#include "planning/qp/qp_file.hpp"
 #include "perception/aruco_hand_detector.hpp"
 #include "perception/synthetic_perception.hpp"
+#include "planning/qp/qp_file.hpp"
 #include "prediction/predictor_factory.hpp"
 #include "robot/capsule_clearance.hpp"
 #include "robot/panda.hpp"
@@ -113,10 +113,9 @@ SimReport runSimulation(const SimConfig& cfg, const std::string& scenario_name,
   // bound (used to inflate the hand), so it is loaded whichever predictor runs.
   prediction::lstm::ModelFile model;
   {
-    const std::string path = cfg.weights_path.empty()
-                                 ? std::string(HRI_SOURCE_DIR) + "/" +
-                                       prediction::kShippedWeightsRelativePath
-                                 : cfg.weights_path;
+    const std::string path = cfg.weights_path.empty() ? std::string(HRI_SOURCE_DIR) + "/" +
+                                                            prediction::kShippedWeightsRelativePath
+                                                      : cfg.weights_path;
     const prediction::lstm::LoadResult lr = prediction::lstm::loadModelFile(path, &model);
     if (!lr.ok) {
       rep.error = lr.error;
@@ -232,9 +231,8 @@ SimReport runSimulation(const SimConfig& cfg, const std::string& scenario_name,
         // 2 m/s reach takes it (bounded, so that the robot is not frozen forever).
         forecast.center[k + 1] = ok ? pred[k] : last_obs;
         forecast.radius[k + 1] =
-            cfg.hand_radius_m +
-            (ok ? predictor->uncertaintyRadius(k) + reaction_margin
-                : std::min(2.0 * (k + 1) * dt, 0.4));
+            cfg.hand_radius_m + (ok ? predictor->uncertaintyRadius(k) + reaction_margin
+                                    : std::min(2.0 * (k + 1) * dt, 0.4));
       }
     }
     task.update(t, state);
@@ -249,9 +247,11 @@ SimReport runSimulation(const SimConfig& cfg, const std::string& scenario_name,
     if (!plan.endsAtRest(1e-6)) ++rep.plans_not_at_rest;
     if (st.source != planning::PlanSource::kOptimal) ++rep.infeasible_steps;
     if (std::getenv("HRI_DEBUG_PLANNER")) {
-      std::fprintf(stderr, "t=%.1f src=%s status=%s it=%d qp_it=%d active=%d margin=%.3f ms=%.2f hand=%d\n", t,
-                   planning::toString(st.source), qp::toString(st.mpc_status), st.iterations,
-                   st.qp_iterations, st.avoidance_active, st.min_plane_margin, cycle_ms.back(), forecast.present ? 1 : 0);
+      std::fprintf(stderr,
+                   "t=%.1f src=%s status=%s it=%d qp_it=%d active=%d margin=%.3f ms=%.2f hand=%d\n",
+                   t, planning::toString(st.source), qp::toString(st.mpc_status), st.iterations,
+                   st.qp_iterations, st.avoidance_active, st.min_plane_margin, cycle_ms.back(),
+                   forecast.present ? 1 : 0);
     }
     const bool avoiding = st.avoidance_active > 0;
     rep.avoidance_cycles += avoiding;
@@ -314,11 +314,12 @@ SimReport runSimulation(const SimConfig& cfg, const std::string& scenario_name,
       if (nominal_ee && !rep.first_deviation_distance_m &&
           global_step < static_cast<int>(nominal_ee->size()) &&
           (ee - (*nominal_ee)[global_step]).norm() > 0.01) {
-        rep.first_deviation_distance_m = present ? clearance : std::numeric_limits<double>::quiet_NaN();
+        rep.first_deviation_distance_m =
+            present ? clearance : std::numeric_limits<double>::quiet_NaN();
       }
       if (cfg.collect_log) {
-        rep.log.push_back({ts, state.q, state.qd, ee, ee_speed, present, hand, clearance,
-                           bb.d_safe, avoiding});
+        rep.log.push_back(
+            {ts, state.q, state.qd, ee, ee_speed, present, hand, clearance, bb.d_safe, avoiding});
       }
     }
   }

@@ -23,7 +23,7 @@ class SimulatedArm {
   virtual ~SimulatedArm() = default;
   virtual void reset(const planning::JointState& s) = 0;
   virtual void command(const planning::JointTrajectory& plan) = 0;  // takes effect now
-  virtual planning::JointState advance(double dt) = 0;             // state dt later
+  virtual planning::JointState advance(double dt) = 0;              // state dt later
 };
 
 class IdealArm : public SimulatedArm {
@@ -43,19 +43,19 @@ struct SimConfig {
   planning::PlannerSettings planner;
   planning::TaskConfig task;
   double duration_s = 20.0;
-  double substep_s = 0.01;        // metrics and logging resolution
-  double camera_rate_hz = 30.0;   // hand observations
+  double substep_s = 0.01;       // metrics and logging resolution
+  double camera_rate_hz = 30.0;  // hand observations
   double observation_noise_m = 0.003;
-  double hand_radius_m = 0.06;    // the true hand: a sphere (docs/simulation.md)
+  double hand_radius_m = 0.06;      // the true hand: a sphere (docs/simulation.md)
   double acceleration_scale = 0.5;  // of the arm's acceleration limits, for the MPC
-  std::string predictor = "cv";   // prediction::makePredictor name
+  std::string predictor = "cv";     // prediction::makePredictor name
   // "ideal": the true hand centre + Gaussian noise; "synthetic": every camera frame is rendered
   // (RGB-D, L515-like noise, marker on the hand) and goes through the perception pipeline.
   std::string perception = "ideal";
-  std::string weights_path;       // LSTM weights file ("" = shipped)
+  std::string weights_path;  // LSTM weights file ("" = shipped)
   unsigned seed = 0;
   bool collect_log = false;
-  std::string dump_qp_dir;        // write every MPC QP here (QP file format)
+  std::string dump_qp_dir;  // write every MPC QP here (QP file format)
 };
 
 // Built-in defaults: Panda, pick-and-place between two poses on the table, N = 10, Δt = 0.1 s.
@@ -78,13 +78,13 @@ struct SimReport {
   double vmax = 0, dmax = 0, d_safe = 0;
   unsigned seed = 0;
   double duration_s = 0;
-  double min_distance_m = 0;  // +inf without hand
+  double min_distance_m = 0;        // +inf without hand
   int collisions_while_moving = 0;  // substeps in contact while some joint moves > 1e-3 rad/s
   int contacts_at_rest = 0;
   int joint_limit_violations = 0;
   int plans = 0, plans_not_at_rest = 0;
   int tasks_completed = 0;
-  double task_time_s = 0;  // mean time per completed move
+  double task_time_s = 0;           // mean time per completed move
   double nominal_ee_speed_mps = 0;  // peak EE speed of the same behaviour without a hand
   double peak_ee_speed_during_avoidance_mps = 0;
   std::optional<double> first_deviation_distance_m;  // hand distance when the path first deviates

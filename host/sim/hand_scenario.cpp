@@ -36,8 +36,8 @@ bool ReplayHand::position(double t, Eigen::Vector3d& p) const {
 }
 
 const std::vector<std::string>& scenarioNames() {
-  static const std::vector<std::string> names = {"none",      "reach-across", "pass-by",
-                                                 "hover",     "intrusion",    "replay"};
+  static const std::vector<std::string> names = {"none",  "reach-across", "pass-by",
+                                                 "hover", "intrusion",    "replay"};
   return names;
 }
 
@@ -162,8 +162,8 @@ std::unique_ptr<HandScenario> makeScenario(const std::string& name, const Worksp
     moveTo(w, c, pick(0.5, 0.3, o.max_hand_speed), 0.0);
     const double t0 = w.back().t;
     for (int i = 1; i <= 40; ++i) {
-      w.push_back({t0 + 0.5 * i,
-                   c + 0.03 * Eigen::Vector3d(std::sin(0.9 * i), std::cos(1.3 * i), 0.0)});
+      w.push_back(
+          {t0 + 0.5 * i, c + 0.03 * Eigen::Vector3d(std::sin(0.9 * i), std::cos(1.3 * i), 0.0)});
     }
     return std::make_unique<ScriptedHand>("hover", w);
   }
@@ -182,7 +182,8 @@ std::unique_ptr<HandScenario> makeScenario(const std::string& name, const Worksp
   } else if (name.rfind("replay:", 0) == 0) {
     path = name.substr(7);
   } else {
-    error = "unknown scenario '" + name + "' (known: none, reach-across, pass-by, hover, intrusion, "
+    error = "unknown scenario '" + name +
+            "' (known: none, reach-across, pass-by, hover, intrusion, "
             "replay, replay:<file>)";
     return nullptr;
   }

@@ -10,9 +10,9 @@ namespace hri::sim {
 
 // Where the task happens, in the robot's base frame (from the pick and place poses' FK).
 struct Workspace {
-  Eigen::Vector3d pick = Eigen::Vector3d::Zero();   // end effector at the pick pose
-  Eigen::Vector3d place = Eigen::Vector3d::Zero();  // ... at the place pose
-  Eigen::Vector3d middle = Eigen::Vector3d::Zero(); // ... halfway (joint space)
+  Eigen::Vector3d pick = Eigen::Vector3d::Zero();    // end effector at the pick pose
+  Eigen::Vector3d place = Eigen::Vector3d::Zero();   // ... at the place pose
+  Eigen::Vector3d middle = Eigen::Vector3d::Zero();  // ... halfway (joint space)
 };
 
 class HandScenario {
@@ -61,7 +61,7 @@ class ReplayHand : public HandScenario {
 const std::vector<std::string>& scenarioNames();
 
 struct ScenarioOptions {
-  unsigned seed = 0;        // 0: the nominal script; otherwise randomised start, offsets, speed
+  unsigned seed = 0;            // 0: the nominal script; otherwise randomised start, offsets, speed
   double max_hand_speed = 1.5;  // m/s, upper end of the randomised speeds
 };
 

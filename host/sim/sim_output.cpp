@@ -58,15 +58,15 @@ std::string writeLogCsv(const std::string& path, const SimReport& r) {
   std::fprintf(f, "t");
   for (int j = 1; j <= 7; ++j) std::fprintf(f, ",q%d", j);
   for (int j = 1; j <= 7; ++j) std::fprintf(f, ",qd%d", j);
-  std::fprintf(f, ",ee_x,ee_y,ee_z,ee_speed,hand_present,hand_x,hand_y,hand_z,clearance,d_safe,"
-                  "avoiding\n");
+  std::fprintf(f,
+               ",ee_x,ee_y,ee_z,ee_speed,hand_present,hand_x,hand_y,hand_z,clearance,d_safe,"
+               "avoiding\n");
   for (const LogRow& row : r.log) {
     std::fprintf(f, "%.3f", row.t);
     for (int j = 0; j < 7; ++j) std::fprintf(f, ",%.6f", row.q[j]);
     for (int j = 0; j < 7; ++j) std::fprintf(f, ",%.6f", row.qd[j]);
-    std::fprintf(f, ",%.5f,%.5f,%.5f,%.5f,%d,%.5f,%.5f,%.5f,", row.ee.x(), row.ee.y(),
-                 row.ee.z(), row.ee_speed, row.hand_present ? 1 : 0, row.hand.x(), row.hand.y(),
-                 row.hand.z());
+    std::fprintf(f, ",%.5f,%.5f,%.5f,%.5f,%d,%.5f,%.5f,%.5f,", row.ee.x(), row.ee.y(), row.ee.z(),
+                 row.ee_speed, row.hand_present ? 1 : 0, row.hand.x(), row.hand.y(), row.hand.z());
     if (std::isfinite(row.clearance)) std::fprintf(f, "%.5f", row.clearance);
     std::fprintf(f, ",%.4f,%d\n", row.d_safe, row.avoiding ? 1 : 0);
   }
@@ -92,8 +92,8 @@ void axes(cv::Mat& img, const Panel& p, const std::string& title, const std::str
   cv::putText(img, title, {p.area.x, p.area.y - 8}, cv::FONT_HERSHEY_SIMPLEX, 0.5, {0, 0, 0}, 1);
   cv::putText(img, xlabel, {p.area.x + p.area.width - 120, p.area.y + p.area.height + 32},
               cv::FONT_HERSHEY_SIMPLEX, 0.45, {0, 0, 0}, 1);
-  cv::putText(img, ylabel, {p.area.x - 60, p.area.y + 14}, cv::FONT_HERSHEY_SIMPLEX, 0.4,
-              {0, 0, 0}, 1);
+  cv::putText(img, ylabel, {p.area.x - 60, p.area.y + 14}, cv::FONT_HERSHEY_SIMPLEX, 0.4, {0, 0, 0},
+              1);
   for (int i = 0; i <= 4; ++i) {
     char buf[32];
     const double x = p.x0 + (p.x1 - p.x0) * i / 4, y = p.y0 + (p.y1 - p.y0) * i / 4;
@@ -144,8 +144,9 @@ std::string writeTimePlot(const std::string& path, const SimReport& r) {
   for (double t = 0; t < t1; t += t1 / 60) {
     cv::line(img, clear.map(t, r.d_safe), clear.map(t + t1 / 120, r.d_safe), {0, 0, 200}, 1);
   }
-  cv::putText(img, r.behaviour + "  v_max=" + std::to_string(r.vmax).substr(0, 4) +
-                       "  d_max=" + std::to_string(r.dmax).substr(0, 4) + "  " + r.scenario,
+  cv::putText(img,
+              r.behaviour + "  v_max=" + std::to_string(r.vmax).substr(0, 4) +
+                  "  d_max=" + std::to_string(r.dmax).substr(0, 4) + "  " + r.scenario,
               {80, 20}, cv::FONT_HERSHEY_SIMPLEX, 0.55, {0, 0, 0}, 1);
   return save(path, img);
 }

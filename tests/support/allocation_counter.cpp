@@ -26,15 +26,21 @@ inline void noteFree(void* p) {
 #if defined(HRI_SANITIZED)
 // ASan owns malloc: route operator new through it and count only here.
 namespace {
-void* rawAlloc(std::size_t n) { return std::malloc(n == 0 ? 1 : n); }
+void* rawAlloc(std::size_t n) {
+  return std::malloc(n == 0 ? 1 : n);
+}
 void* rawAlignedAlloc(std::size_t n, std::size_t a) {
   void* p = nullptr;
   return posix_memalign(&p, a < sizeof(void*) ? sizeof(void*) : a, n == 0 ? 1 : n) == 0 ? p
-                                                                                         : nullptr;
+                                                                                        : nullptr;
 }
-void rawFree(void* p) { std::free(p); }
+void rawFree(void* p) {
+  std::free(p);
+}
 }  // namespace
-bool hri::test::mallocIsHooked() { return false; }
+bool hri::test::mallocIsHooked() {
+  return false;
+}
 #else
 // glibc's internal entry points let us interpose malloc & co. without dlsym.
 extern "C" {
@@ -77,11 +83,19 @@ int posix_memalign(void** out, std::size_t a, std::size_t n) {
 }
 }
 namespace {
-void* rawAlloc(std::size_t n) { return __libc_malloc(n == 0 ? 1 : n); }
-void* rawAlignedAlloc(std::size_t n, std::size_t a) { return __libc_memalign(a, n == 0 ? 1 : n); }
-void rawFree(void* p) { __libc_free(p); }
+void* rawAlloc(std::size_t n) {
+  return __libc_malloc(n == 0 ? 1 : n);
+}
+void* rawAlignedAlloc(std::size_t n, std::size_t a) {
+  return __libc_memalign(a, n == 0 ? 1 : n);
+}
+void rawFree(void* p) {
+  __libc_free(p);
+}
 }  // namespace
-bool hri::test::mallocIsHooked() { return true; }
+bool hri::test::mallocIsHooked() {
+  return true;
+}
 #endif
 
 namespace {
@@ -103,8 +117,12 @@ void countedDelete(void* p) {
 }
 }  // namespace
 
-void* operator new(std::size_t n) { return countedNew(n); }
-void* operator new[](std::size_t n) { return countedNew(n); }
+void* operator new(std::size_t n) {
+  return countedNew(n);
+}
+void* operator new[](std::size_t n) {
+  return countedNew(n);
+}
 void* operator new(std::size_t n, const std::nothrow_t&) noexcept {
   noteAlloc(n);
   return rawAlloc(n);
@@ -113,16 +131,36 @@ void* operator new[](std::size_t n, const std::nothrow_t&) noexcept {
   noteAlloc(n);
   return rawAlloc(n);
 }
-void* operator new(std::size_t n, std::align_val_t a) { return countedAlignedNew(n, a); }
-void* operator new[](std::size_t n, std::align_val_t a) { return countedAlignedNew(n, a); }
-void operator delete(void* p) noexcept { countedDelete(p); }
-void operator delete[](void* p) noexcept { countedDelete(p); }
-void operator delete(void* p, std::size_t) noexcept { countedDelete(p); }
-void operator delete[](void* p, std::size_t) noexcept { countedDelete(p); }
-void operator delete(void* p, std::align_val_t) noexcept { countedDelete(p); }
-void operator delete[](void* p, std::align_val_t) noexcept { countedDelete(p); }
-void operator delete(void* p, std::size_t, std::align_val_t) noexcept { countedDelete(p); }
-void operator delete[](void* p, std::size_t, std::align_val_t) noexcept { countedDelete(p); }
+void* operator new(std::size_t n, std::align_val_t a) {
+  return countedAlignedNew(n, a);
+}
+void* operator new[](std::size_t n, std::align_val_t a) {
+  return countedAlignedNew(n, a);
+}
+void operator delete(void* p) noexcept {
+  countedDelete(p);
+}
+void operator delete[](void* p) noexcept {
+  countedDelete(p);
+}
+void operator delete(void* p, std::size_t) noexcept {
+  countedDelete(p);
+}
+void operator delete[](void* p, std::size_t) noexcept {
+  countedDelete(p);
+}
+void operator delete(void* p, std::align_val_t) noexcept {
+  countedDelete(p);
+}
+void operator delete[](void* p, std::align_val_t) noexcept {
+  countedDelete(p);
+}
+void operator delete(void* p, std::size_t, std::align_val_t) noexcept {
+  countedDelete(p);
+}
+void operator delete[](void* p, std::size_t, std::align_val_t) noexcept {
+  countedDelete(p);
+}
 
 namespace hri::test {
 
@@ -130,7 +168,9 @@ ScopedAllocationCounter::ScopedAllocationCounter() {
   start_ = {g_allocs.load(), g_frees.load(), g_bytes.load()};
   g_active.fetch_add(1);
 }
-ScopedAllocationCounter::~ScopedAllocationCounter() { g_active.fetch_sub(1); }
+ScopedAllocationCounter::~ScopedAllocationCounter() {
+  g_active.fetch_sub(1);
+}
 AllocationCount ScopedAllocationCounter::count() const {
   return {g_allocs.load() - start_.allocations, g_frees.load() - start_.deallocations,
           g_bytes.load() - start_.bytes};

@@ -1,8 +1,8 @@
 #pragma once
 // Counting hooks for heap use. Linking tests/support/allocation_counter.cpp replaces the global
 // operator new/delete (all forms) and, in builds without AddressSanitizer, malloc/calloc/realloc/
-// free/aligned allocation too, so Eigen's dynamic buffers are counted as well. Counting is off until
-// a ScopedAllocationCounter is alive.
+// free/aligned allocation too, so Eigen's dynamic buffers are counted as well. Counting is off
+// until a ScopedAllocationCounter is alive.
 #include <cstddef>
 
 namespace hri::test {

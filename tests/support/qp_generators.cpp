@@ -322,8 +322,8 @@ QpProblem makePlaneShapedQp(int points, std::mt19937& rng) {
   ap += 0.2 * Eigen::Vector3d(U(rng), U(rng), U(rng));
   ap.normalize();
   const double bp = ap.dot(hand) + 0.1;
-  p.H = Eigen::VectorXd((Eigen::VectorXd(5) << 2 * beta, 2 * beta, 2 * beta, 2 * beta, 2 * alpha)
-                            .finished())
+  p.H = Eigen::VectorXd(
+            (Eigen::VectorXd(5) << 2 * beta, 2 * beta, 2 * beta, 2 * beta, 2 * alpha).finished())
             .asDiagonal();
   p.g << -2 * beta * ap, -2 * beta * bp, -1.0;
   int r = 0;

@@ -25,9 +25,9 @@ struct KnownSolutionSpec {
   int active_rows = 3;
   int active_bounds = 1;
   int equality_rows = 0;
-  double condition = 1e2;       // of H
+  double condition = 1e2;          // of H
   double infinite_fraction = 0.3;  // share of inactive sides left infinite
-  bool box = true;              // finite box on every variable
+  bool box = true;                 // finite box on every variable
 };
 KnownSolutionQp makeKnownSolutionQp(const KnownSolutionSpec& spec, std::mt19937& rng);
 

@@ -8,7 +8,9 @@ namespace hri::qp {
 
 namespace {
 
-bool isFiniteBound(double b) { return std::abs(b) < kInfinity; }
+bool isFiniteBound(double b) {
+  return std::abs(b) < kInfinity;
+}
 
 // A two-sided constraint is an equality when its bounds coincide.
 bool boundsEqual(double lo, double hi) {
@@ -22,12 +24,18 @@ using VecMap = Eigen::Map<const Eigen::VectorXd>;
 
 const char* toString(QpStatus s) {
   switch (s) {
-    case QpStatus::kOptimal: return "optimal";
-    case QpStatus::kInfeasible: return "infeasible";
-    case QpStatus::kIterationLimit: return "iteration-limit";
-    case QpStatus::kNumericalFailure: return "numerical-failure";
-    case QpStatus::kInvalidInput: return "invalid-input";
-    case QpStatus::kNotConvex: return "not-convex";
+    case QpStatus::kOptimal:
+      return "optimal";
+    case QpStatus::kInfeasible:
+      return "infeasible";
+    case QpStatus::kIterationLimit:
+      return "iteration-limit";
+    case QpStatus::kNumericalFailure:
+      return "numerical-failure";
+    case QpStatus::kInvalidInput:
+      return "invalid-input";
+    case QpStatus::kNotConvex:
+      return "not-convex";
   }
   return "unknown";
 }
@@ -272,8 +280,9 @@ void ActiveSetSolver::computeDualCandidate(const QpView& p) {
   auto ys = ystar_.head(q);
   for (int k = 0; k < q; ++k) {
     const ActiveConstraint& c = active_[k];
-    ys[k] = bound(p, c.index, c.side == ConstraintSide::kUpper ? ConstraintSide::kUpper
-                                                               : ConstraintSide::kLower);
+    ys[k] =
+        bound(p, c.index,
+              c.side == ConstraintSide::kUpper ? ConstraintSide::kUpper : ConstraintSide::kLower);
   }
   auto Rq = R_.topLeftCorner(q, q);
   Rq.triangularView<Eigen::Upper>().transpose().solveInPlace(ys);
@@ -318,8 +327,7 @@ int ActiveSetSolver::mostViolated(const QpView& p, bool bland, ConstraintSide& s
     if (lo > -kInfinity && (lo - value) * scale > tol * std::max(1.0, std::abs(lo) * scale)) {
       v = (lo - value) * scale;
       s = ConstraintSide::kLower;
-    } else if (hi < kInfinity &&
-               (value - hi) * scale > tol * std::max(1.0, std::abs(hi) * scale)) {
+    } else if (hi < kInfinity && (value - hi) * scale > tol * std::max(1.0, std::abs(hi) * scale)) {
       v = (value - hi) * scale;
       s = ConstraintSide::kUpper;
     }
@@ -359,7 +367,8 @@ double ActiveSetSolver::maxViolation(const QpView& p, int& worst) const {
   worst = -1;
   auto check = [&](int idx, double value, double lo, double hi, double scale) {
     double v = 0.0;
-    if (lo > -kInfinity) v = std::max(v, (lo - value) * scale / std::max(1.0, std::abs(lo) * scale));
+    if (lo > -kInfinity)
+      v = std::max(v, (lo - value) * scale / std::max(1.0, std::abs(lo) * scale));
     if (hi < kInfinity) v = std::max(v, (value - hi) * scale / std::max(1.0, std::abs(hi) * scale));
     if (v > worst_v) {
       worst_v = v;
@@ -388,10 +397,14 @@ void ActiveSetSolver::reuseWorkingSet(const QpView& p) {
       const double lo = c.index < n ? (p.lb ? p.lb[c.index] : -kInfinity) : p.lbA[c.index - n];
       const double hi = c.index < n ? (p.ub ? p.ub[c.index] : kInfinity) : p.ubA[c.index - n];
       const bool eq = boundsEqual(lo, hi);
-      if (c.side == ConstraintSide::kEquality) keep = eq;
-      else if (eq) keep = false;  // re-added as an equality below
-      else if (c.side == ConstraintSide::kLower) keep = lo > -kInfinity;
-      else keep = hi < kInfinity;
+      if (c.side == ConstraintSide::kEquality)
+        keep = eq;
+      else if (eq)
+        keep = false;  // re-added as an equality below
+      else if (c.side == ConstraintSide::kLower)
+        keep = lo > -kInfinity;
+      else
+        keep = hi < kInfinity;
       if (keep && c.index >= n) {
         if (row_scale_[c.index - n] == 0.0) {
           keep = false;
@@ -432,8 +445,8 @@ QpResult ActiveSetSolver::solve(const QpView& problem, ActiveSetView guess) {
   return solveFrom(problem, guess_copy_.data(), count, false);
 }
 
-QpResult ActiveSetSolver::solveFrom(const QpView& p, const ActiveConstraint* guess,
-                                    int guess_count, bool reuse) {
+QpResult ActiveSetSolver::solveFrom(const QpView& p, const ActiveConstraint* guess, int guess_count,
+                                    bool reuse) {
   QpResult r;
   if (!validate(p, r)) return r;
   if (p.H != nullptr) {
@@ -460,7 +473,8 @@ QpResult ActiveSetSolver::solveFrom(const QpView& p, const ActiveConstraint* gue
       }
       row_scale_[i] = nr > 0.0 ? 1.0 / nr : 0.0;
       // A zero row is the constant 0: infeasible if its bounds exclude 0, otherwise irrelevant.
-      if (nr == 0.0 && (p.lbA[i] > settings_.primal_tolerance || p.ubA[i] < -settings_.primal_tolerance)) {
+      if (nr == 0.0 &&
+          (p.lbA[i] > settings_.primal_tolerance || p.ubA[i] < -settings_.primal_tolerance)) {
         r.status = QpStatus::kInfeasible;
         r.violated_constraint = n + i;
         return r;
@@ -502,13 +516,12 @@ QpResult ActiveSetSolver::solveFrom(const QpView& p, const ActiveConstraint* gue
   return r;
 }
 
-QpResult ActiveSetSolver::solveOnce(const QpView& p, const double* g,
-                                    const ActiveConstraint* guess, int guess_count, bool reuse) {
+QpResult ActiveSetSolver::solveOnce(const QpView& p, const double* g, const ActiveConstraint* guess,
+                                    int guess_count, bool reuse) {
   QpResult r;
   const int n = p.n;
   const int total = n + p.m;
-  const int max_iter =
-      settings_.max_iterations > 0 ? settings_.max_iterations : 5 * total + 100;
+  const int max_iter = settings_.max_iterations > 0 ? settings_.max_iterations : 5 * total + 100;
   v_.head(n).noalias() = Linv_.topLeftCorner(n, n).triangularView<Eigen::Lower>() * VecMap(g, n);
   if (reuse && reusable_) {
     reuseWorkingSet(p);
@@ -517,12 +530,8 @@ QpResult ActiveSetSolver::solveOnce(const QpView& p, const double* g,
     q_ = 0;
   }
 
-  auto lowerOf = [&](int i) {
-    return i < n ? (p.lb ? p.lb[i] : -kInfinity) : p.lbA[i - n];
-  };
-  auto upperOf = [&](int i) {
-    return i < n ? (p.ub ? p.ub[i] : kInfinity) : p.ubA[i - n];
-  };
+  auto lowerOf = [&](int i) { return i < n ? (p.lb ? p.lb[i] : -kInfinity) : p.lbA[i - n]; };
+  auto upperOf = [&](int i) { return i < n ? (p.ub ? p.ub[i] : kInfinity) : p.ubA[i - n]; };
   // Equalities are always in the working set; a dependent one is skipped here and, if it is
   // inconsistent with the others, shows up as violated below (reported infeasible).
   for (int i = 0; i < total; ++i) {
@@ -561,8 +570,8 @@ QpResult ActiveSetSolver::solveOnce(const QpView& p, const double* g,
     for (int k = 0; k < q_; ++k) {
       const ConstraintSide s = active_[k].side;
       const double ys = ystar_[k];
-      const bool wrong = (s == ConstraintSide::kLower && ys > dtol) ||
-                         (s == ConstraintSide::kUpper && ys < -dtol);
+      const bool wrong =
+          (s == ConstraintSide::kLower && ys > dtol) || (s == ConstraintSide::kUpper && ys < -dtol);
       if (!wrong) continue;
       const double yk = y_[k];
       double t = yk / (yk - ys);
@@ -624,10 +633,10 @@ QpResult ActiveSetSolver::solveOnce(const QpView& p, const double* g,
         const ConstraintSide s = active_[k].side;
         if (s == ConstraintSide::kEquality) continue;
         const double d = -sigma * coef_[k];
-        if ((s == ConstraintSide::kLower && d > dtol) || (s == ConstraintSide::kUpper && d < -dtol)) {
+        if ((s == ConstraintSide::kLower && d > dtol) ||
+            (s == ConstraintSide::kUpper && d < -dtol)) {
           const double t = std::max(0.0, -y_[k] / d);
-          if (kb < 0 || t < tray ||
-              (bland && t == tray && active_[k].index < active_[kb].index)) {
+          if (kb < 0 || t < tray || (bland && t == tray && active_[k].index < active_[kb].index)) {
             tray = t;
             kb = k;
           }

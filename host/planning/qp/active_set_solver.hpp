@@ -16,7 +16,7 @@ namespace hri::qp {
 
 enum class QpStatus : std::uint8_t {
   kOptimal,
-  kInfeasible,        // primal infeasible: violated_constraint names a row/bound that cannot hold
+  kInfeasible,  // primal infeasible: violated_constraint names a row/bound that cannot hold
   kIterationLimit,
   kNumericalFailure,  // the result failed our own feasibility / optimality check
   kInvalidInput,      // sizes beyond capacity, NaN/inf data, H not factorised, ...
@@ -25,9 +25,9 @@ enum class QpStatus : std::uint8_t {
 const char* toString(QpStatus s);
 
 struct QpSettings {
-  int max_iterations = 0;             // 0: 5·(n+m) + 100
-  double primal_tolerance = 1e-9;     // on |aᵀx - b| / ‖a‖, relative to max(1, |b|/‖a‖)
-  double dual_tolerance = 1e-12;      // sign tolerance on multipliers
+  int max_iterations = 0;               // 0: 5·(n+m) + 100
+  double primal_tolerance = 1e-9;       // on |aᵀx - b| / ‖a‖, relative to max(1, |b|/‖a‖)
+  double dual_tolerance = 1e-12;        // sign tolerance on multipliers
   double dependency_tolerance = 1e-11;  // relative pivot below which a normal is dependent
   // Semidefinite H: factorise H + δI with δ = regularisation·max(1, max Hᵢᵢ) and iterate the
   // proximal point method to the solution of the original problem. 0 disables (kNotConvex).
@@ -52,7 +52,8 @@ class ActiveSetSolver {
  public:
   ActiveSetSolver(int max_variables, int max_rows, QpSettings settings = {});
 
-  // Cholesky of H (n×n, symmetric). Call once per Hessian; solve() with view.H == nullptr reuses it.
+  // Cholesky of H (n×n, symmetric). Call once per Hessian; solve() with view.H == nullptr reuses
+  // it.
   QpStatus factorizeHessian(const double* H, int n);
 
   // Solve with a cold start or from the previous solve's active set.
@@ -100,7 +101,7 @@ class ActiveSetSolver {
 
   QpSettings settings_;
   int nmax_, mmax_;
-  int n_ = 0;           // size of the current factorisation
+  int n_ = 0;  // size of the current factorisation
   bool factorized_ = false;
   bool regularised_ = false;
   double delta_ = 0.0;  // regularisation added to H
@@ -115,11 +116,11 @@ class ActiveSetSolver {
   Eigen::MatrixXd row_copy_;  // column k: the A row of working-set entry k (rows only)
   Eigen::VectorXd raw_row_;   // the A row last mapped by mapNormal
   bool raw_is_row_ = false;
-  bool reusable_ = false;     // Q, R and active_ belong to the current factorisation
-  std::vector<ActiveConstraint> active_;       // working set, q_ entries used
-  std::vector<ActiveConstraint> previous_;     // active set saved for WarmStart::kPrevious
-  std::vector<ActiveConstraint> guess_copy_;   // scratch for warm starts
-  std::vector<ConstraintSide> side_of_;        // per constraint index
+  bool reusable_ = false;                   // Q, R and active_ belong to the current factorisation
+  std::vector<ActiveConstraint> active_;    // working set, q_ entries used
+  std::vector<ActiveConstraint> previous_;  // active set saved for WarmStart::kPrevious
+  std::vector<ActiveConstraint> guess_copy_;  // scratch for warm starts
+  std::vector<ConstraintSide> side_of_;       // per constraint index
   int q_ = 0;
   int previous_count_ = 0;
 };

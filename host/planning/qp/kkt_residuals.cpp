@@ -18,15 +18,14 @@ KktResiduals computeKktResiduals(const QpView& p, const Eigen::VectorXd& x,
   Eigen::Map<const RowMatrixXd> A(p.A, m, n);
   KktResiduals k;
   const Eigen::VectorXd hx = H * x;
-  const Eigen::VectorXd aty = m > 0 ? Eigen::VectorXd(A.transpose() * y_rows)
-                                    : Eigen::VectorXd(Eigen::VectorXd::Zero(n));
-  const double scale = std::max({1.0, hx.lpNorm<Eigen::Infinity>(), g.lpNorm<Eigen::Infinity>(),
-                                 aty.lpNorm<Eigen::Infinity>(),
-                                 y_bounds.lpNorm<Eigen::Infinity>()});
+  const Eigen::VectorXd aty =
+      m > 0 ? Eigen::VectorXd(A.transpose() * y_rows) : Eigen::VectorXd(Eigen::VectorXd::Zero(n));
+  const double scale =
+      std::max({1.0, hx.lpNorm<Eigen::Infinity>(), g.lpNorm<Eigen::Infinity>(),
+                aty.lpNorm<Eigen::Infinity>(), y_bounds.lpNorm<Eigen::Infinity>()});
   k.stationarity = (hx + g + y_bounds + aty).lpNorm<Eigen::Infinity>() / scale;
-  const double yscale =
-      std::max({1.0, y_bounds.lpNorm<Eigen::Infinity>(),
-                m > 0 ? y_rows.lpNorm<Eigen::Infinity>() : 0.0});
+  const double yscale = std::max(
+      {1.0, y_bounds.lpNorm<Eigen::Infinity>(), m > 0 ? y_rows.lpNorm<Eigen::Infinity>() : 0.0});
 
   auto constraint = [&](double value, double lo, double hi, double row_norm, double y) {
     const double s = row_norm > 0.0 ? 1.0 / row_norm : 1.0;

@@ -8,7 +8,7 @@
 namespace hri::qp {
 
 struct KktResiduals {
-  double stationarity = 0.0;     // ‖Hx + g + yᵀ_b + Aᵀy_A‖∞ / max(1, ‖Hx‖∞, ‖g‖∞, ‖Aᵀy‖∞)
+  double stationarity = 0.0;  // ‖Hx + g + yᵀ_b + Aᵀy_A‖∞ / max(1, ‖Hx‖∞, ‖g‖∞, ‖Aᵀy‖∞)
   double primal = 0.0;           // max scaled bound/row violation
   double dual = 0.0;             // max multiplier of the wrong sign (relative to ‖y‖∞)
   double complementarity = 0.0;  // max |yᵢ|·|distance of constraint i to its bound| (relative)

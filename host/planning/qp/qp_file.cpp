@@ -106,7 +106,8 @@ QpFileResult parseQpJson(const std::string& text, const std::string& source) {
     return r;
   }
   p.H = Hrow;
-  if ((p.H - p.H.transpose()).cwiseAbs().maxCoeff() > 1e-9 * std::max(1.0, p.H.cwiseAbs().maxCoeff())) {
+  if ((p.H - p.H.transpose()).cwiseAbs().maxCoeff() >
+      1e-9 * std::max(1.0, p.H.cwiseAbs().maxCoeff())) {
     r.error = source + ": key 'H': matrix is not symmetric";
     return r;
   }

@@ -74,17 +74,17 @@ TEST(HriCli, SimWritesReportLogPlotAndQpDump) {
   const std::string dir = testing::TempDir() + "/cli_sim";
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
-  const CliRun r = run("sim --behaviour B3 --scenario intrusion --seed 3 --duration 3 --report " +
-                    dir + "/r.json --log " + dir + "/l.csv --plot " + dir + "/p.png --dump-qp " +
-                    dir + "/qp");
+  const CliRun r =
+      run("sim --behaviour B3 --scenario intrusion --seed 3 --duration 3 --report " + dir +
+          "/r.json --log " + dir + "/l.csv --plot " + dir + "/p.png --dump-qp " + dir + "/qp");
   ASSERT_EQ(r.code, 0) << r.out;
   std::ifstream in(dir + "/r.json");
   const nlohmann::json j = nlohmann::json::parse(in);
-  for (const char* key : {"behaviour", "vmax", "dmax", "d_safe_m", "min_distance_m",
-                          "collisions_while_moving", "joint_limit_violations", "tasks_completed",
-                          "task_time_s", "nominal_ee_speed_mps",
-                          "peak_ee_speed_during_avoidance_mps", "first_deviation_distance_m",
-                          "infeasible_steps", "mpc"}) {
+  for (const char* key :
+       {"behaviour", "vmax", "dmax", "d_safe_m", "min_distance_m", "collisions_while_moving",
+        "joint_limit_violations", "tasks_completed", "task_time_s", "nominal_ee_speed_mps",
+        "peak_ee_speed_during_avoidance_mps", "first_deviation_distance_m", "infeasible_steps",
+        "mpc"}) {
     EXPECT_TRUE(j.contains(key)) << key;
   }
   EXPECT_EQ(j["behaviour"], "B3");
@@ -111,8 +111,8 @@ TEST(HriCli, SimCanSeeTheHandThroughTheCameraPipeline) {
   // Camera to arm: every frame is rendered and detected; the planner only gets detections.
   const std::string dir = testing::TempDir() + "/cli_sim_camera";
   std::filesystem::create_directories(dir);
-  const CliRun r = run("sim --behaviour B2 --perception synthetic --duration 1.5 --report " + dir +
-                       "/r.json");
+  const CliRun r =
+      run("sim --behaviour B2 --perception synthetic --duration 1.5 --report " + dir + "/r.json");
   ASSERT_EQ(r.code, 0) << r.out;
   std::ifstream in(dir + "/r.json");
   const nlohmann::json j = nlohmann::json::parse(in);

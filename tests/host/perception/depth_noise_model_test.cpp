@@ -3,8 +3,8 @@
 #include <cmath>
 #include <fstream>
 
-#include <Eigen/Geometry>
 #include <gtest/gtest.h>
+#include <Eigen/Geometry>
 
 #include "perception/hand_trajectory.hpp"
 #include "perception/synthetic_scene_renderer.hpp"

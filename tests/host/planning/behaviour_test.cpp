@@ -43,11 +43,11 @@ TEST(Behaviour, BrokenConfigsNameTheProblem) {
   EXPECT_NE(err.find("line"), std::string::npos);
   EXPECT_FALSE(parseBehaviours("[mapping]\njoint_speed_per_ee_speed = 1.5\n", "b.toml", err));
   EXPECT_NE(err.find("mapping.d_safe_per_d_max"), std::string::npos) << err;
-  const std::string head =
-      "[mapping]\njoint_speed_per_ee_speed = 1.5\nd_safe_per_d_max = 1.0\n";
+  const std::string head = "[mapping]\njoint_speed_per_ee_speed = 1.5\nd_safe_per_d_max = 1.0\n";
   EXPECT_FALSE(parseBehaviours(head, "b.toml", err));
   EXPECT_NE(err.find("no [behaviour"), std::string::npos) << err;
-  EXPECT_FALSE(parseBehaviours(head + "[behaviour.X]\nv_max = 'fast'\nd_max = 0.1\n", "b.toml", err));
+  EXPECT_FALSE(
+      parseBehaviours(head + "[behaviour.X]\nv_max = 'fast'\nd_max = 0.1\n", "b.toml", err));
   EXPECT_NE(err.find("behaviour.X.v_max"), std::string::npos) << err;
   EXPECT_FALSE(parseBehaviours(head + "[behaviour.X]\nv_max = 5.0\nd_max = 0.1\n", "b.toml", err));
   EXPECT_NE(err.find("v_max must be in (0, 2]"), std::string::npos) << err;

@@ -1,6 +1,7 @@
 // The full MPC cycle (Algorithm 1: planes + MPC QP, warm-started) at N = 10 on the Panda, in a
 // closed loop with a hand that sweeps back and forth across the arm's path (constant-velocity
-// forecast). Every plan() call is timed; median, p99 and max in µs are counters. docs/benchmarks.md.
+// forecast). Every plan() call is timed; median, p99 and max in µs are counters.
+// docs/benchmarks.md.
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
@@ -56,8 +57,8 @@ void BM_PlannerCycle(benchmark::State& state) {
     const double t = 0.1 * c;
     // Hand: sweeps y ∈ [-0.5, 0.5] m in front of the path at 0.4 m/s, 0.2-0.35 m from it.
     auto handAt = [&](double tt) {
-      return Eigen::Vector3d(mid.x() + 0.28 + 0.07 * std::sin(0.7 * tt),
-                             0.5 * std::sin(0.8 * tt), mid.z() + 0.1);
+      return Eigen::Vector3d(mid.x() + 0.28 + 0.07 * std::sin(0.7 * tt), 0.5 * std::sin(0.8 * tt),
+                             mid.z() + 0.1);
     };
     planning::HandForecast f;
     f.present = true;

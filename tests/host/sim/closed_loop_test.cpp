@@ -29,8 +29,10 @@ TEST_P(Campaign, NoCollisionWhileMovingNoLimitViolationEveryPlanAtRest) {
       cfg.duration_s = 8.0;
       const SimReport r = runSimulation(cfg, scenario);
       ASSERT_TRUE(r.error.empty()) << r.error;
-      EXPECT_EQ(r.collisions_while_moving, 0) << behaviour << " " << scenario << " seed " << cfg.seed;
-      EXPECT_EQ(r.joint_limit_violations, 0) << behaviour << " " << scenario << " seed " << cfg.seed;
+      EXPECT_EQ(r.collisions_while_moving, 0)
+          << behaviour << " " << scenario << " seed " << cfg.seed;
+      EXPECT_EQ(r.joint_limit_violations, 0)
+          << behaviour << " " << scenario << " seed " << cfg.seed;
       EXPECT_EQ(r.plans_not_at_rest, 0) << behaviour << " " << scenario;
       EXPECT_EQ(r.plans, 80);
       avoidance += r.avoidance_cycles;
@@ -79,7 +81,8 @@ TEST(ClosedLoop, LongerDmaxDeviatesEarlier) {
 
 TEST(ClosedLoop, BadInputIsReportedNotRun) {
   SimConfig cfg = defaultSimConfig();
-  EXPECT_NE(runSimulation(cfg, "no-such-scenario").error.find("unknown scenario"), std::string::npos);
+  EXPECT_NE(runSimulation(cfg, "no-such-scenario").error.find("unknown scenario"),
+            std::string::npos);
   EXPECT_NE(runSimulation(cfg, "replay:/nonexistent.txt").error.find("cannot open"),
             std::string::npos);
   cfg.predictor = "oracle";

@@ -76,8 +76,12 @@ void BM_MpcSolve(benchmark::State& state, int horizon, Mode mode) {
     hri::qp::QpResult r;
     switch (mode) {
       case Mode::kCold:
-      case Mode::kColdWithFactorisation: r = solver.solve(v); break;
-      case Mode::kWarmPrevious: r = solver.solve(v, i == 0 ? WarmStart::kCold : WarmStart::kPrevious); break;
+      case Mode::kColdWithFactorisation:
+        r = solver.solve(v);
+        break;
+      case Mode::kWarmPrevious:
+        r = solver.solve(v, i == 0 ? WarmStart::kCold : WarmStart::kPrevious);
+        break;
       case Mode::kWarmShifted:
         r = solver.solve(v, hri::qp::ActiveSetView{set.shifted[i].data(),
                                                    static_cast<int>(set.shifted[i].size())});
@@ -85,7 +89,8 @@ void BM_MpcSolve(benchmark::State& state, int horizon, Mode mode) {
     }
     const auto t1 = Clock::now();
     benchmark::DoNotOptimize(r);
-    if (us.size() < us.capacity()) us.push_back(std::chrono::duration<double, std::micro>(t1 - t0).count());
+    if (us.size() < us.capacity())
+      us.push_back(std::chrono::duration<double, std::micro>(t1 - t0).count());
     iterations += r.iterations;
     failures += r.status != QpStatus::kOptimal;
     ++solves;
@@ -113,7 +118,8 @@ void BM_PlaneSolveCold(benchmark::State& state) {
     const auto r = solver.solve(v);
     const auto t1 = Clock::now();
     benchmark::DoNotOptimize(r);
-    if (us.size() < us.capacity()) us.push_back(std::chrono::duration<double, std::micro>(t1 - t0).count());
+    if (us.size() < us.capacity())
+      us.push_back(std::chrono::duration<double, std::micro>(t1 - t0).count());
     iterations += r.iterations;
     failures += r.status != QpStatus::kOptimal;
     ++solves;

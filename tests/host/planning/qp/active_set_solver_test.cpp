@@ -53,8 +53,8 @@ TEST(ActiveSetSolver, RandomKnownSolutionLarge) {
       {.n = 140, .m = 700, .active_rows = 50, .active_bounds = 30, .equality_rows = 7}, 2, 4);
 }
 TEST(ActiveSetSolver, IllConditionedHessian) {
-  expectSolvesKnown({.n = 20, .m = 60, .active_rows = 8, .active_bounds = 4, .condition = 1e6},
-                    20, 5);
+  expectSolvesKnown({.n = 20, .m = 60, .active_rows = 8, .active_bounds = 4, .condition = 1e6}, 20,
+                    5);
 }
 TEST(ActiveSetSolver, FullyActiveVertexSolution) {  // n active constraints: a vertex
   expectSolvesKnown({.n = 8, .m = 30, .active_rows = 5, .active_bounds = 3}, 50, 6);
@@ -62,8 +62,13 @@ TEST(ActiveSetSolver, FullyActiveVertexSolution) {  // n active constraints: a v
 
 TEST(ActiveSetSolver, EqualityOnly) {
   std::mt19937 rng(7);
-  expectSolvesKnown({.n = 10, .m = 6, .active_rows = 0, .active_bounds = 0, .equality_rows = 6,
-                     .infinite_fraction = 1.0, .box = false},
+  expectSolvesKnown({.n = 10,
+                     .m = 6,
+                     .active_rows = 0,
+                     .active_bounds = 0,
+                     .equality_rows = 6,
+                     .infinite_fraction = 1.0,
+                     .box = false},
                     20, 7);
 }
 
@@ -307,8 +312,8 @@ TEST(ActiveSetSolver, WarmStartOnMpcSequenceMatchesColdStart) {
     const QpProblem& p = seq.problem();
     const QpResult rc = cold.solve(p.view());
     const QpResult rw = warm.solve(p.view(), WarmStart::kPrevious);
-    const QpResult rs = shifted.solve(p.view(), ActiveSetView{shifted_set.data(),
-                                                              static_cast<int>(shifted_set.size())});
+    const QpResult rs = shifted.solve(
+        p.view(), ActiveSetView{shifted_set.data(), static_cast<int>(shifted_set.size())});
     ASSERT_EQ(rc.status, rw.status) << "cycle " << cycle;
     ASSERT_EQ(rc.status, rs.status) << "cycle " << cycle;
     QpView no_h = p.view();

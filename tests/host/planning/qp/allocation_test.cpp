@@ -12,7 +12,8 @@ namespace {
 
 TEST(ActiveSetSolverAllocations, NoneInsideSolve) {
   if (!test::mallocIsHooked()) {
-    GTEST_LOG_(INFO) << "malloc is not hooked in this build (sanitizer): counting operator new only";
+    GTEST_LOG_(INFO)
+        << "malloc is not hooked in this build (sanitizer): counting operator new only";
   }
   test::MpcShapedSequence seq({.horizon = 10, .vertices = 12, .seed = 5});
   const int n = seq.problem().n();

@@ -63,8 +63,7 @@ TEST(QpFile, BrokenFilesNameTheKeyAndTheProblem) {
        "key 'g': entry 0 is not a number"},
       {R"({"n":2,"m":0,"H":[1,2,0,1],"g":[0,0],"A":[],"lbA":[],"ubA":[],"lb":[0,0],"ub":[1,1]})",
        "not symmetric"},
-      {R"({"n":1,"m":1,"H":[1],"g":[0],"A":[1],"lbA":[0],"lb":[0],"ub":[1]})",
-       "missing key 'ubA'"},
+      {R"({"n":1,"m":1,"H":[1],"g":[0],"A":[1],"lbA":[0],"lb":[0],"ub":[1]})", "missing key 'ubA'"},
   };
   for (const auto& c : cases) {
     const auto r = parseQpJson(c.json, "case.json");
