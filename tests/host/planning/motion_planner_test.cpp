@@ -61,6 +61,18 @@ class MotionPlannerTest : public ::testing::Test {
     moves_ = task.movesCompleted();
   }
 
+  // A 0.3 m hand forecast on the end effector at q for the whole horizon: no plan can keep
+  // d_safe from it.
+  HandForecast engulfing(const JointVector& q) const {
+    HandForecast f;
+    f.present = true;
+    for (int k = 0; k <= 10; ++k) {
+      f.center[k] = kin_.endEffector(q);
+      f.radius[k] = 0.3;
+    }
+    return f;
+  }
+
   robot::RobotKinematics kin_;
   MpcBounds bounds_;
   JointVector pick_, place_;
@@ -174,12 +186,7 @@ TEST_F(MotionPlannerTest, BrakesWhenTheHandIsPredictedOnThePreviousPath) {
     s = plan.sample(0.1);
   }
   // The hand engulfs the end effector: infeasible, and the old plan would move into the hand.
-  HandForecast engulf;
-  engulf.present = true;
-  for (int k = 0; k <= 10; ++k) {
-    engulf.center[k] = kin_.endEffector(s.q);
-    engulf.radius[k] = 0.3;
-  }
+  const HandForecast engulf = engulfing(s.q);
   JointTrajectory stop;
   const PlanCycleStats st = planner.plan(0.8, s, task, engulf, stop);
   EXPECT_EQ(st.source, PlanSource::kBraking);
@@ -202,12 +209,7 @@ TEST_F(MotionPlannerTest, BrakesWhenTheFirstPlanIsInfeasible) {
   s.qd = JointVector::Constant(0.3);
   TaskReference task;
   task.init(task_cfg_, 0.0, s.q);
-  HandForecast engulf;
-  engulf.present = true;
-  for (int k = 0; k <= 10; ++k) {
-    engulf.center[k] = kin_.endEffector(s.q);
-    engulf.radius[k] = 0.3;
-  }
+  const HandForecast engulf = engulfing(s.q);
   JointTrajectory plan;
   const PlanCycleStats st = planner.plan(0.0, s, task, engulf, plan);
   EXPECT_EQ(st.source, PlanSource::kBraking);
