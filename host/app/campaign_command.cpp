@@ -7,7 +7,9 @@
 #include <cstdio>
 #include <fstream>
 #include <mutex>
+#include <string>
 #include <thread>
+#include <utility>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -37,14 +39,25 @@ int runCampaign(int argc, char** argv) {
   cli.add_option("--predictor", predictor, "lstm|cv|ca|zero|reach")->capture_default_str();
   cli.add_option("--scenarios", scenarios, "scenarios to cycle through");
   cli.add_option("--report", report, "write the table as JSON here");
+  std::vector<std::string> only;
+  cli.add_option("--behaviours", only, "run only these presets (default: all)");
   if (auto code = parseOrExit(cli, argc, argv)) return *code;
 
   nlohmann::json out = nlohmann::json::object();
   bool all_safe = true;
   std::printf("%-4s %6s %10s %10s %10s %10s %12s %10s %8s\n", "beh", "runs", "collide_mv",
               "runs_coll", "limit_viol", "not_rest", "min_dist_m", "infeas_%", "moves");
+  for (const std::string& id : only) {
+    if (planning::builtinBehaviours().find(id) == nullptr) {
+      std::fprintf(stderr, "hri campaign: error: --behaviours: unknown preset '%s'\n", id.c_str());
+      return kExitBadInput;
+    }
+  }
   for (const planning::Behaviour& b : planning::builtinBehaviours().presets) {
+    if (!only.empty() && std::find(only.begin(), only.end(), b.id) == only.end()) continue;
     std::atomic<int> next{0};
+    // Every unsafe run, so that it can be replayed with `hri sim --seed S --scenario X`.
+    std::vector<std::pair<unsigned, std::string>> unsafe_runs;
     std::mutex mu;
     long coll = 0, runs_coll = 0, limits = 0, not_rest = 0, infeasible = 0, plans = 0, moves = 0;
     double min_dist = INFINITY;
@@ -56,8 +69,8 @@ int runCampaign(int argc, char** argv) {
         cfg.seed = static_cast<unsigned>(1000 + i);
         cfg.duration_s = duration;
         cfg.predictor = predictor;
-        const sim::SimReport r =
-            sim::runSimulation(cfg, scenarios[static_cast<std::size_t>(i) % scenarios.size()]);
+        const std::string& scenario = scenarios[static_cast<std::size_t>(i) % scenarios.size()];
+        const sim::SimReport r = sim::runSimulation(cfg, scenario);
         std::lock_guard<std::mutex> lock(mu);
         if (!r.error.empty()) {
           error = r.error;
@@ -65,6 +78,10 @@ int runCampaign(int argc, char** argv) {
         }
         coll += r.collisions_while_moving;
         runs_coll += r.collisions_while_moving > 0;
+        if (r.collisions_while_moving > 0 || r.joint_limit_violations > 0 ||
+            r.plans_not_at_rest > 0) {
+          unsafe_runs.emplace_back(cfg.seed, scenario);
+        }
         limits += r.joint_limit_violations;
         not_rest += r.plans_not_at_rest;
         infeasible += r.infeasible_steps;
@@ -83,8 +100,16 @@ int runCampaign(int argc, char** argv) {
     std::printf("%-4s %6d %10ld %10ld %10ld %10ld %12.3f %10.1f %8ld\n", b.id.c_str(), runs, coll,
                 runs_coll, limits, not_rest, min_dist, plans ? 100.0 * infeasible / plans : 0.0,
                 moves);
+    std::sort(unsafe_runs.begin(), unsafe_runs.end());
+    nlohmann::json unsafe = nlohmann::json::array();
+    for (const auto& [seed, scenario] : unsafe_runs) {
+      std::printf("  unsafe run: hri sim --behaviour %s --scenario %s --seed %u --duration %g\n",
+                  b.id.c_str(), scenario.c_str(), seed, duration);
+      unsafe.push_back({{"seed", seed}, {"scenario", scenario}});
+    }
     std::fflush(stdout);
-    out[b.id] = {{"runs", runs},
+    out[b.id] = {{"unsafe_runs", unsafe},
+                 {"runs", runs},
                  {"collision_substeps_while_moving", coll},
                  {"runs_with_collision_while_moving", runs_coll},
                  {"joint_limit_violations", limits},

@@ -80,16 +80,39 @@ void MotionPlanner::solvePlanes(const HandForecast& hand, PlanCycleStats& stats)
   }
 }
 
+namespace {
+
+// Smallest distance between a robot vertex moving p0 -> p1 and the hand moving c0 -> c1 over
+// the same step, both linear in time: the distance of the origin from the relative segment.
+double closestApproach(const Eigen::Vector3d& p0, const Eigen::Vector3d& p1,
+                       const Eigen::Vector3d& c0, const Eigen::Vector3d& c1) {
+  const Eigen::Vector3d r0 = p0 - c0;
+  const Eigen::Vector3d dr = (p1 - c1) - r0;
+  const double len2 = dr.squaredNorm();
+  const double tau = len2 > 0.0 ? std::clamp(-r0.dot(dr) / len2, 0.0, 1.0) : 0.0;
+  return (r0 + tau * dr).norm();
+}
+
+}  // namespace
+
 bool MotionPlanner::conflictsWithForecast(const JointTrajectory& traj,
                                           const HandForecast& hand) const {
   if (!hand.present) return false;
-  robot::VertexSet v;
-  for (int k = 1; k <= traj.steps && k <= N_; ++k) {
-    kin_.computeVertices(traj.q[k], v);
-    for (int i = 0; i < v.count; ++i) {
-      const double keep = hand.radius[k] + v.radius[i] + mpc_.bounds().d_safe;
-      if ((v.position[i] - hand.center[k]).norm() < keep) return true;
+  // Swept check over every step from now, not only at the knots: a hand at 1.5 m/s covers
+  // 0.15 m in one step, more than the margins it would slip through between samples.
+  robot::VertexSet v0, v1;
+  kin_.computeVertices(traj.q[0], v0);
+  for (int k = 0; k < traj.steps && k < N_; ++k) {
+    kin_.computeVertices(traj.q[k + 1], v1);
+    const double hand_radius = std::max(hand.radius[k], hand.radius[k + 1]);
+    for (int i = 0; i < v1.count; ++i) {
+      const double keep = hand_radius + v1.radius[i] + mpc_.bounds().d_safe;
+      if (closestApproach(v0.position[i], v1.position[i], hand.center[k], hand.center[k + 1]) <
+          keep) {
+        return true;
+      }
     }
+    v0 = v1;
   }
   return false;
 }

@@ -65,12 +65,14 @@ class MotionPlanner {
   const SafetyMpc& mpc() const { return mpc_; }
   const std::array<SeparatingPlane, kMaxHorizon>& planes() const { return planes_; }
 
+  // True if some robot vertex of `traj` comes within d_safe of the forecast hand sphere during
+  // any step, both moving linearly from knot to knot (a swept check, not only at the knots). The
+  // fallback uses it to choose between the previous plan and braking.
+  bool conflictsWithForecast(const JointTrajectory& traj, const HandForecast& hand) const;
+
  private:
   void linearise(const JointTrajectory& traj);
   void solvePlanes(const HandForecast& hand, PlanCycleStats& stats);
-  // True if some robot vertex of `traj` comes within d_safe of the forecast hand sphere at the
-  // same step.
-  bool conflictsWithForecast(const JointTrajectory& traj, const HandForecast& hand) const;
 
   const robot::RobotKinematics& kin_;
   PlannerSettings s_;

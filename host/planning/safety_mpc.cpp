@@ -8,8 +8,30 @@ namespace hri::planning {
 namespace {
 constexpr int J = kJoints;
 constexpr double kMinimumRelaxedMargin = 0.03;  // m
-constexpr int kEeRowsPerStep = 14;
+// End-effector speed rows per step (see eeSpeedDirections). The polytope they bound reaches at
+// most 1.12807 times its inscribed radius (largest ratio over 2·10⁷ sampled directions;
+// SafetyMpcTest.EeSpeedPolytopeIsInsideTheBall checks it), so dividing v_max by 1.1285 keeps
+// |J_ee q̇| ≤ v_max in every direction, up to the linearisation of J_ee.
+constexpr int kEeRowsPerStep = kEeSpeedDirections;
 }  // namespace
+
+const std::array<Eigen::Vector3d, kEeSpeedDirections>& eeSpeedDirections() {
+  static const std::array<Eigen::Vector3d, kEeSpeedDirections> d = {
+      Eigen::Vector3d::UnitX(),
+      Eigen::Vector3d::UnitY(),
+      Eigen::Vector3d::UnitZ(),
+      Eigen::Vector3d(1, 1, 1).normalized(),
+      Eigen::Vector3d(1, 1, -1).normalized(),
+      Eigen::Vector3d(1, -1, 1).normalized(),
+      Eigen::Vector3d(-1, 1, 1).normalized(),
+      Eigen::Vector3d(1, 1, 0).normalized(),
+      Eigen::Vector3d(1, -1, 0).normalized(),
+      Eigen::Vector3d(1, 0, 1).normalized(),
+      Eigen::Vector3d(1, 0, -1).normalized(),
+      Eigen::Vector3d(0, 1, 1).normalized(),
+      Eigen::Vector3d(0, 1, -1).normalized()};
+  return d;
+}
 
 SafetyMpc::SafetyMpc(const MpcSettings& settings, int vertex_count)
     : s_(settings),
@@ -98,39 +120,15 @@ void SafetyMpc::buildCycle(const MpcInput& in) {
   ubA_.segment<J>(term_) = -qd0;
 
   const LinearisationPoint* lin = in.linearisation;
-  // End-effector speed, k = 1..N-1: |eᵀ J_ee q̇_k| ≤ v_max for the 3 axes, 4 cube diagonals and
-  // 6 face diagonals (a polytope whose farthest point is 1.14·v_max from the centre), and along the
-  // previous trajectory's direction of motion dᵀ J_ee q̇_k ≤ v_max, which makes it tight where the
-  // arm actually moves.
-  static const Eigen::Vector3d kDirections[kEeRowsPerStep - 1] = {
-      Eigen::Vector3d::UnitX(),
-      Eigen::Vector3d::UnitY(),
-      Eigen::Vector3d::UnitZ(),
-      Eigen::Vector3d(1, 1, 1).normalized(),
-      Eigen::Vector3d(1, 1, -1).normalized(),
-      Eigen::Vector3d(1, -1, 1).normalized(),
-      Eigen::Vector3d(-1, 1, 1).normalized(),
-      Eigen::Vector3d(1, 1, 0).normalized(),
-      Eigen::Vector3d(1, -1, 0).normalized(),
-      Eigen::Vector3d(1, 0, 1).normalized(),
-      Eigen::Vector3d(1, 0, -1).normalized(),
-      Eigen::Vector3d(0, 1, 1).normalized(),
-      Eigen::Vector3d(0, 1, -1).normalized()};
+  // End-effector speed, k = 1..N-1: |dᵢᵀ J_ee q̇_k| ≤ v_max / 1.1285 for the 3 axes, 4 cube
+  // diagonals and 6 face diagonals: an inner polytope of the ball |v| ≤ v_max (see kEeRowsPerStep).
+  const double ee_bound = bounds_.ee_speed_max / kEePolytopeCircumradius;
+  const auto& directions = eeSpeedDirections();
   for (int k = 1; k < N_; ++k) {
     const robot::PositionJacobian& Je = lin[k].ee_jacobian;
-    const Eigen::Vector3d v_prev = Je * lin[k].qd;
-    const double speed = v_prev.norm();
     for (int e = 0; e < kEeRowsPerStep; ++e) {
       const int r = ee_ + (k - 1) * kEeRowsPerStep + e;
-      const bool along = e == kEeRowsPerStep - 1;
-      Eigen::Matrix<double, 1, J> c;
-      if (!along) {
-        c = kDirections[e].transpose() * Je;
-      } else if (speed > 1e-3) {
-        c = (v_prev / speed).transpose() * Je;
-      } else {
-        c.setZero();
-      }
+      const Eigen::Matrix<double, 1, J> c = directions[e].transpose() * Je;
       A_.row(r).setZero();
       if (!(bounds_.ee_speed_max < qp::kInfinity) || c.isZero(0.0)) {
         lbA_[r] = -qp::kInfinity;
@@ -139,8 +137,8 @@ void SafetyMpc::buildCycle(const MpcInput& in) {
       }
       for (int l = 0; l < k; ++l) A_.row(r).segment<J>(l * J) = dt * c;
       const double offset = c.dot(qd0);
-      lbA_[r] = along ? -qp::kInfinity : -bounds_.ee_speed_max - offset;
-      ubA_[r] = bounds_.ee_speed_max - offset;
+      lbA_[r] = -ee_bound - offset;
+      ubA_[r] = ee_bound - offset;
     }
   }
 

@@ -62,6 +62,13 @@ struct MpcResult {
   int avoidance_rows_active = 0;
 };
 
+// The end-effector speed limit |J_ee q̇| ≤ v_max as linear rows: |dᵢᵀ J_ee q̇| ≤ v_max / r for the
+// 13 directions here (axes, cube diagonals, face diagonals), r = kEePolytopeCircumradius the
+// largest ratio of the polytope's circumradius to its inradius: an inner approximation of the ball.
+inline constexpr int kEeSpeedDirections = 13;
+inline constexpr double kEePolytopeCircumradius = 1.1285;
+const std::array<Eigen::Vector3d, kEeSpeedDirections>& eeSpeedDirections();
+
 class SafetyMpc {
  public:
   SafetyMpc(const MpcSettings& settings, int vertex_count);

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <random>
+
 #include "planning/behaviour.hpp"
 #include "robot/panda.hpp"
 #include "support/allocation_counter.hpp"
@@ -72,6 +74,8 @@ class MotionPlannerTest : public ::testing::Test {
     }
     return f;
   }
+
+  const robot::JointLimitVectors& lim() const { return kin_.limits(); }
 
   robot::RobotKinematics kin_;
   MpcBounds bounds_;
@@ -217,6 +221,88 @@ TEST_F(MotionPlannerTest, BrakesWhenTheFirstPlanIsInfeasible) {
   for (int k = 0; k < plan.steps; ++k) {
     EXPECT_TRUE((plan.u[k].cwiseAbs().array() <= bounds_.qdd_max.array() + 1e-12).all());
   }
+}
+
+TEST(EeSpeedPolytope, IsInsideTheBallOfVmax) {
+  // Every boundary point of {v : |dᵢᵀv| ≤ 1/r} lies within the unit ball, and the scale is not
+  // loose: some direction comes within 0.2% of the ball.
+  const auto& d = eeSpeedDirections();
+  std::mt19937 rng(3);
+  std::normal_distribution<double> n;
+  double largest = 0.0;
+  for (int s = 0; s < 200000; ++s) {
+    const Eigen::Vector3d u = Eigen::Vector3d(n(rng), n(rng), n(rng)).normalized();
+    double m = 0.0;
+    for (const Eigen::Vector3d& di : d) m = std::max(m, std::abs(di.dot(u)));
+    const double boundary = 1.0 / (kEePolytopeCircumradius * m);  // |v| where the ray leaves it
+    largest = std::max(largest, boundary);
+    ASSERT_LE(boundary, 1.0) << u.transpose();
+  }
+  EXPECT_GT(largest, 0.998);
+}
+
+TEST_F(MotionPlannerTest, EndEffectorSpeedStaysBelowVmaxWhileAvoiding) {
+  for (const double vmax : {0.35, 0.8}) {
+    MpcBounds b = bounds_;
+    b.ee_speed_max = vmax;
+    b.qd_max = lim().velocity;  // the EE row, not the joint bounds, must be what limits
+    MotionPlanner planner(kin_, PlannerSettings{});
+    planner.setBounds(b);
+    HandForecast hand;
+    hand.present = true;
+    const Eigen::Vector3d mid = kin_.endEffector(0.5 * (pick_ + place_));
+    JointState s;
+    s.q = pick_;
+    TaskReference task;
+    task.init(task_cfg_, 0.0, s.q);
+    double peak = 0.0;
+    for (int c = 0; c < 60; ++c) {
+      for (int k = 0; k <= 10; ++k) {  // a hand drifting across the path: plans bend around it
+        hand.center[k] = mid + Eigen::Vector3d(0.12, -0.3 + 0.01 * (c + k), 0.1);
+        hand.radius[k] = 0.07;
+      }
+      task.update(0.1 * c, s);
+      JointTrajectory plan;
+      planner.plan(0.1 * c, s, task, hand, plan);
+      robot::PositionJacobian Je;
+      for (int j = 0; j <= 20; ++j) {  // the executed first step, finely sampled
+        const JointState x = plan.sample(0.005 * j);
+        kin_.endEffectorJacobian(x.q, Je);
+        peak = std::max(peak, (Je * x.qd).norm());
+      }
+      s = plan.sample(0.1);
+    }
+    // Only the linearisation of J_ee over one step is left: 2% of v_max.
+    EXPECT_LE(peak, 1.02 * vmax) << "v_max " << vmax;
+    EXPECT_GT(peak, 0.8 * vmax) << "the limit should be reached, v_max " << vmax;
+  }
+}
+
+TEST_F(MotionPlannerTest, ForecastConflictIsCheckedBetweenTheKnots) {
+  MotionPlanner planner(kin_, PlannerSettings{});
+  planner.setBounds(bounds_);
+  JointTrajectory still;
+  still.steps = 10;
+  still.dt = 0.1;
+  for (int k = 0; k <= 10; ++k) {
+    still.q[k] = pick_;
+    still.qd[k].setZero();
+    if (k < 10) still.u[k].setZero();
+  }
+  const Eigen::Vector3d ee = kin_.endEffector(pick_);
+  // A fast hand (3 m/s) that is 0.15 m to one side of the end effector at step 4 and 0.15 m to
+  // the other at step 5: far from it at every knot, through it in between.
+  HandForecast hand;
+  hand.present = true;
+  for (int k = 0; k <= 10; ++k) {
+    hand.center[k] =
+        ee + Eigen::Vector3d(0.0, k <= 4 ? 0.15 + 0.3 * (4 - k) : -0.15 - 0.3 * (k - 5), 0.0);
+    hand.radius[k] = 0.02;
+  }
+  EXPECT_TRUE(planner.conflictsWithForecast(still, hand));
+  // The same hand passing 0.5 m further out, on the person's side: no conflict.
+  for (int k = 0; k <= 10; ++k) hand.center[k].x() += 0.5;
+  EXPECT_FALSE(planner.conflictsWithForecast(still, hand));
 }
 
 TEST_F(MotionPlannerTest, CycleAllocatesNothingAfterWarmUp) {
