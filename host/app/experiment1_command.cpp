@@ -18,8 +18,9 @@ int runExperiment1(int argc, char** argv) {
   std::string out = "out/experiment1";
   SimOptions o;
   o.duration = 12.0;
+  o.scenario = sim::kExperiment1Scenario;
   cli.add_option("--out", out, "output folder")->capture_default_str();
-  cli.add_option("--scenario", o.scenario, "scenario (default: the standard reach-across)")
+  cli.add_option("--scenario", o.scenario, "scenario (default: the standard one, pass-by)")
       ->capture_default_str();
   cli.add_option("--duration", o.duration, "simulated seconds per behaviour")
       ->check(CLI::Range(1.0, 600.0))
@@ -37,10 +38,11 @@ int runExperiment1(int argc, char** argv) {
       "# Experiment 1 (simulation)\n\nScenario `" + o.scenario + "`, predictor `" + o.predictor +
       "`, " + std::to_string(static_cast<int>(o.duration)) +
       " s per behaviour, same task reference for all.\n\n"
-      "| behaviour | v_max (m/s) | d_max (m) | first deviation at (m) | nominal EE speed (m/s) | "
-      "peak EE speed avoiding (m/s) | peak/nominal | min distance (m) | collisions while moving | "
-      "moves | infeasible steps | MPC median / p99 (ms) |\n"
-      "|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+      "| behaviour | v_max (m/s) | d_max (m) | first deviation at (m) | nominal (task) EE speed "
+      "(m/s) | free-run EE speed (m/s) | peak EE speed avoiding (m/s) | peak/nominal | "
+      "peak/free run | min distance (m) | collisions while moving | moves | infeasible steps | "
+      "MPC median / p99 (ms) |\n"
+      "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   bool safe = true;
   for (const char* id : {"B1", "B2", "B3", "B4"}) {
     SimOptions bo = o;
@@ -78,16 +80,21 @@ int runExperiment1(int argc, char** argv) {
     const double ratio = r.nominal_ee_speed_mps > 0
                              ? r.peak_ee_speed_during_avoidance_mps / r.nominal_ee_speed_mps
                              : NAN;
+    const double free_ratio = r.free_run_ee_speed_mps > 0
+                                  ? r.peak_ee_speed_during_avoidance_mps / r.free_run_ee_speed_mps
+                                  : NAN;
     const std::string dev =
         r.first_deviation_distance_m && std::isfinite(*r.first_deviation_distance_m)
             ? std::to_string(*r.first_deviation_distance_m).substr(0, 5)
             : "-";
     std::snprintf(
         row, sizeof(row),
-        "| %s | %.2f | %.2f | %s | %.3f | %.3f | %.2f | %.3f | %d | %d | %d | %.2f / %.2f |\n", id,
-        r.vmax, r.dmax, dev.c_str(), r.nominal_ee_speed_mps, r.peak_ee_speed_during_avoidance_mps,
-        ratio, r.min_distance_m, r.collisions_while_moving, r.tasks_completed, r.infeasible_steps,
-        r.mpc_median_ms, r.mpc_p99_ms);
+        "| %s | %.2f | %.2f | %s | %.3f | %.3f | %.3f | %.2f | %.2f | %.3f | %d | %d | %d | %.2f / "
+        "%.2f |\n",
+        id, r.vmax, r.dmax, dev.c_str(), r.nominal_ee_speed_mps, r.free_run_ee_speed_mps,
+        r.peak_ee_speed_during_avoidance_mps, ratio, free_ratio, r.min_distance_m,
+        r.collisions_while_moving, r.tasks_completed, r.infeasible_steps, r.mpc_median_ms,
+        r.mpc_p99_ms);
     md += row;
   }
   md +=

@@ -74,8 +74,9 @@ void printSummary(const sim::SimReport& r) {
   std::printf("%-38s %d of %d\n", "plans not ending at rest", r.plans_not_at_rest, r.plans);
   std::printf("%-38s %d (mean %.2f s per move)\n", "moves completed", r.tasks_completed,
               r.task_time_s);
-  std::printf("%-38s %.3f / %.3f\n", "EE speed nominal / peak avoiding (m/s)",
-              r.nominal_ee_speed_mps, r.peak_ee_speed_during_avoidance_mps);
+  std::printf("%-38s %.3f / %.3f / %.3f\n", "EE speed task / free run / avoiding (m/s)",
+              r.nominal_ee_speed_mps, r.free_run_ee_speed_mps,
+              r.peak_ee_speed_during_avoidance_mps);
   std::printf("%-38s %s\n", "first deviation at distance (m)",
               opt(r.first_deviation_distance_m).c_str());
   std::printf("%-38s %d (avoidance cycles %d)\n", "infeasible steps", r.infeasible_steps,

@@ -63,6 +63,21 @@ double percentile(std::vector<double> v, double q) {
 
 }  // namespace
 
+double referenceEeSpeed(const robot::RobotKinematics& kin, const planning::TaskConfig& task) {
+  if (task.poses.size() < 2) return 0.0;
+  planning::TaskReference ref;
+  ref.init(task, 0.0, task.poses[0]);  // the first segment: poses[0] -> poses[1]
+  robot::PositionJacobian Je;
+  double peak = 0.0;
+  const double T = ref.segmentDuration();
+  for (int i = 0; i <= 400; ++i) {
+    const planning::ReferenceSample r = ref.evaluate(T * i / 400.0);
+    kin.endEffectorJacobian(r.q, Je);
+    peak = std::max(peak, (Je * r.qd).norm());
+  }
+  return peak;
+}
+
 SimConfig defaultSimConfig() {
   SimConfig c;
   const auto& table = planning::builtinBehaviours();
@@ -78,7 +93,7 @@ SimConfig defaultSimConfig() {
 }
 
 SimReport runSimulation(const SimConfig& cfg, const std::string& scenario_name,
-                        const std::vector<Eigen::Vector3d>* nominal_ee, double nominal_peak) {
+                        const std::vector<Eigen::Vector3d>* nominal_ee, double free_run_peak) {
   SimReport rep;
   rep.behaviour = cfg.behaviour.id;
   rep.vmax = cfg.behaviour.v_max;
@@ -87,7 +102,7 @@ SimReport runSimulation(const SimConfig& cfg, const std::string& scenario_name,
   rep.predictor = cfg.predictor;
   rep.seed = cfg.seed;
   rep.duration_s = cfg.duration_s;
-  rep.nominal_ee_speed_mps = nominal_peak;
+  rep.free_run_ee_speed_mps = free_run_peak;
   const robot::RobotKinematics* kin = pandaKinematics(rep.error);
   if (kin == nullptr) return rep;
   if (cfg.task.poses.size() < 2) {
@@ -158,6 +173,7 @@ SimReport runSimulation(const SimConfig& cfg, const std::string& scenario_name,
   planner.setBounds(bounds);
   rep.d_safe = bb.d_safe;
 
+  rep.nominal_ee_speed_mps = referenceEeSpeed(*kin, cfg.task);
   const int N = planner.settings().mpc.horizon;
   const double dt = planner.settings().mpc.dt;
   JointState state;

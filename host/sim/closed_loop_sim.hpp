@@ -61,6 +61,9 @@ struct SimConfig {
 // Built-in defaults: Panda, pick-and-place between two poses on the table, N = 10, Δt = 0.1 s.
 SimConfig defaultSimConfig();
 
+// Peak end-effector speed of the task reference (its first segment), m/s.
+double referenceEeSpeed(const robot::RobotKinematics& kin, const planning::TaskConfig& task);
+
 struct LogRow {
   double t;
   planning::JointVector q, qd;
@@ -84,8 +87,12 @@ struct SimReport {
   int joint_limit_violations = 0;
   int plans = 0, plans_not_at_rest = 0;
   int tasks_completed = 0;
-  double task_time_s = 0;           // mean time per completed move
-  double nominal_ee_speed_mps = 0;  // peak EE speed of the same behaviour without a hand
+  double task_time_s = 0;  // mean time per completed move
+  // Experiment 1's speeds. Nominal: peak EE speed of the task reference itself (one pick -> place
+  // segment), the same for every behaviour (docs/behaviours.md). Free run: peak EE speed of this
+  // behaviour without a hand (what its bounds let it make of the reference).
+  double nominal_ee_speed_mps = 0;
+  double free_run_ee_speed_mps = 0;
   double peak_ee_speed_during_avoidance_mps = 0;
   std::optional<double> first_deviation_distance_m;  // hand distance when the path first deviates
   int infeasible_steps = 0;  // cycles whose plan is not a fresh optimal MPC solution
@@ -101,7 +108,7 @@ struct SimReport {
 // hand) enables first_deviation_distance; runNominal() makes it.
 SimReport runSimulation(const SimConfig& config, const std::string& scenario,
                         const std::vector<Eigen::Vector3d>* nominal_ee = nullptr,
-                        double nominal_peak_speed = 0.0);
+                        double free_run_peak_speed = 0.0);
 // The reference run without a hand: EE path and peak speed for the report's comparisons.
 struct NominalRun {
   std::vector<Eigen::Vector3d> ee;

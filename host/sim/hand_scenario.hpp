@@ -58,6 +58,9 @@ class ReplayHand : public HandScenario {
 };
 
 // Names accepted by makeScenario (besides "replay:<file>").
+// Experiment 1's standard scenario: the hand passes in front of the moving arm, across its path
+// (docs/results.md says why not reach-across, whose hand parks on the path and blocks it).
+inline constexpr const char* kExperiment1Scenario = "pass-by";
 const std::vector<std::string>& scenarioNames();
 
 struct ScenarioOptions {

@@ -29,6 +29,7 @@ nlohmann::json reportJson(const SimReport& r) {
   j["tasks_completed"] = r.tasks_completed;
   j["task_time_s"] = r.task_time_s;
   j["nominal_ee_speed_mps"] = r.nominal_ee_speed_mps;
+  if (r.free_run_ee_speed_mps > 0) j["free_run_ee_speed_mps"] = r.free_run_ee_speed_mps;
   j["peak_ee_speed_during_avoidance_mps"] = r.peak_ee_speed_during_avoidance_mps;
   j["first_deviation_distance_m"] =
       r.first_deviation_distance_m ? finite(*r.first_deviation_distance_m) : nlohmann::json();

@@ -6,6 +6,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <map>
+#include <string>
 
 namespace hri::sim {
 namespace {
@@ -64,19 +66,33 @@ TEST(ClosedLoop, DeterministicForASeed) {
   EXPECT_EQ(a.avoidance_cycles, b.avoidance_cycles);
 }
 
-TEST(ClosedLoop, LongerDmaxDeviatesEarlier) {
-  // Experiment 1's first claim on the standard scenario: the first deviation from the nominal
-  // path happens farther from the hand for the long interaction distance.
-  auto deviation = [](const char* id) {
+TEST(ClosedLoop, Experiment1ClaimsHoldOnTheStandardScenario) {
+  // The paper's Experiment 1 on the standard scenario: (1) the first deviation from the nominal
+  // path happens farther from the hand for the long interaction distance; (2) while avoiding, the
+  // high-v_max behaviours speed up beyond the task's nominal EE speed and the low ones stay below.
+  std::map<std::string, SimReport> r;
+  for (const char* id : {"B1", "B2", "B3", "B4"}) {
     SimConfig cfg = defaultSimConfig();
     cfg.behaviour = *planning::builtinBehaviours().find(id);
     cfg.duration_s = 6.0;
-    const SimReport r = runWithNominal(cfg, "reach-across");
-    EXPECT_TRUE(r.first_deviation_distance_m.has_value()) << id;
-    return r.first_deviation_distance_m.value_or(0.0);
+    r[id] = runWithNominal(cfg, kExperiment1Scenario);
+    ASSERT_TRUE(r[id].error.empty()) << r[id].error;
+    ASSERT_TRUE(r[id].first_deviation_distance_m.has_value()) << id;
+    EXPECT_EQ(r[id].collisions_while_moving, 0) << id;
+    EXPECT_GT(r[id].avoidance_cycles, 0) << id;
+  }
+  EXPECT_GT(*r["B2"].first_deviation_distance_m, *r["B1"].first_deviation_distance_m);
+  EXPECT_GT(*r["B4"].first_deviation_distance_m, *r["B3"].first_deviation_distance_m);
+  auto ratio = [&](const char* id) {
+    return r[id].peak_ee_speed_during_avoidance_mps / r[id].nominal_ee_speed_mps;
   };
-  EXPECT_GT(deviation("B2"), deviation("B1"));
-  EXPECT_GT(deviation("B4"), deviation("B3"));
+  EXPECT_LT(ratio("B1"), 1.0);
+  EXPECT_LT(ratio("B2"), 1.0);
+  EXPECT_GT(ratio("B3"), 1.0);
+  EXPECT_GT(ratio("B4"), 1.0);
+  // And no behaviour exceeds its own v_max (2% linearisation allowance).
+  for (const auto& [id, rep] : r)
+    EXPECT_LE(rep.peak_ee_speed_during_avoidance_mps, 1.02 * rep.vmax);
 }
 
 TEST(ClosedLoop, BadInputIsReportedNotRun) {
