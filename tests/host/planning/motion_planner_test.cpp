@@ -75,6 +75,14 @@ class MotionPlannerTest : public ::testing::Test {
     return f;
   }
 
+  // The arm at rest at the pick pose, the task starting there.
+  void startAtPick(JointState& s, TaskReference& task) const {
+    s = JointState{};
+    s.q = pick_;
+    task.init(task_cfg_, 0.0, s.q);
+  }
+  Eigen::Vector3d pathMiddle() const { return kin_.endEffector(0.5 * (pick_ + place_)); }
+
   const robot::JointLimitVectors& lim() const { return kin_.limits(); }
 
   robot::RobotKinematics kin_;
@@ -250,11 +258,10 @@ TEST_F(MotionPlannerTest, EndEffectorSpeedStaysBelowVmaxWhileAvoiding) {
     planner.setBounds(b);
     HandForecast hand;
     hand.present = true;
-    const Eigen::Vector3d mid = kin_.endEffector(0.5 * (pick_ + place_));
+    const Eigen::Vector3d mid = pathMiddle();
     JointState s;
-    s.q = pick_;
     TaskReference task;
-    task.init(task_cfg_, 0.0, s.q);
+    startAtPick(s, task);
     double peak = 0.0;
     for (int c = 0; c < 60; ++c) {
       for (int k = 0; k <= 10; ++k) {  // a hand drifting across the path: plans bend around it
@@ -310,11 +317,10 @@ TEST_F(MotionPlannerTest, CycleAllocatesNothingAfterWarmUp) {
   planner.setBounds(bounds_);
   HandForecast hand;
   hand.present = true;
-  const Eigen::Vector3d mid = kin_.endEffector(0.5 * (pick_ + place_));
+  const Eigen::Vector3d mid = pathMiddle();
   JointState s;
-  s.q = pick_;
   TaskReference task;
-  task.init(task_cfg_, 0.0, s.q);
+  startAtPick(s, task);
   JointTrajectory plan;
   auto cycle = [&](int c) {
     for (int k = 0; k <= 10; ++k) {
