@@ -36,7 +36,8 @@ if(HRI_SANITIZE)
   add_link_options(-fsanitize=${HRI_SANITIZE})
   add_compile_definitions(HRI_SANITIZED=1)
 endif()
-if(HRI_MARCH)
+# -march is for x86 host builds only; the cross presets (toolchains/) never set it.
+if(HRI_MARCH AND NOT CMAKE_CROSSCOMPILING)
   add_compile_options(-march=${HRI_MARCH})
 endif()
 
@@ -48,7 +49,10 @@ endif()
 
 add_subdirectory(common)
 add_subdirectory(firmware)
-add_subdirectory(hil)
+# hil/ (CAN buses, simulated drives, loopback harness) needs an OS: not on bare-metal targets.
+if(NOT CMAKE_SYSTEM_NAME STREQUAL "Generic")
+  add_subdirectory(hil)
+endif()
 if(HRI_BUILD_HOST)
   add_subdirectory(host)
 endif()

@@ -11,3 +11,6 @@ target_link_libraries(hri_executor_core PUBLIC hri_protocol hri_common
 if(HRI_BUILD_LINUX_PORTS AND CMAKE_SYSTEM_NAME STREQUAL "Linux")
   add_subdirectory(ports/linux)
 endif()
+if(CMAKE_SYSTEM_NAME STREQUAL "Generic" AND CMAKE_SYSTEM_PROCESSOR STREQUAL "arm")
+  add_subdirectory(ports/cortex_m)
+endif()

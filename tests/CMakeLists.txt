@@ -1,5 +1,42 @@
 # tests/ mirrors the source tree. Labels: unit, bench, (later) hil, cross.
-find_package(GTest REQUIRED)
+
+# Link-time heap check (cmake/check_no_heap_symbols.cmake) with the toolchain's nm:
+# hri_add_heap_symbol_check(NAME MODE undefined|any FILES file ...) fails the test when one of the
+# files names malloc/calloc/realloc/free, operator new/delete (or, in mode any, newlib's _sbrk and
+# _malloc_r family even as definitions: what a fully linked bare-metal image must not contain).
+function(hri_add_heap_symbol_check name)
+  cmake_parse_arguments(C "" "MODE" "FILES" ${ARGN})
+  string(JOIN "|" files ${C_FILES})
+  add_test(NAME ${name}
+           COMMAND ${CMAKE_COMMAND} -DNM=${CMAKE_NM} -DMODE=${C_MODE} "-DFILES=${files}"
+                   -P ${PROJECT_SOURCE_DIR}/cmake/check_no_heap_symbols.cmake)
+  set_tests_properties(${name} PROPERTIES LABELS "unit;link")
+endfunction()
+
+# The core libraries on every target (host native, aarch64, armhf, Cortex-M4F), and a canary
+# library that does allocate, so that the check is seen to fail when it should.
+add_library(hri_heap_canary STATIC support/heap_canary.cpp)
+target_link_libraries(hri_heap_canary PRIVATE hri_warnings)
+hri_add_heap_symbol_check(hri_core_libs_no_heap_symbols MODE undefined
+  FILES $<TARGET_FILE:hri_protocol> $<TARGET_FILE:hri_executor_core>)
+hri_add_heap_symbol_check(hri_heap_check_catches_canary MODE undefined
+  FILES $<TARGET_FILE:hri_heap_canary>)
+set_tests_properties(hri_heap_check_catches_canary PROPERTIES WILL_FAIL TRUE)
+
+# Bare metal: no GoogleTest; the firmware test image runs on qemu-system-arm instead.
+if(CMAKE_SYSTEM_NAME STREQUAL "Generic")
+  add_subdirectory(firmware/cortex_m)
+  return()
+endif()
+
+if(CMAKE_CROSSCOMPILING)
+  # No GoogleTest for the target architecture in Debian: build it from the sources libgtest-dev
+  # ships, with the cross compiler (defines GTest::gtest, GTest::gmock, GTest::gtest_main).
+  set(INSTALL_GTEST OFF CACHE BOOL "" FORCE)
+  add_subdirectory(/usr/src/googletest ${CMAKE_BINARY_DIR}/googletest EXCLUDE_FROM_ALL SYSTEM)
+else()
+  find_package(GTest REQUIRED)
+endif()
 include(GoogleTest)
 
 # Counting operator new / malloc hooks (see support/allocation_counter.hpp). An OBJECT library so
@@ -13,6 +50,9 @@ function(hri_add_test name)
   cmake_parse_arguments(T "" "" "SOURCES;LIBS;LABELS" ${ARGN})
   if(NOT T_LABELS)
     set(T_LABELS unit)
+  endif()
+  if(CMAKE_CROSSCOMPILING)
+    list(APPEND T_LABELS cross)  # run through CMAKE_CROSSCOMPILING_EMULATOR (qemu-user)
   endif()
   add_executable(${name} ${T_SOURCES})
   target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest GTest::gmock GTest::gtest_main
@@ -45,4 +85,7 @@ if(HRI_BUILD_HOST)
 endif()
 add_subdirectory(common)
 add_subdirectory(firmware)
-add_subdirectory(hil)
+# hil/ is host-side test equipment: its tests run on the build machine only.
+if(NOT CMAKE_CROSSCOMPILING)
+  add_subdirectory(hil)
+endif()
