@@ -51,15 +51,15 @@ function(hri_add_test name)
   if(NOT T_LABELS)
     set(T_LABELS unit)
   endif()
-  if(CMAKE_CROSSCOMPILING)
-    list(APPEND T_LABELS cross)  # run through CMAKE_CROSSCOMPILING_EMULATOR (qemu-user)
-  endif()
   add_executable(${name} ${T_SOURCES})
   target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest GTest::gmock GTest::gtest_main
                                         hri_warnings)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_FUNCTION_LIST_DIR})
   target_compile_definitions(${name} PRIVATE
                              HRI_SOURCE_DIR="${PROJECT_SOURCE_DIR}" HRI_BINARY_DIR="${PROJECT_BINARY_DIR}")
+  # In cross build trees (aarch64, armhf) ctest runs these, and their discovery, through
+  # CMAKE_CROSSCOMPILING_EMULATOR (qemu-user); the whole tree is the cross run, labels stay as
+  # they are (CMake 3.25 flattens a list of labels given to gtest_discover_tests).
   gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60
                        PROPERTIES LABELS "${T_LABELS}")
 endfunction()
