@@ -2,7 +2,8 @@
 # hri-motion developer entry point: one script sets up a fresh Debian 12 machine and runs things.
 #   ./dev.sh deps    install the Debian packages the project needs (needs root or sudo)
 #   ./dev.sh demo    deps + release build + the main job: hri experiment1 (closed-loop simulation)
-#   ./dev.sh test    deps + every test stage: release (unit+bench smoke), ASan/UBSan, ...
+#   ./dev.sh test    deps + every test stage: release (unit+bench smoke), ASan/UBSan, cross, ...
+#   ./dev.sh cross   deps + the cross stage alone (aarch64, armhf, cortex-m4f presets)
 set -euo pipefail
 cd "$(dirname "$0")"
 
@@ -14,6 +15,8 @@ PACKAGES=(
   libccd-dev liburdfdom-dev libtinyxml2-dev
   libopencv-dev libopencv-contrib-dev libopenni2-dev
   clang libclang-rt-14-dev clang-format
+  g++-aarch64-linux-gnu g++-arm-linux-gnueabihf gcc-arm-none-eabi libstdc++-arm-none-eabi-newlib
+  qemu-user qemu-system-arm
 )
 
 as_root() { if [ "$(id -u)" -eq 0 ]; then "$@"; else sudo "$@"; fi; }
@@ -37,13 +40,28 @@ demo() {
   ./build/release/bin/hri experiment1 --out out/experiment1
 }
 
+# Cross builds (toolchains/, docs/deployment.md): common/, firmware/ and their tests for aarch64
+# and armhf Linux (ctest through qemu-user) and the Cortex-M4F test image (qemu-system-arm).
+cross() {
+  local p t
+  for p in aarch64 armhf cortex-m4f; do
+    t=$SECONDS
+    cmake --preset "$p" >/dev/null
+    cmake --build --preset "$p" -j2
+    ctest --preset "$p"
+    echo "[cross] $p: configure + build + test in $((SECONDS - t)) s"
+  done
+}
+
 test_all() {
   deps
   local t0=$SECONDS
-  echo "=== stage 1/2: release build, unit tests and benchmark smoke runs ==="
+  echo "=== stage 1/3: release build, unit tests and benchmark smoke runs ==="
   cmake --workflow --preset release
-  echo "=== stage 2/2: AddressSanitizer + UndefinedBehaviorSanitizer ==="
+  echo "=== stage 2/3: AddressSanitizer + UndefinedBehaviorSanitizer ==="
   cmake --workflow --preset asan
+  echo "=== stage 3/3: cross builds (aarch64, armhf via qemu-user; Cortex-M4F on qemu-system-arm) ==="
+  cross
   echo "=== all test stages passed in $((SECONDS - t0)) s ==="
 }
 
@@ -51,5 +69,6 @@ case "${1:-}" in
   deps) deps ;;
   demo) demo ;;
   test) test_all ;;
-  *) echo "usage: $0 deps|demo|test" >&2; exit 2 ;;
+  cross) deps && cross ;;
+  *) echo "usage: $0 deps|demo|test|cross" >&2; exit 2 ;;
 esac
