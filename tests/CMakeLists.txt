@@ -22,6 +22,13 @@ hri_add_heap_symbol_check(hri_core_libs_no_heap_symbols MODE undefined
 hri_add_heap_symbol_check(hri_heap_check_catches_canary MODE undefined
   FILES $<TARGET_FILE:hri_heap_canary>)
 set_tests_properties(hri_heap_check_catches_canary PROPERTIES WILL_FAIL TRUE)
+# hri-executor on Linux allocates at start-up (CLI11, std::string, the loopback harness), so the
+# executable itself is not checked; its loop body on the CAN interfaces is (and at run time:
+# BusCycle.* and PeriodicLoop.ExecutorLoopAllocatesNothingAfterStartUp).
+if(TARGET hri_executor_bus_cycle)
+  hri_add_heap_symbol_check(hri_executor_bus_cycle_no_heap_symbols MODE undefined
+    FILES $<TARGET_FILE:hri_executor_bus_cycle>)
+endif()
 
 # Bare metal: no GoogleTest; the firmware test image runs on qemu-system-arm instead.
 if(CMAKE_SYSTEM_NAME STREQUAL "Generic")

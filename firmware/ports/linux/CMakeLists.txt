@@ -1,8 +1,14 @@
 # Linux port: real-time loop, configuration, hri-executor (SocketCAN or in-process loopback).
 find_package(CLI11 REQUIRED)
+# The loop body on CAN interfaces, its own library so that the link-time heap check can read it.
+add_library(hri_executor_bus_cycle STATIC bus_cycle.cpp)
+target_include_directories(hri_executor_bus_cycle PUBLIC ${PROJECT_SOURCE_DIR}/firmware)
+target_link_libraries(hri_executor_bus_cycle PUBLIC hri_executor_core hri_can_bus
+                      PRIVATE hri_warnings)
 add_library(hri_executor_linux STATIC executor_app.cpp executor_config.cpp periodic_loop.cpp)
 target_include_directories(hri_executor_linux PUBLIC ${PROJECT_SOURCE_DIR}/firmware)
-target_link_libraries(hri_executor_linux PUBLIC hri_executor_core hri_can_bus hri_loopback_harness
+target_link_libraries(hri_executor_linux PUBLIC hri_executor_bus_cycle hri_executor_core hri_can_bus
+                      hri_loopback_harness
                       PRIVATE CLI11::CLI11 hri_warnings)
 
 add_executable(hri-executor main.cpp)

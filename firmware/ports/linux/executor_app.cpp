@@ -10,6 +10,7 @@
 #include "bus/socketcan_bus.hpp"
 #include "harness/closed_loop.hpp"
 #include "harness/scripted_planner.hpp"
+#include "ports/linux/bus_cycle.hpp"
 #include "ports/linux/executor_config.hpp"
 #include "ports/linux/periodic_loop.hpp"
 
@@ -79,7 +80,6 @@ int runSocketCan(const Options& o, const ExecutorFileConfig& fc, std::uint64_t p
     std::fprintf(stderr, "hri-executor: arm bus: %s\n", error.c_str());
     return 1;
   }
-  bus::CanBus& arm_bus = shared ? static_cast<bus::CanBus&>(host) : arm;
   ExecutorNode node;
   if (!node.init(fc.node, monotonicNowUs())) {
     std::fprintf(stderr, "hri-executor: executor configuration rejected\n");
@@ -87,24 +87,14 @@ int runSocketCan(const Options& o, const ExecutorFileConfig& fc, std::uint64_t p
   }
   const RealtimeSetup rt = configureRealtime(!o.no_mlock, o.rt_priority);
   std::printf("hri-executor: %s\n", rt.message.c_str());
-  ArmTxQueue arm_tx;
-  HostTxQueue host_tx;
+  BusCycleQueues queues;
   const auto cycles = o.duration_s > 0
                           ? static_cast<std::uint64_t>(std::llround(o.duration_s * 1e6 / period_us))
                           : 0;
   std::uint64_t bus_errors = 0;
+  bus::CanBus* const arm_bus = shared ? nullptr : &arm;
   JitterStats stats = runPeriodic(period_us, cycles, [&](std::uint64_t now) {
-    protocol::CanFrame f;
-    while (host.receive(f, 0) == bus::BusStatus::kOk) {
-      node.onHostFrame(f, now);
-      if (shared) node.onArmFrame(f, now);
-    }
-    if (!shared) {
-      while (arm.receive(f, 0) == bus::BusStatus::kOk) node.onArmFrame(f, now);
-    }
-    node.step(now, arm_tx, host_tx);
-    while (arm_tx.pop(f)) bus_errors += arm_bus.send(f) != bus::BusStatus::kOk;
-    while (host_tx.pop(f)) bus_errors += host.send(f) != bus::BusStatus::kOk;
+    bus_errors += runBusCycle(node, host, arm_bus, now, queues);
     return true;
   });
   std::printf("hri-executor: %s; send errors %llu\n", stats.summary().c_str(),
