@@ -1,6 +1,6 @@
 # tests/ mirrors the source tree. Labels: unit, bench, (later) hil, cross.
 
-# Link-time heap check (cmake/check_no_heap_symbols.cmake) with the toolchain's nm:
+# Link-time heap check (tests/cmake/check_no_heap_symbols.cmake) with the toolchain's nm:
 # hri_add_heap_symbol_check(NAME MODE undefined|any FILES file ...) fails the test when one of the
 # files names malloc/calloc/realloc/free, operator new/delete (or, in mode any, newlib's _sbrk and
 # _malloc_r family even as definitions: what a fully linked bare-metal image must not contain).
@@ -9,7 +9,7 @@ function(hri_add_heap_symbol_check name)
   string(JOIN "|" files ${C_FILES})
   add_test(NAME ${name}
            COMMAND ${CMAKE_COMMAND} -DNM=${CMAKE_NM} -DMODE=${C_MODE} "-DFILES=${files}"
-                   -P ${PROJECT_SOURCE_DIR}/cmake/check_no_heap_symbols.cmake)
+                   -P ${PROJECT_SOURCE_DIR}/tests/cmake/check_no_heap_symbols.cmake)
   set_tests_properties(${name} PROPERTIES LABELS "unit;link")
 endfunction()
 
@@ -21,7 +21,9 @@ hri_add_heap_symbol_check(hri_core_libs_no_heap_symbols MODE undefined
   FILES $<TARGET_FILE:hri_protocol> $<TARGET_FILE:hri_executor_core>)
 hri_add_heap_symbol_check(hri_heap_check_catches_canary MODE undefined
   FILES $<TARGET_FILE:hri_heap_canary>)
-set_tests_properties(hri_heap_check_catches_canary PROPERTIES WILL_FAIL TRUE)
+# Passes only on the check's own finding (not on any failure, e.g. a missing script).
+set_tests_properties(hri_heap_check_catches_canary PROPERTIES
+                     PASS_REGULAR_EXPRESSION "heap symbols found \\(mode undefined\\):.*_Znw.*malloc")
 # hri-executor on Linux allocates at start-up (CLI11, std::string, the loopback harness), so the
 # executable itself is not checked; its loop body on the CAN interfaces is (and at run time:
 # BusCycle.* and PeriodicLoop.ExecutorLoopAllocatesNothingAfterStartUp).

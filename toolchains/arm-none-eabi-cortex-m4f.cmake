@@ -13,7 +13,7 @@ set(CMAKE_TRY_COMPILE_TARGET_TYPE STATIC_LIBRARY)
 set(HRI_CORTEX_M_FLAGS "-mcpu=cortex-m4 -mthumb -mfpu=fpv4-sp-d16 -mfloat-abi=hard")
 set(CMAKE_C_FLAGS_INIT "${HRI_CORTEX_M_FLAGS} -ffunction-sections -fdata-sections")
 # -fcallgraph-info=su: per-object call graph with frame sizes (.ci files) for
-# cmake/stack_depth.cmake, the static bound of the executor step's stack.
+# tests/cmake/stack_depth.cmake, the static bound of the executor step's stack.
 string(JOIN " " CMAKE_CXX_FLAGS_INIT ${HRI_CORTEX_M_FLAGS} -ffunction-sections -fdata-sections
        -fno-exceptions -fno-rtti -fno-threadsafe-statics -fcallgraph-info=su)
 set(CMAKE_ASM_FLAGS_INIT "${HRI_CORTEX_M_FLAGS}")

@@ -17,7 +17,7 @@ set_tests_properties(hri_executor_image_test PROPERTIES LABELS "unit;cross"
 hri_add_heap_symbol_check(hri_executor_image_no_heap_symbols MODE any
   FILES $<TARGET_FILE:hri_executor_image_test>)
 
-# Static stack bounds from the call graph (-fcallgraph-info=su, cmake/stack_depth.cmake): the
+# Static stack bounds from the call graph (-fcallgraph-info=su, tests/cmake/stack_depth.cmake): the
 # executor step and the frame intake (a complete plan is validated there) on the MCU. Fails on
 # recursion or an indirect call too (no static bound). Needs the objects: run after the build.
 set(step_symbol _ZN3hri8firmware12ExecutorNode4stepEyRNS_8protocol10FrameQueueILj32EEERNS3_ILj8EEE)
@@ -30,6 +30,6 @@ foreach(check IN ITEMS "step;${step_symbol};1024" "host_frame;${host_frame_symbo
   list(GET check 2 limit)
   add_test(NAME hri_executor_${what}_stack_bound
            COMMAND ${CMAKE_COMMAND} -DDIR=${PROJECT_BINARY_DIR} -DROOT=${symbol} -DLIMIT=${limit}
-                   -P ${PROJECT_SOURCE_DIR}/cmake/stack_depth.cmake)
+                   -P ${PROJECT_SOURCE_DIR}/tests/cmake/stack_depth.cmake)
   set_tests_properties(hri_executor_${what}_stack_bound PROPERTIES LABELS "unit;link")
 endforeach()

@@ -1,7 +1,7 @@
 # Worst stack depth of a call chain from GCC's -fcallgraph-info=su files (the cortex-m4f preset
 # compiles with it): each function's own frame (static / dynamic bytes) plus the deepest callee,
 # recursively. Usage:
-#   cmake -DDIR=build/cortex-m4f -DROOT=<mangled name> [-DLIMIT=bytes] -P cmake/stack_depth.cmake
+#   cmake -DDIR=build/cortex-m4f -DROOT=<mangled name> [-DLIMIT=bytes] -P tests/cmake/stack_depth.cmake
 # Prints the worst chain. Callees without a .ci entry (libgcc soft-float helpers, libm, memcpy)
 # count 0 and are listed: their frames are small leaf frames but are not in the sum. Recursion
 # or indirect calls (function pointers) make the bound unknown: reported as an error.
