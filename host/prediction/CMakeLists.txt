@@ -11,7 +11,7 @@ add_library(hri_prediction
 target_link_libraries(hri_prediction PUBLIC hri_host_includes Eigen3::Eigen PRIVATE hri_warnings)
 
 # The trainer (own backpropagation through time) and its program.
-add_library(hri_prediction_training training/lstm_trainer.cpp)
+add_library(hri_prediction_training training/lstm_trainer.cpp training/synthetic_reaches.cpp)
 target_link_libraries(hri_prediction_training PUBLIC hri_prediction PRIVATE hri_warnings)
 
 find_package(CLI11 REQUIRED)

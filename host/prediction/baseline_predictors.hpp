@@ -58,18 +58,28 @@ class ConstantVelocityPredictor final : public FilteredPredictorBase {
 };
 
 // Worst-case reach mode: the hand stays at its filtered position but may be anywhere within
-// reach of a person moving at up to speed_mps, so the radius grows with the horizon step.
+// reach of a person moving at up to speed_mps, so the radius grows with the horizon step, up to
+// max_radius_m. Uncapped, the radius passes 1 m within half a second and covers the whole arm:
+// every MPC step is infeasible and the arm never moves. The cap bounds what the mode assumes
+// about the far end of the horizon (docs/prediction.md, "Worst-case reach mode").
 class ReachBoundPredictor final : public FilteredPredictorBase {
  public:
-  explicit ReachBoundPredictor(double speed_mps = kHumanReachSpeed, double base_radius_m = 0.05)
-      : speed_(speed_mps), base_(base_radius_m) {}
+  static constexpr double kDefaultMaxRadiusM = 0.3;
+  explicit ReachBoundPredictor(double speed_mps = kHumanReachSpeed, double base_radius_m = 0.05,
+                               double max_radius_m = kDefaultMaxRadiusM)
+      : speed_(speed_mps), base_(base_radius_m), cap_(max_radius_m) {}
   const char* name() const override { return "reach"; }
   bool predict(double dt, int steps, Eigen::Vector3d* out) override;
-  double uncertaintyRadius(int k) const override { return base_ + speed_ * dt_ * (k + 1); }
+  double uncertaintyRadius(int k) const override {
+    const double r = base_ + speed_ * dt_ * (k + 1);
+    return r < cap_ ? r : cap_;
+  }
+  double maxRadius() const { return cap_; }
 
  private:
   double speed_;
   double base_;
+  double cap_;
   double dt_ = kDefaultStepS;  // the dt of the latest predict(), for uncertaintyRadius()
 };
 

@@ -32,11 +32,12 @@ void NetworkEvaluator::run(const NetworkWeights& w, const InputWindow& x, Output
     step(w.enc0, Eigen::Matrix<double, kInput, 1>(x.col(t)), &h_[0], &c_[0]);
     step(w.enc1, h_[0], &h_[1], &c_[1]);
   }
+  const Eigen::Matrix<double, kInput, 1> baseline = w.baseline_gain * x.col(kWindow - 1);
   Eigen::Matrix<double, kInput, 1> u = x.col(kWindow - 1);
   for (int k = 0; k < kSteps; ++k) {
     step(w.dec0, u, &h_[0], &c_[0]);
     step(w.dec1, h_[0], &h_[1], &c_[1]);
-    u.noalias() = w.out_b;
+    u.noalias() = w.out_b + baseline;
     u.noalias() += w.out_w * h_[1];
     y->col(k) = u;
   }

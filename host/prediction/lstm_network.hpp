@@ -30,6 +30,11 @@ struct NetworkWeights {
   CellWeights<kHidden> dec1;
   Eigen::Matrix<double, kInput, kHidden> out_w = Eigen::Matrix<double, kInput, kHidden>::Zero();
   Eigen::Matrix<double, kInput, 1> out_b = Eigen::Matrix<double, kInput, 1>::Zero();
+  // Residual over constant velocity: each emitted increment is out_w·h + out_b plus this gain
+  // times the newest input increment (0: plain network, 1: the network learns the correction to
+  // the filtered constant-velocity forecast). Outside the trained range of speeds the forecast
+  // then degrades to constant velocity instead of saturating the tanh units towards zero.
+  double baseline_gain = 0.0;
 };
 
 using InputWindow = Eigen::Matrix<double, kInput, kWindow>;    // columns oldest -> newest

@@ -81,7 +81,7 @@ LoadResult loadModelFile(const std::string& path, ModelFile* out) {
                          std::to_string(kWeightsFormatVersion) + ")");
     }
   }
-  bool ended = false, have_scale = false;
+  bool ended = false, have_scale = false, have_baseline = false;
   while (std::getline(in, line)) {
     ++lineno;
     std::istringstream ls(line);
@@ -115,9 +115,12 @@ LoadResult loadModelFile(const std::string& path, ModelFile* out) {
     for (TensorSlot& s : slots) {
       if (s.name == name) slot = &s;
     }
-    if (name == "norm.scale") {
+    if (name == "norm.scale" || name == "out.baseline") {
       if (rows != 1 || cols != 1) {
-        return fail(lineno, "tensor 'norm.scale' has shape " + shape + ", expected 1x1");
+        return fail(lineno, "tensor '" + name + "' has shape " + shape + ", expected 1x1");
+      }
+      if (name == "out.baseline" && have_baseline) {
+        return fail(lineno, "tensor 'out.baseline' appears twice");
       }
     } else if (name.rfind("uncertainty.", 0) == 0) {
       if (rows != 1) {
@@ -160,6 +163,9 @@ LoadResult loadModelFile(const std::string& path, ModelFile* out) {
       if (!(values[0] > 0.0)) return fail(lineno, "tensor 'norm.scale' must be positive");
       model.scale_m = values[0];
       have_scale = true;
+    } else if (name == "out.baseline") {
+      model.weights.baseline_gain = values[0];
+      have_baseline = true;
     } else if (slot == nullptr) {
       model.uncertainty_p95[name.substr(12)] = values;
     } else {
@@ -201,6 +207,8 @@ bool saveModelFile(const std::string& path, const ModelFile& model, std::string*
   write("norm.scale", 1, 1, &model.scale_m);
   NetworkWeights copy = model.weights;
   for (const TensorSlot& s : slotsOf(copy)) write(s.name, s.rows, s.cols, s.data);
+  // Optional (absent in older files = 0: plain network output).
+  if (model.weights.baseline_gain != 0.0) write("out.baseline", 1, 1, &copy.baseline_gain);
   for (const auto& [name, v] : model.uncertainty_p95) {
     if (v.empty()) continue;
     write("uncertainty." + name, 1, static_cast<int>(v.size()), v.data());

@@ -1,5 +1,9 @@
 #include "prediction/predictor_factory.hpp"
 
+#include <cmath>
+#include <cstdlib>
+#include <limits>
+
 #include "prediction/baseline_predictors.hpp"
 #include "prediction/lstm_predictor.hpp"
 
@@ -42,7 +46,29 @@ std::unique_ptr<HandPredictor> makePredictor(const std::string& name, const lstm
     return p;
   }
   if (name == "reach") return std::make_unique<ReachBoundPredictor>();
-  if (error) *error = "unknown predictor '" + name + "' (expected lstm, cv, ca, zero or reach)";
+  if (name.rfind("reach:", 0) == 0) {  // reach:<cap in m>, "inf" for no cap
+    const std::string v = name.substr(6);
+    double cap = 0.0;
+    if (v == "inf") {
+      cap = std::numeric_limits<double>::infinity();
+    } else {
+      char* end = nullptr;
+      cap = std::strtod(v.c_str(), &end);
+      if (v.empty() || end != v.c_str() + v.size() || !std::isfinite(cap) || cap < 0.05 ||
+          cap > 5.0) {
+        if (error) {
+          *error = "predictor '" + name + "': the reach cap must be a number of metres in " +
+                   "[0.05, 5] or 'inf'";
+        }
+        return nullptr;
+      }
+    }
+    return std::make_unique<ReachBoundPredictor>(kHumanReachSpeed, 0.05, cap);
+  }
+  if (error) {
+    *error =
+        "unknown predictor '" + name + "' (expected lstm, cv, ca, zero, reach or reach:<cap m>)";
+  }
   return nullptr;
 }
 

@@ -147,6 +147,7 @@ lstm::NetworkWeights LstmTrainer::toNetwork() const {
   cell(kDec1, w.dec1, kHidden);
   w.out_w = Map<const MatrixXd>(theta_.data() + kOutW, kInput, kHidden);
   w.out_b = Map<const MatrixXd>(theta_.data() + kOutB, kInput, 1);
+  w.baseline_gain = config_.baseline_gain;
   return w;
 }
 
@@ -163,6 +164,7 @@ void LstmTrainer::fromNetwork(const lstm::NetworkWeights& w) {
   cell(kDec1, w.dec1, kHidden);
   Map<MatrixXd>(theta_.data() + kOutW, kInput, kHidden) = w.out_w;
   Map<MatrixXd>(theta_.data() + kOutB, kInput, 1) = w.out_b;
+  config_.baseline_gain = w.baseline_gain;
 }
 
 void LstmTrainer::runForward(const std::vector<const TrainingSample*>& batch, Forward* f) const {
@@ -181,10 +183,12 @@ void LstmTrainer::runForward(const std::vector<const TrainingSample*>& batch, Fo
     cellForward(enc1, h[0], &h[1], &c[1], &f->enc[1][t]);
   }
   MatrixXd u = x;  // the newest input increment starts the decoder
+  // Constant w.r.t. the parameters: the gradient through y is unchanged.
+  const MatrixXd baseline = config_.baseline_gain * x;
   for (int k = 0; k < kSteps; ++k) {
     cellForward(dec0, u, &h[0], &c[0], &f->dec[0][k]);
     cellForward(dec1, h[0], &h[1], &c[1], &f->dec[1][k]);
-    f->y[k] = out_w * h[1];
+    f->y[k] = out_w * h[1] + baseline;
     f->y[k].colwise() += out_b.col(0);
     f->pos[k] = k == 0 ? f->y[k] : MatrixXd(f->pos[k - 1] + f->y[k]);
     u = f->y[k];

@@ -34,6 +34,8 @@ struct TrainerConfig {
   double grad_clip = 1.0;    // global gradient norm
   std::uint64_t seed = 1;
   int max_batches_per_epoch = -1;  // > 0: stop each epoch early (smoke tests)
+  // Output = network + gain · newest input increment (lstm::NetworkWeights::baseline_gain).
+  double baseline_gain = 0.0;
 };
 
 class LstmTrainer {

@@ -2,7 +2,10 @@
 // person, validates every predictor on the other person, and writes the weights file with the
 // training metadata and the validated per-step p95 errors (the planner's inflation radii).
 #include <CLI/CLI.hpp>
+#include <algorithm>
+#include <cstdint>
 #include <cstdio>
+#include <map>
 #include <sstream>
 
 #include "prediction/baseline_predictors.hpp"
@@ -11,6 +14,7 @@
 #include "prediction/predictor_evaluation.hpp"
 #include "prediction/predictor_factory.hpp"
 #include "prediction/training/lstm_trainer.hpp"
+#include "prediction/training/synthetic_reaches.hpp"
 
 using namespace hri::prediction;
 
@@ -54,6 +58,32 @@ int main(int argc, char** argv) {
   app.add_option("--huber", cfg.huber_delta, "Huber loss threshold (normalised units)")
       ->check(CLI::PositiveNumber);
   app.add_option("--max-batches", cfg.max_batches_per_epoch, "batches per epoch (smoke tests)");
+  app.add_option("--baseline-gain", cfg.baseline_gain,
+                 "output = network + gain x newest input increment (1: residual over constant "
+                 "velocity, 0: plain network)");
+  training::SyntheticReachConfig syn;
+  syn.trajectories = 0;
+  int synthetic_val = 0;
+  std::uint64_t synthetic_val_seed = 2;
+  app.add_option("--synthetic", syn.trajectories,
+                 "synthetic minimum-jerk reach trajectories added to training (20 s each)")
+      ->check(CLI::NonNegativeNumber);
+  app.add_option("--synthetic-seed", syn.seed, "seed of the synthetic training trajectories");
+  app.add_option("--synthetic-val", synthetic_val,
+                 "synthetic trajectories for validation (own seed, never trained on)")
+      ->check(CLI::NonNegativeNumber);
+  app.add_option(
+      "--synthetic-val-seed", synthetic_val_seed,
+      "seed of the synthetic validation trajectories (must differ from --synthetic-seed)");
+  app.add_option("--synthetic-max-speed", syn.max_peak_speed, "peak speed bound of the reaches")
+      ->check(CLI::PositiveNumber);
+  app.add_option("--synthetic-noise", syn.noise_sigma_m, "per-axis Gaussian noise (m)")
+      ->check(CLI::NonNegativeNumber);
+  std::string radii = "max";
+  app.add_option("--radii", radii,
+                 "stored inflation radii: p95 on the held-out person ('real') or the per-step "
+                 "maximum of that and the synthetic validation p95 ('max')")
+      ->check(CLI::IsMember({"real", "max"}));
   app.add_option("--out", out_path, "weights file to write");
   CLI11_PARSE(app, argc, argv);
 
@@ -77,6 +107,19 @@ int main(int argc, char** argv) {
                  train_person.c_str(), val_person.c_str());
     return 2;
   }
+  if (syn.trajectories > 0 && synthetic_val > 0 && syn.seed == synthetic_val_seed) {
+    std::fprintf(stderr,
+                 "hri-train-predictor: --synthetic-seed and --synthetic-val-seed are equal\n");
+    return 2;
+  }
+  const std::size_t real_train_count = train.size();
+  if (syn.trajectories > 0) {
+    for (auto& t : training::makeSyntheticReaches(syn)) train.push_back(std::move(t));
+  }
+  training::SyntheticReachConfig syn_val = syn;
+  syn_val.trajectories = synthetic_val;
+  syn_val.seed = synthetic_val_seed;
+  const auto synth_val = training::makeSyntheticReaches(syn_val);
   const double scale = training::incrementScale(train);
   const auto train_samples = training::buildSamples(train, scale);
   const auto dev_samples = training::buildSamples(dev, scale);
@@ -98,7 +141,25 @@ int main(int argc, char** argv) {
   std::ostringstream cmd;
   for (int i = 0; i < argc; ++i) cmd << (i ? " " : "") << argv[i];
   model.meta["command"] = cmd.str();
-  model.meta["data"] = "human-assembly wrists (tests/data/human-assembly), both wrists";
+  model.meta["data"] =
+      "human-assembly wrists (tests/data/human-assembly), both wrists" +
+      std::string(syn.trajectories > 0 ? " + synthetic minimum-jerk reaches (see synthetic)" : "");
+  if (syn.trajectories > 0) {
+    char buf[256];
+    std::snprintf(buf, sizeof buf,
+                  "%d x %.0f s, seed %llu, peak %.2f-%.2f m/s, %.2f-%.2f m, pauses <= %.1f s, "
+                  "noise %.4f m + %.3f jumps <= %.2f m; validation %d, seed %llu",
+                  syn.trajectories, syn.duration_s, static_cast<unsigned long long>(syn.seed),
+                  syn.min_peak_speed, syn.max_peak_speed, syn.min_distance_m, syn.max_distance_m,
+                  syn.max_pause_s, syn.noise_sigma_m, syn.jump_probability, syn.max_jump_m,
+                  synthetic_val, static_cast<unsigned long long>(synthetic_val_seed));
+    model.meta["synthetic"] = buf;
+  }
+  model.meta["baseline_gain"] = std::to_string(cfg.baseline_gain);
+  model.meta["radii"] =
+      radii == "max" && !synth_val.empty()
+          ? "per-step max of the p95 on " + val_person + " and on the synthetic validation set"
+          : "per-step p95 on the validation set";
   model.meta["rate_hz"] = std::to_string(rate);
   model.meta["split"] =
       !val_task.empty()
@@ -114,12 +175,15 @@ int main(int argc, char** argv) {
   model.meta["normalisation"] =
       "inputs/outputs = 0.1 s increments of the filtered position / scale";
   model.meta["train_windows"] = std::to_string(train_samples.size());
+  model.meta["train_trajectories"] = std::to_string(real_train_count) + " real + " +
+                                     std::to_string(train.size() - real_train_count) + " synthetic";
 
   // Validate every predictor on the held-out person: ADE table and per-step p95 (inflation radii).
   EvaluationConfig ec;
   ec.dt = lstm::kGridS;
   ec.steps = lstm::kSteps;
-  auto evalSet = [&](const std::vector<HandTrajectory>& set, const char* label, bool store) {
+  std::map<std::string, std::vector<double>> real_p95;
+  auto evalSet = [&](const std::vector<HandTrajectory>& set, const char* label, int store) {
     for (const char* name : {"lstm", "cv", "ca", "zero"}) {
       std::string err;
       auto p = makePredictor(name, &model, &err);
@@ -129,7 +193,19 @@ int main(int argc, char** argv) {
           "instants, %zu failed)\n",
           label, name, s.ade[4] * 1e3, s.fde[4] * 1e3, s.ade[9] * 1e3, s.p95[4] * 1e3, s.instants,
           s.failures);
-      if (store) {
+      if (store == 2) {  // synthetic validation: raise the radii where it is worse
+        if (radii == "max") {
+          std::vector<double>& r = model.uncertainty_p95[name];
+          for (std::size_t k = 0; k < r.size() && k < s.p95.size(); ++k) {
+            r[k] = std::max(real_p95[name][k], s.p95[k]);
+          }
+        }
+        char buf[64];
+        std::snprintf(buf, sizeof buf, "%.2f", s.ade[4] * 1e3);
+        model.meta[std::string("synthetic_val_ade_0.5s_mm.") + name] = buf;
+      }
+      if (store == 1) {
+        real_p95[name] = s.p95;
         model.uncertainty_p95[name] = s.p95;
         char buf[64];
         std::snprintf(buf, sizeof buf, "%.2f", s.ade[4] * 1e3);
@@ -137,8 +213,9 @@ int main(int argc, char** argv) {
       }
     }
   };
-  if (!dev.empty()) evalSet(dev, "dev", false);
-  evalSet(val, "val", true);
+  if (!dev.empty()) evalSet(dev, "dev", 0);
+  evalSet(val, "val", 1);
+  if (!synth_val.empty()) evalSet(synth_val, "syn", 2);
   std::string err;
   if (!lstm::saveModelFile(out_path, model, &err)) {
     std::fprintf(stderr, "hri-train-predictor: %s\n", err.c_str());

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <limits>
+
 namespace hri::prediction {
 namespace {
 
@@ -76,13 +78,23 @@ TEST(ConstantAccelerationKalmanPredictor, GatesASingleCameraJump) {
 }
 
 TEST(ReachBoundPredictor, RadiusGrowsAtTwoMetresPerSecond) {
-  ReachBoundPredictor p(2.0, 0.05);
+  ReachBoundPredictor p(2.0, 0.05, std::numeric_limits<double>::infinity());
   for (int i = 0; i <= 30; ++i) p.observe(i / 30.0, along(1.0), true);
   Eigen::Vector3d out[10];
   ASSERT_TRUE(p.predict(0.05, 10, out));
   EXPECT_NEAR(p.uncertaintyRadius(0), 0.05 + 2.0 * 0.05, 1e-12);
   EXPECT_NEAR(p.uncertaintyRadius(9), 0.05 + 2.0 * 0.5, 1e-12);
   EXPECT_LT((out[9] - along(1.0)).norm(), 1e-9);
+}
+
+TEST(ReachBoundPredictor, RadiusStopsGrowingAtTheCap) {
+  ReachBoundPredictor p;  // default cap
+  for (int i = 0; i <= 30; ++i) p.observe(i / 30.0, along(1.0), true);
+  Eigen::Vector3d out[10];
+  ASSERT_TRUE(p.predict(0.1, 10, out));
+  EXPECT_NEAR(p.uncertaintyRadius(0), 0.05 + 2.0 * 0.1, 1e-12);  // below the cap: unchanged
+  EXPECT_DOUBLE_EQ(p.uncertaintyRadius(9), ReachBoundPredictor::kDefaultMaxRadiusM);
+  for (int k = 1; k < 10; ++k) EXPECT_GE(p.uncertaintyRadius(k), p.uncertaintyRadius(k - 1));
 }
 
 TEST(UncertaintyTable, DefaultsToReachAndExtendsTheLastIncrement) {

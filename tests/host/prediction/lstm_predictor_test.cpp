@@ -111,6 +111,17 @@ TEST(PredictorFactory, BuildsByNameAndRejectsUnknown) {
   EXPECT_EQ(makePredictor("lstm", nullptr, &err), nullptr);
   EXPECT_EQ(makePredictor("kalman", &m, &err), nullptr);
   EXPECT_NE(err.find("unknown predictor 'kalman'"), std::string::npos);
+  // The worst-case reach mode with an explicit cap (metres) or none.
+  auto capped = makePredictor("reach:0.5", &m, &err);
+  ASSERT_NE(capped, nullptr) << err;
+  EXPECT_DOUBLE_EQ(capped->uncertaintyRadius(19), 0.5);
+  auto uncapped = makePredictor("reach:inf", &m, &err);
+  ASSERT_NE(uncapped, nullptr) << err;
+  EXPECT_NEAR(uncapped->uncertaintyRadius(19), 0.05 + 2.0 * 2.0, 1e-12);
+  for (const char* bad : {"reach:", "reach:0.01", "reach:abc", "reach:0.5m", "reach:nan"}) {
+    EXPECT_EQ(makePredictor(bad, &m, &err), nullptr) << bad;
+    EXPECT_NE(err.find("reach cap"), std::string::npos) << err;
+  }
 }
 
 }  // namespace

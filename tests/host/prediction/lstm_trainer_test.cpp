@@ -19,9 +19,13 @@ std::vector<TrainingSample> randomSamples(int n, unsigned seed) {
   return s;
 }
 
-TEST(LstmTrainer, GradientMatchesFiniteDifferences) {
+class LstmTrainerGain : public ::testing::TestWithParam<double> {};
+
+// Plain network (gain 0) and residual over constant velocity (gain 1).
+TEST_P(LstmTrainerGain, GradientMatchesFiniteDifferences) {
   TrainerConfig c;
   c.huber_delta = 100.0;  // quadratic region: smooth loss for the check
+  c.baseline_gain = GetParam();
   LstmTrainer t(c);
   const auto samples = randomSamples(3, 1);
   std::vector<const TrainingSample*> batch;
@@ -50,6 +54,28 @@ TEST(LstmTrainer, GradientMatchesFiniteDifferences) {
     ++checked;
   }
   EXPECT_GT(checked, 150);
+}
+
+INSTANTIATE_TEST_SUITE_P(Gains, LstmTrainerGain, ::testing::Values(0.0, 1.0));
+
+TEST(LstmTrainer, ResidualGainAddsConstantVelocityToTheOutput) {
+  TrainerConfig c0, c1;
+  c1.baseline_gain = 1.0;
+  LstmTrainer plain(c0), residual(c1);  // same seed: same parameters
+  ASSERT_EQ(plain.parameters(), residual.parameters());
+  const lstm::InputWindow x = lstm::InputWindow::Random();
+  lstm::OutputSequence a, b;
+  plain.forward(x, &a);
+  residual.forward(x, &b);
+  // The first emitted increment differs exactly by the newest input increment; later ones also
+  // through the fed-back input, so only the first is checked exactly.
+  EXPECT_LT((b.col(0) - a.col(0) - x.col(lstm::kWindow - 1)).cwiseAbs().maxCoeff(), 1e-12);
+  EXPECT_EQ(residual.toNetwork().baseline_gain, 1.0);
+  LstmTrainer back(c0);
+  back.fromNetwork(residual.toNetwork());
+  lstm::OutputSequence d;
+  back.forward(x, &d);
+  EXPECT_LT((d - b).cwiseAbs().maxCoeff(), 1e-15);
 }
 
 TEST(LstmTrainer, SameSeedSameWeightsAndTrainingReducesLoss) {
@@ -114,6 +140,13 @@ TEST(LstmInference, MatchesTheTrainerForwardPass) {
   eval.run(w, x, &b);
   EXPECT_LT((a - b).cwiseAbs().maxCoeff(), 1e-12);
   EXPECT_GT(a.cwiseAbs().maxCoeff(), 1e-6);  // not trivially zero
+  // The same with the residual-over-constant-velocity output.
+  TrainerConfig rc;
+  rc.baseline_gain = 1.0;
+  LstmTrainer residual(rc);
+  residual.forward(x, &a);
+  eval.run(residual.toNetwork(), x, &b);
+  EXPECT_LT((a - b).cwiseAbs().maxCoeff(), 1e-12);
 }
 
 }  // namespace

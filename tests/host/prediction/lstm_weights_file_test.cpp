@@ -44,6 +44,37 @@ TEST(LstmWeightsFile, RoundTripsExactly) {
   EXPECT_EQ(back.scale_m, 0.0021);
   EXPECT_EQ(back.uncertainty_p95.at("lstm").size(), 3u);
   EXPECT_EQ(back.meta.at("seed"), "7");
+  EXPECT_EQ(back.weights.baseline_gain, 0.0);  // absent: plain network output
+  // The residual-over-constant-velocity gain is stored when set.
+  ModelFile residual = someModel();
+  residual.weights.baseline_gain = 1.0;
+  ASSERT_TRUE(saveModelFile(p, residual, &err)) << err;
+  ASSERT_NE(readAll(p).find("tensor out.baseline 1 1"), std::string::npos);
+  ASSERT_TRUE(loadModelFile(p, &back).ok);
+  EXPECT_EQ(back.weights.baseline_gain, 1.0);
+}
+
+TEST(LstmWeightsFile, BaselineGainMustBeOneNumberOnce) {
+  const std::string p = tempPath("hri_lstm_gain.txt");
+  std::string err;
+  ModelFile residual = someModel();
+  residual.weights.baseline_gain = 1.0;
+  ASSERT_TRUE(saveModelFile(p, residual, &err)) << err;
+  const std::string text = readAll(p);
+  const std::string rec = "tensor out.baseline 1 1\n1\n";
+  const size_t at = text.find(rec);
+  ASSERT_NE(at, std::string::npos);
+  ModelFile m;
+  std::ofstream(p) << text.substr(0, at) << "tensor out.baseline 1 2\n1 1\n"
+                   << text.substr(at + rec.size());
+  LoadResult r = loadModelFile(p, &m);
+  EXPECT_FALSE(r.ok);
+  EXPECT_NE(r.error.find("'out.baseline' has shape 1x2, expected 1x1"), std::string::npos)
+      << r.error;
+  std::ofstream(p) << text.substr(0, at) << rec << rec << text.substr(at + rec.size());
+  r = loadModelFile(p, &m);
+  EXPECT_FALSE(r.ok);
+  EXPECT_NE(r.error.find("'out.baseline' appears twice"), std::string::npos) << r.error;
 }
 
 // Writes the saved model with one textual substitution and returns the load error.
