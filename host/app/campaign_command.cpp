@@ -23,7 +23,7 @@ int runCampaign(int argc, char** argv) {
   int runs = 1000;
   double duration = 8.0;
   int threads = 2;
-  std::string predictor = "cv", report;
+  std::string predictor = "lstm", report, weights;
   std::vector<std::string> scenarios = {"reach-across", "pass-by", "hover", "intrusion", "replay"};
   cli.add_option("--runs", runs, "runs per behaviour")
       ->check(CLI::Range(1, 1000000))
@@ -34,8 +34,11 @@ int runCampaign(int argc, char** argv) {
   cli.add_option("--threads", threads, "worker threads")
       ->check(CLI::Range(1, 64))
       ->capture_default_str();
-  cli.add_option("--predictor", predictor, "lstm|cv|ca|zero|reach")->capture_default_str();
+  cli.add_option("--predictor", predictor, "lstm|cv|ca|zero|reach|reach:<cap m>")
+      ->capture_default_str();
   cli.add_option("--scenarios", scenarios, "scenarios to cycle through");
+  cli.add_option("--weights", weights,
+                 "LSTM weights / inflation radii file (default: the shipped weights)");
   cli.add_option("--report", report, "write the table as JSON here");
   if (auto code = parseOrExit(cli, argc, argv)) return *code;
 
@@ -56,6 +59,7 @@ int runCampaign(int argc, char** argv) {
         cfg.seed = static_cast<unsigned>(1000 + i);
         cfg.duration_s = duration;
         cfg.predictor = predictor;
+        cfg.weights_path = weights;
         const sim::SimReport r =
             sim::runSimulation(cfg, scenarios[static_cast<std::size_t>(i) % scenarios.size()]);
         std::lock_guard<std::mutex> lock(mu);

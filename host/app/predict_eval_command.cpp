@@ -47,6 +47,10 @@ int runPredictEval(int argc, char** argv) {
                  "median over +-0.1 s (diagnostic)")
       ->check(CLI::IsMember({"raw", "median"}));
   cli.add_option("--report", report, "write the JSON report here");
+  bool noise_floor = false;
+  cli.add_flag("--noise-floor", noise_floor,
+               "also score the oracle that knows the future up to the camera noise (centred median "
+               "of the raw samples within +-0.1 s): the part of the error no predictor can remove");
   if (auto code = parseOrExit(cli, argc, argv)) return *code;
 
   const double dt = 0.1;
@@ -126,6 +130,23 @@ int runPredictEval(int argc, char** argv) {
                    name.c_str());
       exit_code = kExitFailed;
     }
+  }
+  if (noise_floor) {
+    const prediction::PredictorScores s = prediction::oracleScores(set, config, 0.1);
+    nlohmann::ordered_json j, ade, fde, p95;
+    for (int k = 0; k < steps; ++k) {
+      ade[stepKey(k, dt)] = s.ade[k] * 1e3;
+      fde[stepKey(k, dt)] = s.fde[k] * 1e3;
+      p95[stepKey(k, dt)] = s.p95[k] * 1e3;
+    }
+    j["ade_mm"] = ade;
+    j["fde_mm"] = fde;
+    j["p95_mm"] = p95;
+    j["instants"] = s.instants;
+    j["what"] = "non-causal oracle: centred median of the raw samples within +-0.1 s";
+    out["noise_floor"] = j;
+    std::printf("%-6s %10.2f %10.2f %10.2f %14s %9zu %7s\n", "floor", s.ade.back() * 1e3,
+                s.fde.back() * 1e3, s.p95.back() * 1e3, "-", s.instants, "-");
   }
   std::printf("(at %.1f s; %s targets; %zu trajectories, %zu samples%s)\n", steps * dt,
               target.c_str(), set.size(), samples,

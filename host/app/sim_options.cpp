@@ -19,7 +19,8 @@ void addSimOptions(CLI::App& cli, SimOptions& o) {
   cli.add_option("--duration", o.duration, "simulated seconds")
       ->check(CLI::Range(0.5, 3600.0))
       ->capture_default_str();
-  cli.add_option("--predictor", o.predictor, "lstm|cv|ca|zero|reach")->capture_default_str();
+  cli.add_option("--predictor", o.predictor, "lstm|cv|ca|zero|reach|reach:<cap m>")
+      ->capture_default_str();
   cli.add_option("--weights", o.weights, "LSTM weights file (default: the shipped one)");
   cli.add_option("--perception", o.perception,
                  "ideal (true hand + noise) | synthetic (rendered RGB-D frames through the "

@@ -14,7 +14,7 @@ struct SimOptions {
   std::string scenario = "reach-across";
   unsigned seed = 0;
   double duration = 20.0;
-  std::string predictor = "cv";
+  std::string predictor = "lstm";
   std::string weights;
   std::string perception = "ideal";
 };

@@ -31,6 +31,56 @@ bool targetAt(const HandTrajectory& traj, double t, double median_halfwidth_s,
   return true;
 }
 
+namespace {
+// ADE / FDE / p95 from per-step errors (errors[k] over instants) and summed running means.
+void summarise(const std::vector<std::vector<double>>& errors, const std::vector<double>& ade_sum,
+               PredictorScores* s) {
+  const double n = static_cast<double>(std::max<size_t>(s->instants, 1));
+  for (size_t k = 0; k < errors.size(); ++k) {
+    double sum = 0.0;
+    for (double v : errors[k]) sum += v;
+    s->ade.push_back(ade_sum[k] / n);
+    s->fde.push_back(sum / n);
+    s->p95.push_back(quantile(errors[k], 0.95));
+  }
+}
+}  // namespace
+
+PredictorScores oracleScores(const std::vector<HandTrajectory>& data,
+                             const EvaluationConfig& config, double oracle_halfwidth_s) {
+  const int steps = std::clamp(config.steps, 1, kMaxPredictionSteps);
+  PredictorScores s;
+  std::vector<std::vector<double>> errors(static_cast<size_t>(steps));
+  std::vector<double> ade_sum(static_cast<size_t>(steps), 0.0);
+  Eigen::Vector3d oracle[kMaxPredictionSteps], truth[kMaxPredictionSteps];
+  for (const HandTrajectory& traj : data) {
+    if (traj.t.empty()) continue;
+    const double t0 = traj.t.front(), t_end = traj.t.back();
+    for (size_t n = 0; n < traj.t.size(); ++n) {
+      const double t = traj.t[n];
+      // The instants evaluatePredictor scores (where the predictors answer).
+      if (t - t0 < config.warmup_s || t + steps * config.dt > t_end + 1e-9) continue;
+      bool known = true;
+      for (int k = 0; k < steps && known; ++k) {
+        const double tk = t + (k + 1) * config.dt;
+        known = targetAt(traj, tk, config.target_median_halfwidth_s, &truth[k]) &&
+                targetAt(traj, tk, oracle_halfwidth_s, &oracle[k]);
+      }
+      if (!known) continue;
+      ++s.instants;
+      double cum = 0.0;
+      for (int k = 0; k < steps; ++k) {
+        const double e = (oracle[k] - truth[k]).norm();
+        errors[static_cast<size_t>(k)].push_back(e);
+        cum += e;
+        ade_sum[static_cast<size_t>(k)] += cum / (k + 1);
+      }
+    }
+  }
+  summarise(errors, ade_sum, &s);
+  return s;
+}
+
 PredictorScores evaluatePredictor(HandPredictor& predictor, const std::vector<HandTrajectory>& data,
                                   const EvaluationConfig& config) {
   const int steps = std::clamp(config.steps, 1, kMaxPredictionSteps);
@@ -72,15 +122,7 @@ PredictorScores evaluatePredictor(HandPredictor& predictor, const std::vector<Ha
       }
     }
   }
-  const double n = static_cast<double>(std::max<size_t>(s.instants, 1));
-  for (int k = 0; k < steps; ++k) {
-    const auto& e = errors[static_cast<size_t>(k)];
-    double sum = 0.0;
-    for (double v : e) sum += v;
-    s.ade.push_back(ade_sum[static_cast<size_t>(k)] / n);
-    s.fde.push_back(sum / n);
-    s.p95.push_back(quantile(e, 0.95));
-  }
+  summarise(errors, ade_sum, &s);
   const size_t calls = s.instants + s.failures;
   s.inference_us = calls ? time_us / static_cast<double>(calls) : 0.0;
   return s;

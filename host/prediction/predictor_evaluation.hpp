@@ -32,6 +32,13 @@ struct PredictorScores {
 PredictorScores evaluatePredictor(HandPredictor& predictor, const std::vector<HandTrajectory>& data,
                                   const EvaluationConfig& config);
 
+// Noise floor of the scoring (a diagnostic, not a predictor): at the same instants, the error of
+// an oracle that knows the future exactly up to the camera noise, i.e. the centred per-axis
+// median of the raw samples within +-oracle_halfwidth_s around each target time, scored against
+// the configured target. No causal predictor of the hand's motion can remove this part.
+PredictorScores oracleScores(const std::vector<HandTrajectory>& data,
+                             const EvaluationConfig& config, double oracle_halfwidth_s);
+
 // Target at time t as configured (raw interpolation or centred median); false if unknown.
 bool targetAt(const HandTrajectory& traj, double t, double median_halfwidth_s,
               Eigen::Vector3d* out);

@@ -79,7 +79,7 @@ int main(int argc, char** argv) {
       ->check(CLI::PositiveNumber);
   app.add_option("--synthetic-noise", syn.noise_sigma_m, "per-axis Gaussian noise (m)")
       ->check(CLI::NonNegativeNumber);
-  std::string radii = "max";
+  std::string radii = "real";
   app.add_option("--radii", radii,
                  "stored inflation radii: p95 on the held-out person ('real') or the per-step "
                  "maximum of that and the synthetic validation p95 ('max')")

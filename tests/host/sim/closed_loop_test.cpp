@@ -71,6 +71,9 @@ TEST(ClosedLoop, LongerDmaxDeviatesEarlier) {
     SimConfig cfg = defaultSimConfig();
     cfg.behaviour = *planning::builtinBehaviours().find(id);
     cfg.duration_s = 6.0;
+    // Pinned to the predictor of the Experiment 1 figures (docs/results.md). With the default
+    // LSTM, B1 and B2 first deviate at the same distance (0.443 m) in this scenario.
+    cfg.predictor = "cv";
     const SimReport r = runWithNominal(cfg, "reach-across");
     EXPECT_TRUE(r.first_deviation_distance_m.has_value()) << id;
     return r.first_deviation_distance_m.value_or(0.0);
