@@ -44,13 +44,15 @@ int runCampaign(int argc, char** argv) {
 
   nlohmann::json out = nlohmann::json::object();
   bool all_safe = true;
-  std::printf("%-4s %6s %10s %10s %10s %10s %12s %10s %8s\n", "beh", "runs", "collide_mv",
-              "runs_coll", "limit_viol", "not_rest", "min_dist_m", "infeas_%", "moves");
+  std::printf("%-4s %6s %10s %10s %10s %10s %12s %10s %8s %10s\n", "beh", "runs", "collide_mv",
+              "runs_coll", "limit_viol", "not_rest", "min_dist_m", "infeas_%", "moves",
+              "med_min_m");
   for (const planning::Behaviour& b : planning::builtinBehaviours().presets) {
     std::atomic<int> next{0};
     std::mutex mu;
     long coll = 0, runs_coll = 0, limits = 0, not_rest = 0, infeasible = 0, plans = 0, moves = 0;
     double min_dist = INFINITY;
+    std::vector<double> run_min;  // per run: the trade-off figure (median over runs)
     std::string error;
     auto worker = [&]() {
       for (int i = next++; i < runs; i = next++) {
@@ -75,6 +77,7 @@ int runCampaign(int argc, char** argv) {
         plans += r.plans;
         moves += r.tasks_completed;
         min_dist = std::min(min_dist, r.min_distance_m);
+        if (std::isfinite(r.min_distance_m)) run_min.push_back(r.min_distance_m);
       }
     };
     std::vector<std::thread> pool;
@@ -84,9 +87,15 @@ int runCampaign(int argc, char** argv) {
       std::fprintf(stderr, "hri campaign: error: %s\n", error.c_str());
       return kExitBadInput;
     }
-    std::printf("%-4s %6d %10ld %10ld %10ld %10ld %12.3f %10.1f %8ld\n", b.id.c_str(), runs, coll,
-                runs_coll, limits, not_rest, min_dist, plans ? 100.0 * infeasible / plans : 0.0,
-                moves);
+    double median_min = NAN;
+    if (!run_min.empty()) {
+      std::sort(run_min.begin(), run_min.end());
+      const std::size_t n = run_min.size();
+      median_min = n % 2 ? run_min[n / 2] : 0.5 * (run_min[n / 2 - 1] + run_min[n / 2]);
+    }
+    std::printf("%-4s %6d %10ld %10ld %10ld %10ld %12.3f %10.1f %8ld %10.3f\n", b.id.c_str(), runs,
+                coll, runs_coll, limits, not_rest, min_dist,
+                plans ? 100.0 * infeasible / plans : 0.0, moves, median_min);
     std::fflush(stdout);
     out[b.id] = {{"runs", runs},
                  {"collision_substeps_while_moving", coll},
@@ -94,6 +103,7 @@ int runCampaign(int argc, char** argv) {
                  {"joint_limit_violations", limits},
                  {"plans_not_at_rest", not_rest},
                  {"min_distance_m", min_dist},
+                 {"median_run_min_distance_m", median_min},
                  {"infeasible_share", plans ? double(infeasible) / plans : 0.0},
                  {"moves_completed", moves}};
     all_safe = all_safe && coll == 0 && limits == 0 && not_rest == 0;
