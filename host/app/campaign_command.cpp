@@ -25,7 +25,7 @@ int runCampaign(int argc, char** argv) {
   int runs = 1000;
   double duration = 8.0;
   int threads = 2;
-  std::string predictor = "cv", report;
+  std::string predictor = "lstm", report, weights;
   std::vector<std::string> scenarios = {"reach-across", "pass-by", "hover", "intrusion", "replay"};
   cli.add_option("--runs", runs, "runs per behaviour")
       ->check(CLI::Range(1, 1000000))
@@ -36,8 +36,11 @@ int runCampaign(int argc, char** argv) {
   cli.add_option("--threads", threads, "worker threads")
       ->check(CLI::Range(1, 64))
       ->capture_default_str();
-  cli.add_option("--predictor", predictor, "lstm|cv|ca|zero|reach")->capture_default_str();
+  cli.add_option("--predictor", predictor, "lstm|cv|ca|zero|reach|reach:<cap m>")
+      ->capture_default_str();
   cli.add_option("--scenarios", scenarios, "scenarios to cycle through");
+  cli.add_option("--weights", weights,
+                 "LSTM weights / inflation radii file (default: the shipped weights)");
   cli.add_option("--report", report, "write the table as JSON here");
   std::vector<std::string> only;
   cli.add_option("--behaviours", only, "run only these presets (default: all)");
@@ -45,8 +48,9 @@ int runCampaign(int argc, char** argv) {
 
   nlohmann::json out = nlohmann::json::object();
   bool all_safe = true;
-  std::printf("%-4s %6s %10s %10s %10s %10s %12s %10s %8s\n", "beh", "runs", "collide_mv",
-              "runs_coll", "limit_viol", "not_rest", "min_dist_m", "infeas_%", "moves");
+  std::printf("%-4s %6s %10s %10s %10s %10s %12s %10s %8s %10s\n", "beh", "runs", "collide_mv",
+              "runs_coll", "limit_viol", "not_rest", "min_dist_m", "infeas_%", "moves",
+              "med_min_m");
   for (const std::string& id : only) {
     if (planning::builtinBehaviours().find(id) == nullptr) {
       std::fprintf(stderr, "hri campaign: error: --behaviours: unknown preset '%s'\n", id.c_str());
@@ -61,6 +65,7 @@ int runCampaign(int argc, char** argv) {
     std::mutex mu;
     long coll = 0, runs_coll = 0, limits = 0, not_rest = 0, infeasible = 0, plans = 0, moves = 0;
     double min_dist = INFINITY;
+    std::vector<double> run_min;  // per run: the trade-off figure (median over runs)
     std::string error;
     auto worker = [&]() {
       for (int i = next++; i < runs; i = next++) {
@@ -69,6 +74,7 @@ int runCampaign(int argc, char** argv) {
         cfg.seed = static_cast<unsigned>(1000 + i);
         cfg.duration_s = duration;
         cfg.predictor = predictor;
+        cfg.weights_path = weights;
         const std::string& scenario = scenarios[static_cast<std::size_t>(i) % scenarios.size()];
         const sim::SimReport r = sim::runSimulation(cfg, scenario);
         std::lock_guard<std::mutex> lock(mu);
@@ -88,6 +94,7 @@ int runCampaign(int argc, char** argv) {
         plans += r.plans;
         moves += r.tasks_completed;
         min_dist = std::min(min_dist, r.min_distance_m);
+        if (std::isfinite(r.min_distance_m)) run_min.push_back(r.min_distance_m);
       }
     };
     std::vector<std::thread> pool;
@@ -97,9 +104,15 @@ int runCampaign(int argc, char** argv) {
       std::fprintf(stderr, "hri campaign: error: %s\n", error.c_str());
       return kExitBadInput;
     }
-    std::printf("%-4s %6d %10ld %10ld %10ld %10ld %12.3f %10.1f %8ld\n", b.id.c_str(), runs, coll,
-                runs_coll, limits, not_rest, min_dist, plans ? 100.0 * infeasible / plans : 0.0,
-                moves);
+    double median_min = NAN;
+    if (!run_min.empty()) {
+      std::sort(run_min.begin(), run_min.end());
+      const std::size_t n = run_min.size();
+      median_min = n % 2 ? run_min[n / 2] : 0.5 * (run_min[n / 2 - 1] + run_min[n / 2]);
+    }
+    std::printf("%-4s %6d %10ld %10ld %10ld %10ld %12.3f %10.1f %8ld %10.3f\n", b.id.c_str(), runs,
+                coll, runs_coll, limits, not_rest, min_dist,
+                plans ? 100.0 * infeasible / plans : 0.0, moves, median_min);
     std::sort(unsafe_runs.begin(), unsafe_runs.end());
     nlohmann::json unsafe = nlohmann::json::array();
     for (const auto& [seed, scenario] : unsafe_runs) {
@@ -115,6 +128,7 @@ int runCampaign(int argc, char** argv) {
                  {"joint_limit_violations", limits},
                  {"plans_not_at_rest", not_rest},
                  {"min_distance_m", min_dist},
+                 {"median_run_min_distance_m", median_min},
                  {"infeasible_share", plans ? double(infeasible) / plans : 0.0},
                  {"moves_completed", moves}};
     all_safe = all_safe && coll == 0 && limits == 0 && not_rest == 0;

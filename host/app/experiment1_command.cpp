@@ -19,13 +19,15 @@ int runExperiment1(int argc, char** argv) {
   SimOptions o;
   o.duration = 12.0;
   o.scenario = sim::kExperiment1Scenario;
+  o.predictor = sim::kExperiment1Predictor;
   cli.add_option("--out", out, "output folder")->capture_default_str();
   cli.add_option("--scenario", o.scenario, "scenario (default: the standard one, pass-by)")
       ->capture_default_str();
   cli.add_option("--duration", o.duration, "simulated seconds per behaviour")
       ->check(CLI::Range(1.0, 600.0))
       ->capture_default_str();
-  cli.add_option("--predictor", o.predictor, "lstm|cv|ca|zero|reach")->capture_default_str();
+  cli.add_option("--predictor", o.predictor, "lstm|cv|ca|zero|reach|reach:<cap m>")
+      ->capture_default_str();
   if (auto code = parseOrExit(cli, argc, argv)) return *code;
   std::error_code ec;
   std::filesystem::create_directories(out, ec);

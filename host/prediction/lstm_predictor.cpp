@@ -45,11 +45,36 @@ LstmPredictor::LstmPredictor(const lstm::ModelFile& model)
     t.set(it->second.data(), static_cast<int>(it->second.size()));
     setUncertainty(t);
   }
+  const auto cv = model.uncertainty_p95.find("cv");
+  if (cv != model.uncertainty_p95.end()) {
+    UncertaintyTable t;
+    t.set(cv->second.data(), static_cast<int>(cv->second.size()));
+    short_history_.setUncertainty(t);
+  }
+}
+
+void LstmPredictor::reset() {
+  FilteredPredictorBase::reset();
+  short_history_.reset();
+  used_fallback_ = false;
+}
+
+void LstmPredictor::observe(double t, const Eigen::Vector3d& p, bool valid) {
+  FilteredPredictorBase::observe(t, p, valid);
+  short_history_.observe(t, p, valid);
+}
+
+double LstmPredictor::uncertaintyRadius(int k) const {
+  return used_fallback_ ? short_history_.uncertaintyRadius(k) : uncertainty_.at(k);
 }
 
 bool LstmPredictor::predict(double dt, int steps, Eigen::Vector3d* out) {
   if (!ready(dt, steps, out, 0.0)) return false;
-  if (!lstm::encodeHistory(history_, scale_m_, &input_)) return false;
+  if (!lstm::encodeHistory(history_, scale_m_, &input_)) {
+    used_fallback_ = short_history_.predict(dt, steps, out);
+    return used_fallback_;
+  }
+  used_fallback_ = false;
   const double lag = history_.lastTime() - input_.t_ref;
   // Beyond the trained horizon the last segment is extrapolated, at most for the staleness gap.
   if (lag + dt * steps > kHorizonS + kMaxStalenessS + 1e-9) return false;

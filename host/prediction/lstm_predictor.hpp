@@ -27,16 +27,27 @@ void decodeIncrements(const EncodedInput& in, const OutputSequence& y, double sc
                       Eigen::Matrix<double, 3, kSteps>* positions);
 }  // namespace lstm
 
+// Until the history spans the network's 1 s input window (a hand that just came into view), it
+// forecasts with the constant-velocity baseline on the same observations and reports that
+// baseline's validated error radii: a newly seen hand is then forecast like any other instead of
+// being treated as "anywhere" (which made every behaviour deviate at the same distance).
 class LstmPredictor final : public FilteredPredictorBase {
  public:
   // The model must outlive nothing: it is copied in (about 100 kB).
   explicit LstmPredictor(const lstm::ModelFile& model);
   const char* name() const override { return "lstm"; }
+  void reset() override;
+  void observe(double t, const Eigen::Vector3d& p, bool valid) override;
   bool predict(double dt, int steps, Eigen::Vector3d* out) override;
+  double uncertaintyRadius(int k) const override;
+  // Whether the latest successful predict() came from the short-history fallback.
+  bool usedFallback() const { return used_fallback_; }
   // Horizon the network was trained for; longer requests are refused.
   static constexpr double kHorizonS = lstm::kSteps * lstm::kGridS;
 
  private:
+  ConstantVelocityPredictor short_history_;
+  bool used_fallback_ = false;
   lstm::NetworkWeights weights_;
   double scale_m_;
   lstm::NetworkEvaluator evaluator_;

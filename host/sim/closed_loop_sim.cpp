@@ -187,7 +187,7 @@ SimReport runSimulation(const SimConfig& cfg, const std::string& scenario_name,
   std::mt19937 rng(cfg.seed * 7919u + 17u);
   std::normal_distribution<double> noise(0.0, cfg.observation_noise_m);
   const double obs_period = 1.0 / cfg.camera_rate_hz;
-  double next_obs = 0.0;
+  double next_obs = -std::max(0.0, cfg.camera_warmup_s);
   bool last_valid = false;
   Eigen::Vector3d last_obs = Eigen::Vector3d::Zero();
 

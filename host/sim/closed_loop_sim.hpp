@@ -45,10 +45,14 @@ struct SimConfig {
   double duration_s = 20.0;
   double substep_s = 0.01;       // metrics and logging resolution
   double camera_rate_hz = 30.0;  // hand observations
+  // The camera runs this long before the arm's first plan (as on a real cell, where perception
+  // is up before motion starts): a hand already in the scene at t = 0 has a history to forecast
+  // from, instead of being "anywhere" for the first cycles.
+  double camera_warmup_s = 1.0;
   double observation_noise_m = 0.003;
   double hand_radius_m = 0.06;      // the true hand: a sphere (docs/simulation.md)
   double acceleration_scale = 0.5;  // of the arm's acceleration limits, for the MPC
-  std::string predictor = "cv";     // prediction::makePredictor name
+  std::string predictor = "lstm";   // prediction::makePredictor name
   // "ideal": the true hand centre + Gaussian noise; "synthetic": every camera frame is rendered
   // (RGB-D, L515-like noise, marker on the hand) and goes through the perception pipeline.
   std::string perception = "ideal";

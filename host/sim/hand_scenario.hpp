@@ -24,14 +24,15 @@ class HandScenario {
 };
 
 // A hand moving through waypoints: at each, it arrives at `t` and may hold; between, it moves in
-// straight lines at constant speed.
+// straight lines at constant speed. Before the first waypoint it is at the first one (it was in
+// the scene before the arm started), unless it appears only at appear_t.
 struct Waypoint {
   double t;
   Eigen::Vector3d p;
 };
 class ScriptedHand : public HandScenario {
  public:
-  ScriptedHand(std::string name, std::vector<Waypoint> waypoints, double appear_t = 0.0)
+  ScriptedHand(std::string name, std::vector<Waypoint> waypoints, double appear_t = -1e9)
       : name_(std::move(name)), w_(std::move(waypoints)), appear_t_(appear_t) {}
   bool position(double t, Eigen::Vector3d& p) const override;
   std::string name() const override { return name_; }
@@ -61,6 +62,9 @@ class ReplayHand : public HandScenario {
 // Experiment 1's standard scenario: the hand passes in front of the moving arm, across its path
 // (docs/results.md says why not reach-across, whose hand parks on the path and blocks it).
 inline constexpr const char* kExperiment1Scenario = "pass-by";
+// ... and its predictor: constant velocity, whose forecast of this slow crossing hand makes the
+// d_max contrast clearest at low v_max (docs/results.md has the LSTM's table beside it).
+inline constexpr const char* kExperiment1Predictor = "cv";
 const std::vector<std::string>& scenarioNames();
 
 struct ScenarioOptions {

@@ -87,15 +87,37 @@ TEST(LstmPredictor, IsDeterministicAndAllocationFree) {
   EXPECT_FALSE(a.predict(0.1, kMaxPredictionSteps, longer));
 }
 
-TEST(LstmPredictor, NeedsOneSecondOfHistory) {
-  LstmPredictor p(shippedModel());
-  Eigen::Vector3d out[5];
-  for (int i = 0; i < 10; ++i) p.observe(i / 15.0, Eigen::Vector3d(0.2, 0, 0.8), true);
-  EXPECT_FALSE(p.predict(0.1, 5, out));
-  for (int i = 10; i < 20; ++i) p.observe(i / 15.0, Eigen::Vector3d(0.2, 0, 0.8), true);
+TEST(LstmPredictor, ForecastsWithConstantVelocityUntilItHasOneSecondOfHistory) {
+  const lstm::ModelFile model = shippedModel();
+  LstmPredictor p(model);
+  ConstantVelocityPredictor cv;
+  Eigen::Vector3d out[5], ref[5];
+  // A hand that just came into view, moving at 1 m/s along x: 6 frames (0.33 s) of history.
+  auto at = [](int i) { return Eigen::Vector3d(0.2 + i / 15.0, 0, 0.8); };
+  for (int i = 0; i < 6; ++i) {
+    p.observe(i / 15.0, at(i), true);
+    cv.observe(i / 15.0, at(i), true);
+  }
+  ASSERT_TRUE(p.predict(0.1, 5, out));
+  EXPECT_TRUE(p.usedFallback());
+  ASSERT_TRUE(cv.predict(0.1, 5, ref));
+  for (int k = 0; k < 5; ++k) EXPECT_LT((out[k] - ref[k]).norm(), 1e-12) << k;
+  // ... with the constant-velocity radii of the model file, not the LSTM's.
+  ASSERT_TRUE(model.uncertainty_p95.count("cv"));
+  EXPECT_DOUBLE_EQ(p.uncertaintyRadius(4), model.uncertainty_p95.at("cv")[4]);
+  // A single frame is too little for either.
+  LstmPredictor fresh(model);
+  fresh.observe(0.0, at(0), true);
+  EXPECT_FALSE(fresh.predict(0.1, 5, out));
+  // With a full second the network itself forecasts.
+  for (int i = 6; i < 20; ++i) p.observe(i / 15.0, Eigen::Vector3d(0.6, 0, 0.8), true);
   EXPECT_TRUE(p.predict(0.1, 5, out));
+  EXPECT_FALSE(p.usedFallback());
+  EXPECT_DOUBLE_EQ(p.uncertaintyRadius(4), model.uncertainty_p95.at("lstm")[4]);
   // A hand at rest stays (nearly) at rest.
-  EXPECT_LT((out[4] - Eigen::Vector3d(0.2, 0, 0.8)).norm(), 0.02);
+  for (int i = 20; i < 40; ++i) p.observe(i / 15.0, Eigen::Vector3d(0.6, 0, 0.8), true);
+  ASSERT_TRUE(p.predict(0.1, 5, out));
+  EXPECT_LT((out[4] - Eigen::Vector3d(0.6, 0, 0.8)).norm(), 0.02);
 }
 
 TEST(PredictorFactory, BuildsByNameAndRejectsUnknown) {
@@ -111,6 +133,17 @@ TEST(PredictorFactory, BuildsByNameAndRejectsUnknown) {
   EXPECT_EQ(makePredictor("lstm", nullptr, &err), nullptr);
   EXPECT_EQ(makePredictor("kalman", &m, &err), nullptr);
   EXPECT_NE(err.find("unknown predictor 'kalman'"), std::string::npos);
+  // The worst-case reach mode with an explicit cap (metres) or none.
+  auto capped = makePredictor("reach:0.5", &m, &err);
+  ASSERT_NE(capped, nullptr) << err;
+  EXPECT_DOUBLE_EQ(capped->uncertaintyRadius(19), 0.5);
+  auto uncapped = makePredictor("reach:inf", &m, &err);
+  ASSERT_NE(uncapped, nullptr) << err;
+  EXPECT_NEAR(uncapped->uncertaintyRadius(19), 0.05 + 2.0 * 2.0, 1e-12);
+  for (const char* bad : {"reach:", "reach:0.01", "reach:abc", "reach:0.5m", "reach:nan"}) {
+    EXPECT_EQ(makePredictor(bad, &m, &err), nullptr) << bad;
+    EXPECT_NE(err.find("reach cap"), std::string::npos) << err;
+  }
 }
 
 }  // namespace

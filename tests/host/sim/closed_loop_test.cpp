@@ -75,6 +75,7 @@ TEST(ClosedLoop, Experiment1ClaimsHoldOnTheStandardScenario) {
     SimConfig cfg = defaultSimConfig();
     cfg.behaviour = *planning::builtinBehaviours().find(id);
     cfg.duration_s = 6.0;
+    cfg.predictor = kExperiment1Predictor;
     r[id] = runWithNominal(cfg, kExperiment1Scenario);
     ASSERT_TRUE(r[id].error.empty()) << r[id].error;
     ASSERT_TRUE(r[id].first_deviation_distance_m.has_value()) << id;
