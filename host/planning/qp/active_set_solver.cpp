@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <limits>
 
 namespace hri::qp {
@@ -19,6 +20,78 @@ bool boundsEqual(double lo, double hi) {
 
 using RowMap = Eigen::Map<const RowMatrixXd>;
 using VecMap = Eigen::Map<const Eigen::VectorXd>;
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+// aᵀb, and aᵀb with aᵀa in one pass over a. The scans call these once per row: Eigen's
+// reduction keeps one or two accumulators (latency-bound, about 3× slower than a product over many
+// rows at n = 140); four independent 4-wide accumulators hide the FMA latency. Tiny sizes (the
+// plane QP: n = 5) as plain loops.
+typedef double Vec4 __attribute__((vector_size(32)));
+
+inline Vec4 load4(const double* p) {
+  Vec4 v;
+  std::memcpy(&v, p, sizeof v);
+  return v;
+}
+
+inline double sum4(Vec4 v) {
+  return (v[0] + v[1]) + (v[2] + v[3]);
+}
+
+inline double dotN(const double* a, const double* b, int n) {
+  if (n < 16) {
+    double s = 0.0;
+    for (int j = 0; j < n; ++j) s += a[j] * b[j];
+    return s;
+  }
+  Vec4 s0 = {}, s1 = {}, s2 = {}, s3 = {};
+  int j = 0;
+  for (; j + 16 <= n; j += 16) {
+    s0 += load4(a + j) * load4(b + j);
+    s1 += load4(a + j + 4) * load4(b + j + 4);
+    s2 += load4(a + j + 8) * load4(b + j + 8);
+    s3 += load4(a + j + 12) * load4(b + j + 12);
+  }
+  for (; j + 4 <= n; j += 4) s0 += load4(a + j) * load4(b + j);
+  double s = sum4((s0 + s1) + (s2 + s3));
+  for (; j < n; ++j) s += a[j] * b[j];
+  return s;
+}
+
+// Returns aᵀb and stores aᵀa.
+inline double dotAndNorm2(const double* a, const double* b, int n, double& aa) {
+  if (n < 16) {
+    double s = 0.0, q = 0.0;
+    for (int j = 0; j < n; ++j) {
+      s += a[j] * b[j];
+      q += a[j] * a[j];
+    }
+    aa = q;
+    return s;
+  }
+  Vec4 s0 = {}, s1 = {}, q0 = {}, q1 = {};
+  int j = 0;
+  for (; j + 8 <= n; j += 8) {
+    const Vec4 a0 = load4(a + j), a1 = load4(a + j + 4);
+    s0 += a0 * load4(b + j);
+    s1 += a1 * load4(b + j + 4);
+    q0 += a0 * a0;
+    q1 += a1 * a1;
+  }
+  for (; j + 4 <= n; j += 4) {
+    const Vec4 a0 = load4(a + j);
+    s0 += a0 * load4(b + j);
+    q0 += a0 * a0;
+  }
+  double s = sum4(s0 + s1), q = sum4(q0 + q1);
+  for (; j < n; ++j) {
+    s += a[j] * b[j];
+    q += a[j] * a[j];
+  }
+  aa = q;
+  return s;
+}
 
 }  // namespace
 
@@ -61,6 +134,12 @@ ActiveSetSolver::ActiveSetSolver(int max_variables, int max_rows, QpSettings set
       work_n2_(nmax_),
       g_prox_(nmax_),
       x_prev_(nmax_),
+      lo_s_(std::max(1, mmax_)),
+      hi_s_(std::max(1, mmax_)),
+      blo_(nmax_),
+      bhi_(nmax_),
+      gap_(std::max(1, mmax_)),
+      x_ref_(nmax_),
       row_copy_(nmax_, nmax_),
       raw_row_(nmax_),
       active_(nmax_),
@@ -215,6 +294,7 @@ bool ActiveSetSolver::appendActive(int idx, ConstraintSide side, double y0) {
   Q_.col(q).head(n) = w / norm_w;
   R_.col(q).head(q) = r;
   R_(q, q) = norm_w;
+  if (idx >= n) gap_[idx - n] = -kInf;  // evaluated again once it leaves the working set
   active_[q] = {idx, side};
   y_[q] = y0;
   side_of_[idx] = side;
@@ -304,81 +384,164 @@ void ActiveSetSolver::computePrimal(const double* /*g*/) {
   x_.head(n) = -x_.head(n);
 }
 
-double ActiveSetSolver::constraintValue(const QpView& p, int idx) const {
-  if (idx < p.n) return x_[idx];
-  return ax_[idx - p.n];
+bool ActiveSetSolver::rowIsZero(const QpView& p, int row) const {
+  const double* a = p.A + static_cast<std::ptrdiff_t>(row) * p.n;
+  for (int j = 0; j < p.n; ++j) {
+    if (a[j] != 0.0) return false;
+  }
+  return true;
+}
+
+void ActiveSetSolver::prepareBounds(const QpView& p) {
+  const double tol = settings_.primal_tolerance;
+  // A bound is violated when (lo - x) > tol·max(1, |lo|), i.e. x < blo_.
+  for (int i = 0; i < p.n; ++i) {
+    const double lo = p.lb ? p.lb[i] : -kInfinity;
+    const double hi = p.ub ? p.ub[i] : kInfinity;
+    blo_[i] = lo > -kInfinity ? lo - tol * std::max(1.0, std::abs(lo)) : -kInf;
+    bhi_[i] = hi < kInfinity ? hi + tol * std::max(1.0, std::abs(hi)) : kInf;
+  }
+}
+
+bool ActiveSetSolver::prepareRow(const QpView& p, int i, double nr2) {
+  if (!std::isfinite(nr2)) {
+    bad_row_ = p.n + i;
+    bad_row_infeasible_ = false;
+    return false;
+  }
+  const double lo = p.lbA[i];
+  const double hi = p.ubA[i];
+  if (nr2 == 0.0) {
+    // A zero row is the constant 0: infeasible if its bounds exclude 0, otherwise irrelevant.
+    row_scale_[i] = 0.0;
+    lo_s_[i] = -kInf;
+    hi_s_[i] = kInf;
+    const double tol = settings_.primal_tolerance;
+    if (lo > tol || hi < -tol) {
+      bad_row_ = p.n + i;
+      bad_row_infeasible_ = true;
+      return false;
+    }
+    return true;
+  }
+  const double scale = 1.0 / std::sqrt(nr2);
+  row_scale_[i] = scale;
+  lo_s_[i] = lo > -kInfinity ? lo * scale : -kInf;
+  hi_s_[i] = hi < kInfinity ? hi * scale : kInf;
+  return true;
+}
+
+bool ActiveSetSolver::prepareRows(const QpView& p) {
+  if (rows_ready_) return true;
+  for (int i = 0; i < p.m; ++i) {
+    const double* a = p.A + static_cast<std::ptrdiff_t>(i) * p.n;
+    if (!prepareRow(p, i, dotN(a, a, p.n))) return false;
+  }
+  rows_ready_ = true;
+  return true;
 }
 
 int ActiveSetSolver::mostViolated(const QpView& p, bool bland, ConstraintSide& side,
                                   double& violation) {
   const int n = p.n;
   const int m = p.m;
-  if (m > 0) {
-    RowMap A(p.A, m, n);
-    ax_.head(m).noalias() = A * x_.head(n);
-  }
   const double tol = settings_.primal_tolerance;
+  const double* x = x_.data();
+  const ConstraintSide* side_of = side_of_.data();
   int best = -1;
   double best_v = 0.0;
-  auto consider = [&](int idx, double value, double lo, double hi, double scale) {
-    if (side_of_[idx] != ConstraintSide::kInactive) return false;
-    double v = 0.0;
-    ConstraintSide s = ConstraintSide::kInactive;
-    if (lo > -kInfinity && (lo - value) * scale > tol * std::max(1.0, std::abs(lo) * scale)) {
-      v = (lo - value) * scale;
-      s = ConstraintSide::kLower;
-    } else if (hi < kInfinity && (value - hi) * scale > tol * std::max(1.0, std::abs(hi) * scale)) {
-      v = (value - hi) * scale;
-      s = ConstraintSide::kUpper;
-    }
-    if (s == ConstraintSide::kInactive) return false;
+  // Bland's rule takes the first violated index, otherwise the most violated one wins.
+  auto take = [&](int idx, double v, ConstraintSide s, double lo, double hi) {
+    if (bland ? best >= 0 : !(v > best_v)) return;
     if (boundsEqual(lo, hi)) s = ConstraintSide::kEquality;  // a skipped (dependent) equality
-    if (v > best_v) {
-      best_v = v;
-      best = idx;
-      side = s;
-    }
-    return bland;  // Bland's rule: the first violated index, not the most violated
+    best_v = v;
+    best = idx;
+    side = s;
   };
-  if (p.lb != nullptr || p.ub != nullptr) {
-    for (int i = 0; i < n; ++i) {
-      const double lo = p.lb ? p.lb[i] : -kInfinity;
-      const double hi = p.ub ? p.ub[i] : kInfinity;
-      if (consider(i, x_[i], lo, hi, 1.0)) {
-        violation = best_v;
-        return best;
-      }
+  for (int i = 0; i < n; ++i) {
+    if (side_of[i] != ConstraintSide::kInactive) continue;
+    const double xi = x[i];
+    if (xi < blo_[i]) {
+      take(i, p.lb[i] - xi, ConstraintSide::kLower, p.lb[i], p.ub ? p.ub[i] : kInfinity);
+    } else if (xi > bhi_[i]) {
+      take(i, xi - p.ub[i], ConstraintSide::kUpper, p.lb ? p.lb[i] : -kInfinity, p.ub[i]);
     }
   }
-  for (int i = 0; i < m; ++i) {
-    if (consider(n + i, ax_[i], p.lbA[i], p.ubA[i], row_scale_[i])) {
-      violation = best_v;
-      return best;
+  if (m > 0) {
+    const bool full = scan_full_ || !gaps_valid_;
+    double d = 0.0;
+    if (full) {
+      x_ref_.head(n) = x_.head(n);
+    } else {
+      d = (x_.head(n) - x_ref_.head(n)).norm();
     }
+    const bool prepare = !rows_ready_;  // first pass of a solve: norms fused with the products
+    int evaluated = 0;
+    for (int i = 0; i < m; ++i) {
+      const double* a = p.A + static_cast<std::ptrdiff_t>(i) * n;
+      double value;
+      if (prepare) {  // bad_row_ says what was wrong
+        double nr2;
+        value = dotAndNorm2(a, x, n, nr2);
+        if (!prepareRow(p, i, nr2)) return -1;
+        if (side_of[n + i] != ConstraintSide::kInactive) continue;
+      } else {
+        if (side_of[n + i] != ConstraintSide::kInactive) continue;
+        if (!full && gap_[i] > d) continue;  // its slack is positive: no product needed
+        value = dotN(a, x, n);
+      }
+      ++evaluated;
+      value *= row_scale_[i];
+      const double lo_gap = value - lo_s_[i];
+      const double hi_gap = hi_s_[i] - value;
+      const double gap = std::min(lo_gap, hi_gap);  // scaled slack, negative when violated
+      gap_[i] = gap - d;  // keeps slack(x') ≥ gap_[i] - ‖x' - x_ref_‖ for every later x'
+      if (!(gap < 0.0)) continue;
+      // Violated beyond the tolerance: (lo - aᵀx)/‖a‖ > tol·max(1, |lo|/‖a‖).
+      if (lo_gap < 0.0) {
+        if (-lo_gap > tol * std::max(1.0, std::abs(lo_s_[i])))
+          take(n + i, -lo_gap, ConstraintSide::kLower, p.lbA[i], p.ubA[i]);
+      } else if (-hi_gap > tol * std::max(1.0, std::abs(hi_s_[i]))) {
+        take(n + i, -hi_gap, ConstraintSide::kUpper, p.lbA[i], p.ubA[i]);
+      }
+    }
+    if (prepare) rows_ready_ = true;
+    gaps_valid_ = true;
+    // After a full pass the gaps are fresh. When a screened pass had to evaluate many rows (x
+    // moved far from x_ref_), re-base next time so that the bound tightens again.
+    scan_full_ = !full && 4 * evaluated > m;
   }
   violation = best_v;
   return best;
 }
 
-double ActiveSetSolver::maxViolation(const QpView& p, int& worst) const {
-  // Scaled violation of every constraint, active or not, for the current x_ and ax_.
+double ActiveSetSolver::maxViolation(const QpView& p, int& worst) {
+  // Scaled violation of every constraint, active or not, at the current x_. A row whose slack
+  // bound (gap_, see mostViolated) is positive is satisfied and needs no product: that bound is
+  // a proof, |aᵀ(x - x_ref)| ≤ ‖a‖‖x - x_ref‖. Every other row is evaluated exactly.
   const int n = p.n;
   double worst_v = 0.0;
   worst = -1;
-  auto check = [&](int idx, double value, double lo, double hi, double scale) {
+  auto check = [&](int idx, double value, double lo, double hi) {
     double v = 0.0;
-    if (lo > -kInfinity)
-      v = std::max(v, (lo - value) * scale / std::max(1.0, std::abs(lo) * scale));
-    if (hi < kInfinity) v = std::max(v, (value - hi) * scale / std::max(1.0, std::abs(hi) * scale));
+    if (lo > -kInfinity) v = std::max(v, (lo - value) / std::max(1.0, std::abs(lo)));
+    if (hi < kInfinity) v = std::max(v, (value - hi) / std::max(1.0, std::abs(hi)));
     if (v > worst_v) {
       worst_v = v;
       worst = idx;
     }
   };
   for (int i = 0; i < n; ++i) {
-    check(i, x_[i], p.lb ? p.lb[i] : -kInfinity, p.ub ? p.ub[i] : kInfinity, 1.0);
+    check(i, x_[i], p.lb ? p.lb[i] : -kInfinity, p.ub ? p.ub[i] : kInfinity);
   }
-  for (int i = 0; i < p.m; ++i) check(n + i, ax_[i], p.lbA[i], p.ubA[i], row_scale_[i]);
+  if (p.m > 0 && prepareRows(p)) {
+    const double d = gaps_valid_ ? (x_.head(n) - x_ref_.head(n)).norm() : kInf;
+    for (int i = 0; i < p.m; ++i) {
+      if (side_of_[n + i] == ConstraintSide::kInactive && gap_[i] > d) continue;
+      const double value = dotN(p.A + static_cast<std::ptrdiff_t>(i) * n, x_.data(), n);
+      check(n + i, value * row_scale_[i], lo_s_[i], hi_s_[i]);
+    }
+  }
   return worst_v;
 }
 
@@ -406,7 +569,7 @@ void ActiveSetSolver::reuseWorkingSet(const QpView& p) {
       else
         keep = hi < kInfinity;
       if (keep && c.index >= n) {
-        if (row_scale_[c.index - n] == 0.0) {
+        if (rowIsZero(p, c.index - n)) {
           keep = false;
         } else if (A.row(c.index - n).transpose() != row_copy_.col(k).head(n)) {
           keep = false;
@@ -460,28 +623,12 @@ QpResult ActiveSetSolver::solveFrom(const QpView& p, const ActiveConstraint* gue
     r.status = QpStatus::kInvalidInput;
     return r;
   }
-  // Row norms (and a NaN/inf scan of A) once per solve: violations are compared scaled.
+  // Row norms and the NaN/inf scan of A happen in the first scan of the solve (fused with the
+  // first A·x); a bad row ends the solve there.
   const int n = p.n;
-  if (p.m > 0) {
-    RowMap A(p.A, p.m, n);
-    for (int i = 0; i < p.m; ++i) {
-      const double nr = A.row(i).norm();
-      if (!std::isfinite(nr)) {
-        r.status = QpStatus::kInvalidInput;
-        r.violated_constraint = n + i;
-        return r;
-      }
-      row_scale_[i] = nr > 0.0 ? 1.0 / nr : 0.0;
-      // A zero row is the constant 0: infeasible if its bounds exclude 0, otherwise irrelevant.
-      if (nr == 0.0 &&
-          (p.lbA[i] > settings_.primal_tolerance || p.ubA[i] < -settings_.primal_tolerance)) {
-        r.status = QpStatus::kInfeasible;
-        r.violated_constraint = n + i;
-        return r;
-      }
-    }
-  }
-
+  prepareBounds(p);
+  rows_ready_ = false;
+  bad_row_ = -1;
   if (!regularised_) {
     r = solveOnce(p, p.g, guess, guess_count, reuse);
   } else {
@@ -523,6 +670,8 @@ QpResult ActiveSetSolver::solveOnce(const QpView& p, const double* g, const Acti
   const int total = n + p.m;
   const int max_iter = settings_.max_iterations > 0 ? settings_.max_iterations : 5 * total + 100;
   v_.head(n).noalias() = Linv_.topLeftCorner(n, n).triangularView<Eigen::Lower>() * VecMap(g, n);
+  scan_full_ = true;  // new data (or new g): no slack bound is known yet
+  gaps_valid_ = false;
   if (reuse && reusable_) {
     reuseWorkingSet(p);
   } else {
@@ -535,7 +684,7 @@ QpResult ActiveSetSolver::solveOnce(const QpView& p, const double* g, const Acti
   // Equalities are always in the working set; a dependent one is skipped here and, if it is
   // inconsistent with the others, shows up as violated below (reported infeasible).
   for (int i = 0; i < total; ++i) {
-    if (i >= n && row_scale_[i - n] == 0.0) continue;  // zero row: checked at the end
+    if (i >= n && rowIsZero(p, i - n)) continue;  // zero row: checked in the first scan
     if (side_of_[i] == ConstraintSide::kInactive && boundsEqual(lowerOf(i), upperOf(i))) {
       mapNormal(p, i);
       appendActive(i, ConstraintSide::kEquality, 0.0);
@@ -544,7 +693,7 @@ QpResult ActiveSetSolver::solveOnce(const QpView& p, const double* g, const Acti
   for (int k = 0; k < guess_count && q_ < n; ++k) {
     const ActiveConstraint c = guess[k];
     if (c.index < 0 || c.index >= total || side_of_[c.index] != ConstraintSide::kInactive) continue;
-    if (c.index >= n && row_scale_[c.index - n] == 0.0) continue;
+    if (c.index >= n && rowIsZero(p, c.index - n)) continue;
     if (c.side == ConstraintSide::kLower && !(lowerOf(c.index) > -kInfinity)) continue;
     if (c.side == ConstraintSide::kUpper && !(upperOf(c.index) < kInfinity)) continue;
     if (c.side != ConstraintSide::kLower && c.side != ConstraintSide::kUpper) continue;
@@ -595,6 +744,14 @@ QpResult ActiveSetSolver::solveOnce(const QpView& p, const double* g, const Acti
     ConstraintSide side = ConstraintSide::kInactive;
     double violation = 0.0;
     const int j = mostViolated(p, bland, side, violation);
+    if (bad_row_ >= 0) {  // NaN/inf in A, or a zero row whose bounds exclude 0
+      r.status = bad_row_infeasible_ ? QpStatus::kInfeasible : QpStatus::kInvalidInput;
+      r.violated_constraint = bad_row_;
+      q_ = 0;  // the working set may hold that row's NaN normal: never reuse it
+      reusable_ = false;
+      r.iterations = it;
+      return r;
+    }
     if (j < 0) {
       // Our own check of the result: every constraint, active ones included.
       int worst = -1;
@@ -667,6 +824,12 @@ QpResult ActiveSetSolver::solveOnce(const QpView& p, const double* g, const Acti
     int worst = -1;
     r.max_violation = maxViolation(p, worst);
     if (r.violated_constraint < 0) r.violated_constraint = worst;
+    if (bad_row_ >= 0) {  // found by maxViolation: the loop ended before its first scan
+      r.status = bad_row_infeasible_ ? QpStatus::kInfeasible : QpStatus::kInvalidInput;
+      r.violated_constraint = bad_row_;
+      q_ = 0;
+      reusable_ = false;
+    }
   }
   return r;
 }

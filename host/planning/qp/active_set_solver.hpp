@@ -87,7 +87,6 @@ class ActiveSetSolver {
   // Normal of constraint `idx` mapped by L⁻¹ into mapped_ (n entries).
   void mapNormal(const QpView& p, int idx);
   double bound(const QpView& p, int idx, ConstraintSide side) const;
-  double constraintValue(const QpView& p, int idx) const;  // aᵀx for the current x_
   // Appends constraint idx using mapped_. Returns false if dependent (then coef_ holds p with
   // mapped ≈ M_W p).
   bool appendActive(int idx, ConstraintSide side, double y0);
@@ -95,9 +94,18 @@ class ActiveSetSolver {
   void refactorize(const QpView& p);
   void computeDualCandidate(const QpView& p);  // ystar_ for the current working set
   void computePrimal(const double* g);         // x_ from y_
+  // Per-solve violation thresholds of the bounds.
+  void prepareBounds(const QpView& p);
+  // Norm and scaled bounds of row i (and its NaN/inf check). False for a bad row (non-finite, or
+  // a zero row whose bounds exclude 0), recorded in bad_row_.
+  bool prepareRow(const QpView& p, int i, double norm2);
+  bool prepareRows(const QpView& p);  // every row, unless the first scan has done it
+  bool rowIsZero(const QpView& p, int row) const;
   // Most violated inactive constraint (scaled); returns index or -1 and its side and violation.
+  // Rows whose slack bound says they cannot be violated at the current x are not evaluated.
   int mostViolated(const QpView& p, bool bland, ConstraintSide& side, double& violation);
-  double maxViolation(const QpView& p, int& worst) const;
+  // Exact scaled violation of every constraint (active ones included) at x_; recomputes A·x.
+  double maxViolation(const QpView& p, int& worst);
 
   QpSettings settings_;
   int nmax_, mmax_;
@@ -113,6 +121,18 @@ class ActiveSetSolver {
   Eigen::VectorXd v_;     // L⁻¹ g
   Eigen::VectorXd x_, ax_, row_scale_, y_, ystar_, rhs_, coef_, mapped_, work_n_, work_n2_;
   Eigen::VectorXd g_prox_, x_prev_;
+  // Row bounds in scaled units (lbA/‖a‖, ubA/‖a‖; ±inf where a side is absent), and the bound
+  // thresholds on x (lb, ub moved out by the tolerance).
+  Eigen::VectorXd lo_s_, hi_s_, blo_, bhi_;
+  // Slack screening: for every inactive row, its scaled distance to violation at any x is at
+  // least gap_[i] - ‖x - x_ref_‖ (|aᵀΔx| ≤ ‖a‖‖Δx‖), so rows with gap_[i] > ‖x - x_ref_‖
+  // need no product. -inf forces an evaluation (rows just dropped from the working set).
+  Eigen::VectorXd gap_, x_ref_;
+  bool scan_full_ = true;   // next scan evaluates every row and re-bases x_ref_
+  bool gaps_valid_ = false;  // gap_ and x_ref_ belong to the current problem data
+  bool rows_ready_ = false;  // row_scale_, lo_s_, hi_s_ computed for the current problem
+  int bad_row_ = -1;         // set by prepareRow
+  bool bad_row_infeasible_ = false;
   Eigen::MatrixXd row_copy_;  // column k: the A row of working-set entry k (rows only)
   Eigen::VectorXd raw_row_;   // the A row last mapped by mapNormal
   bool raw_is_row_ = false;
