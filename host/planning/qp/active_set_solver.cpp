@@ -259,11 +259,20 @@ void ActiveSetSolver::mapNormal(const QpView& p, int idx) {
     raw_is_row_ = false;
     return;
   }
-  RowMap A(p.A, p.m, n);
-  raw_row_.head(n) = A.row(idx - n).transpose();
+  const double* a = p.A + static_cast<std::ptrdiff_t>(idx - n) * n;
+  raw_row_.head(n) = VecMap(a, n);
   raw_is_row_ = true;
-  mapped_.head(n).noalias() =
-      Linv_.topLeftCorner(n, n).triangularView<Eigen::Lower>() * A.row(idx - n).transpose();
+  // L⁻¹ is lower triangular: entries of a before its first nonzero leave the head of L⁻¹a zero,
+  // entries after its last nonzero drop columns. MPC rows of step k only involve u_0..u_{k-1}.
+  int first = 0, last = n - 1;
+  while (first < n && a[first] == 0.0) ++first;
+  while (last > first && a[last] == 0.0) --last;
+  mapped_.head(first).setZero();
+  if (first == n) return;
+  const int len = last - first + 1;
+  mapped_.segment(first, n - first).noalias() =
+      Linv_.block(first, first, n - first, len).triangularView<Eigen::Lower>() *
+      VecMap(a + first, len);
 }
 
 bool ActiveSetSolver::appendActive(int idx, ConstraintSide side, double y0) {
@@ -403,7 +412,7 @@ void ActiveSetSolver::prepareBounds(const QpView& p) {
   }
 }
 
-bool ActiveSetSolver::prepareRow(const QpView& p, int i, double nr2) {
+inline bool ActiveSetSolver::prepareRow(const QpView& p, int i, double nr2) {
   if (!std::isfinite(nr2)) {
     bad_row_ = p.n + i;
     bad_row_infeasible_ = false;
@@ -569,11 +578,10 @@ void ActiveSetSolver::reuseWorkingSet(const QpView& p) {
       else
         keep = hi < kInfinity;
       if (keep && c.index >= n) {
-        if (rowIsZero(p, c.index - n)) {
+        // An unchanged row is not zero (zero rows never enter the working set).
+        if (A.row(c.index - n).transpose() != row_copy_.col(k).head(n)) {
           keep = false;
-        } else if (A.row(c.index - n).transpose() != row_copy_.col(k).head(n)) {
-          keep = false;
-          changed = c.side != ConstraintSide::kEquality;
+          changed = c.side != ConstraintSide::kEquality && !rowIsZero(p, c.index - n);
         }
       }
     }
@@ -684,8 +692,8 @@ QpResult ActiveSetSolver::solveOnce(const QpView& p, const double* g, const Acti
   // Equalities are always in the working set; a dependent one is skipped here and, if it is
   // inconsistent with the others, shows up as violated below (reported infeasible).
   for (int i = 0; i < total; ++i) {
-    if (i >= n && rowIsZero(p, i - n)) continue;  // zero row: checked in the first scan
     if (side_of_[i] == ConstraintSide::kInactive && boundsEqual(lowerOf(i), upperOf(i))) {
+      if (i >= n && rowIsZero(p, i - n)) continue;  // zero row: checked in the first scan
       mapNormal(p, i);
       appendActive(i, ConstraintSide::kEquality, 0.0);
     }
