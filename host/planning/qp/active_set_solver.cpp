@@ -140,6 +140,10 @@ ActiveSetSolver::ActiveSetSolver(int max_variables, int max_rows, QpSettings set
       bhi_(nmax_),
       gap_(std::max(1, mmax_)),
       x_ref_(nmax_),
+      tiny_(nmax_ <= kTinyVariables),
+      acol_(tiny_ ? nmax_ * std::max(1, mmax_) : 0),
+      lo_t_(tiny_ ? std::max(1, mmax_) : 0),
+      hi_t_(tiny_ ? std::max(1, mmax_) : 0),
       row_copy_(nmax_, nmax_),
       raw_row_(nmax_),
       active_(nmax_),
@@ -425,6 +429,10 @@ inline bool ActiveSetSolver::prepareRow(const QpView& p, int i, double nr2) {
     row_scale_[i] = 0.0;
     lo_s_[i] = -kInf;
     hi_s_[i] = kInf;
+    if (tiny_) {
+      lo_t_[i] = -kInf;
+      hi_t_[i] = kInf;
+    }
     const double tol = settings_.primal_tolerance;
     if (lo > tol || hi < -tol) {
       bad_row_ = p.n + i;
@@ -437,6 +445,11 @@ inline bool ActiveSetSolver::prepareRow(const QpView& p, int i, double nr2) {
   row_scale_[i] = scale;
   lo_s_[i] = lo > -kInfinity ? lo * scale : -kInf;
   hi_s_[i] = hi < kInfinity ? hi * scale : kInf;
+  if (tiny_) {
+    const double tol = settings_.primal_tolerance;
+    lo_t_[i] = lo_s_[i] - tol * std::max(1.0, std::abs(lo_s_[i]));
+    hi_t_[i] = hi_s_[i] + tol * std::max(1.0, std::abs(hi_s_[i]));
+  }
   return true;
 }
 
@@ -445,9 +458,28 @@ bool ActiveSetSolver::prepareRows(const QpView& p) {
   for (int i = 0; i < p.m; ++i) {
     const double* a = p.A + static_cast<std::ptrdiff_t>(i) * p.n;
     if (!prepareRow(p, i, dotN(a, a, p.n))) return false;
+    if (tiny_) {
+      for (int j = 0; j < p.n; ++j) acol_[j * p.m + i] = a[j] * row_scale_[i];
+    }
   }
   rows_ready_ = true;
   return true;
+}
+
+const double* ActiveSetSolver::tinyRowValues(const QpView& p) {
+  // ax_ = scaled A·x from the column-major copy: n axpys of length m, which vectorise.
+  const int n = p.n;
+  const int m = p.m;
+  const double* acol = acol_.data();
+  const double* x = x_.data();
+  double* value = ax_.data();
+  for (int i = 0; i < m; ++i) value[i] = acol[i] * x[0];
+  for (int j = 1; j < n; ++j) {
+    const double xj = x[j];
+    const double* col = acol + j * m;
+    for (int i = 0; i < m; ++i) value[i] += col[i] * xj;
+  }
+  return value;
 }
 
 int ActiveSetSolver::mostViolated(const QpView& p, bool bland, ConstraintSide& side,
@@ -476,7 +508,40 @@ int ActiveSetSolver::mostViolated(const QpView& p, bool bland, ConstraintSide& s
       take(i, xi - p.ub[i], ConstraintSide::kUpper, p.lb ? p.lb[i] : -kInfinity, p.ub[i]);
     }
   }
-  if (m > 0) {
+  if (m > 0 && tiny_) {
+    // Few variables (the plane QP): every row, branch-free, from a column-major copy of the
+    // scaled rows (m-long axpys vectorise; per-row dot products of 5 entries do not).
+    if (!rows_ready_) {
+      if (!prepareRows(p)) return -1;  // bad_row_ says what was wrong
+    }
+    const double* value = tinyRowValues(p);
+    const double* lo_s = lo_s_.data();
+    const double* hi_s = hi_s_.data();
+    const double* lo_t = lo_t_.data();
+    const double* hi_t = hi_t_.data();
+    // Selection without data-dependent branches (which rows are violated changes every
+    // iteration): violated beyond the tolerance (value outside [lo_t, hi_t]), inactive, and more
+    // violated than the best so far.
+    const ConstraintSide* row_side = side_of + n;
+    int row_best = -1;
+    double row_v = bland && best >= 0 ? kInf : best_v;
+    for (int i = 0; i < m; ++i) {
+      const double val = value[i];
+      const double lv = lo_s[i] - val;
+      const double hv = val - hi_s[i];
+      const double v = lv > hv ? lv : hv;
+      const bool better = ((val < lo_t[i]) | (val > hi_t[i])) & (v > row_v) &
+                          (row_side[i] == ConstraintSide::kInactive);
+      row_v = better ? v : row_v;
+      row_best = better ? i : row_best;
+      if (bland && row_best >= 0) break;  // Bland's rule: the first violated row
+    }
+    if (row_best >= 0) {
+      take(n + row_best, row_v,
+           lo_s[row_best] - value[row_best] > 0.0 ? ConstraintSide::kLower : ConstraintSide::kUpper,
+           p.lbA[row_best], p.ubA[row_best]);
+    }
+  } else if (m > 0) {
     const bool full = scan_full_ || !gaps_valid_;
     double d = 0.0;
     if (full) {
@@ -543,7 +608,10 @@ double ActiveSetSolver::maxViolation(const QpView& p, int& worst) {
   for (int i = 0; i < n; ++i) {
     check(i, x_[i], p.lb ? p.lb[i] : -kInfinity, p.ub ? p.ub[i] : kInfinity);
   }
-  if (p.m > 0 && prepareRows(p)) {
+  if (p.m > 0 && tiny_ && prepareRows(p)) {
+    const double* value = tinyRowValues(p);
+    for (int i = 0; i < p.m; ++i) check(n + i, value[i], lo_s_[i], hi_s_[i]);
+  } else if (p.m > 0 && prepareRows(p)) {
     const double d = gaps_valid_ ? (x_.head(n) - x_ref_.head(n)).norm() : kInf;
     for (int i = 0; i < p.m; ++i) {
       if (side_of_[n + i] == ConstraintSide::kInactive && gap_[i] > d) continue;

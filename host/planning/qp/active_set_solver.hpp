@@ -101,6 +101,7 @@ class ActiveSetSolver {
   bool prepareRow(const QpView& p, int i, double norm2);
   bool prepareRows(const QpView& p);  // every row, unless the first scan has done it
   bool rowIsZero(const QpView& p, int row) const;
+  const double* tinyRowValues(const QpView& p);  // scaled A·x into ax_ (tiny_ only)
   // Most violated inactive constraint (scaled); returns index or -1 and its side and violation.
   // Rows whose slack bound says they cannot be violated at the current x are not evaluated.
   int mostViolated(const QpView& p, bool bland, ConstraintSide& side, double& violation);
@@ -129,6 +130,12 @@ class ActiveSetSolver {
   // need no product. -inf forces an evaluation (rows just dropped from the working set).
   Eigen::VectorXd gap_, x_ref_;
   bool scan_full_ = true;   // next scan evaluates every row and re-bases x_ref_
+  // At most kTinyVariables variables: the scan evaluates every row from acol_ (column-major copy
+  // of the scaled rows, m·n) instead of screening; gap_ then holds scores, not slack bounds.
+  static constexpr int kTinyVariables = 8;
+  bool tiny_ = false;
+  Eigen::VectorXd acol_;
+  Eigen::VectorXd lo_t_, hi_t_;  // tiny_: lo_s_, hi_s_ moved out by the tolerance
   bool gaps_valid_ = false;  // gap_ and x_ref_ belong to the current problem data
   bool rows_ready_ = false;  // row_scale_, lo_s_, hi_s_ computed for the current problem
   int bad_row_ = -1;         // set by prepareRow
