@@ -93,6 +93,44 @@ inline double dotAndNorm2(const double* a, const double* b, int n, double& aa) {
   return s;
 }
 
+// Tiny sizes (n ≤ 8, the plane QP): plain loops on the column-major workspace (leading dimension
+// ld). Eigen's dynamic-size kernels cost more in call and blocking overhead than the arithmetic.
+// out = Qᵀw (Q: n × q)
+inline void tinyMulT(const double* Q, int ld, int n, int q, const double* w, double* out) {
+  for (int k = 0; k < q; ++k) {
+    const double* c = Q + k * ld;
+    double s = 0.0;
+    for (int i = 0; i < n; ++i) s += c[i] * w[i];
+    out[k] = s;
+  }
+}
+// w += sign·Q r
+inline void tinyMulAdd(const double* Q, int ld, int n, int q, const double* r, double sign,
+                       double* w) {
+  for (int k = 0; k < q; ++k) {
+    const double* c = Q + k * ld;
+    const double rk = sign * r[k];
+    for (int i = 0; i < n; ++i) w[i] += c[i] * rk;
+  }
+}
+// b ← R⁻¹b, R upper triangular q × q
+inline void tinyUpperSolve(const double* R, int ld, int q, double* b) {
+  for (int k = q - 1; k >= 0; --k) {
+    double s = b[k];
+    for (int j = k + 1; j < q; ++j) s -= R[j * ld + k] * b[j];
+    b[k] = s / R[k * ld + k];
+  }
+}
+// b ← R⁻ᵀb
+inline void tinyUpperTSolve(const double* R, int ld, int q, double* b) {
+  for (int k = 0; k < q; ++k) {
+    const double* c = R + k * ld;
+    double s = b[k];
+    for (int j = 0; j < k; ++j) s -= c[j] * b[j];
+    b[k] = s / c[k];
+  }
+}
+
 }  // namespace
 
 const char* toString(QpStatus s) {
@@ -268,6 +306,16 @@ void ActiveSetSolver::mapNormal(const QpView& p, int idx) {
   raw_is_row_ = true;
   // L⁻¹ is lower triangular: entries of a before its first nonzero leave the head of L⁻¹a zero,
   // entries after its last nonzero drop columns. MPC rows of step k only involve u_0..u_{k-1}.
+  if (tiny_) {  // mapped = L⁻¹a, column by column of L⁻¹
+    const int ldl = static_cast<int>(Linv_.outerStride());
+    double* out = mapped_.data();
+    for (int i = 0; i < n; ++i) out[i] = 0.0;
+    for (int j = 0; j < n; ++j) {
+      const double* c = Linv_.data() + j * ldl;
+      for (int i = j; i < n; ++i) out[i] += c[i] * a[j];
+    }
+    return;
+  }
   int first = 0, last = n - 1;
   while (first < n && a[first] == 0.0) ++first;
   while (last > first && a[last] == 0.0) --last;
@@ -285,23 +333,43 @@ bool ActiveSetSolver::appendActive(int idx, ConstraintSide side, double y0) {
   auto Qq = Q_.topLeftCorner(n, q);
   auto r = rhs_.head(q);
   auto w = work_n_.head(n);
-  const double norm_m = mapped_.head(n).norm();
+  const double norm_m = std::sqrt(dotN(mapped_.data(), mapped_.data(), n));
   // Classical Gram-Schmidt with one conditional re-orthogonalisation ("twice is enough").
-  r.noalias() = Qq.transpose() * mapped_.head(n);
-  w = mapped_.head(n);
-  w.noalias() -= Qq * r;
-  double norm_w = w.norm();
-  if (norm_w < 0.7 * norm_m) {
-    auto r2 = coef_.head(q);
-    r2.noalias() = Qq.transpose() * w;
-    w.noalias() -= Qq * r2;
-    r += r2;
+  double norm_w;
+  if (tiny_) {
+    const int ld = static_cast<int>(Q_.outerStride());
+    tinyMulT(Q_.data(), ld, n, q, mapped_.data(), r.data());
+    w = mapped_.head(n);
+    tinyMulAdd(Q_.data(), ld, n, q, r.data(), -1.0, w.data());
+    norm_w = std::sqrt(dotN(w.data(), w.data(), n));
+    if (norm_w < 0.7 * norm_m) {
+      double* r2 = coef_.data();
+      tinyMulT(Q_.data(), ld, n, q, w.data(), r2);
+      tinyMulAdd(Q_.data(), ld, n, q, r2, -1.0, w.data());
+      for (int k = 0; k < q; ++k) r[k] += r2[k];
+      norm_w = std::sqrt(dotN(w.data(), w.data(), n));
+    }
+  } else {
+    r.noalias() = Qq.transpose() * mapped_.head(n);
+    w = mapped_.head(n);
+    w.noalias() -= Qq * r;
     norm_w = w.norm();
+    if (norm_w < 0.7 * norm_m) {
+      auto r2 = coef_.head(q);
+      r2.noalias() = Qq.transpose() * w;
+      w.noalias() -= Qq * r2;
+      r += r2;
+      norm_w = w.norm();
+    }
   }
   if (q >= n || !(norm_w > settings_.dependency_tolerance * norm_m)) {
     // Dependent: coef_ = p with L⁻¹a ≈ M_W p = Q R p.
     coef_.head(q) = r;
-    R_.topLeftCorner(q, q).triangularView<Eigen::Upper>().solveInPlace(coef_.head(q));
+    if (tiny_) {
+      tinyUpperSolve(R_.data(), static_cast<int>(R_.outerStride()), q, coef_.data());
+    } else {
+      R_.topLeftCorner(q, q).triangularView<Eigen::Upper>().solveInPlace(coef_.head(q));
+    }
     return false;
   }
   Q_.col(q).head(n) = w / norm_w;
@@ -377,6 +445,16 @@ void ActiveSetSolver::computeDualCandidate(const QpView& p) {
         bound(p, c.index,
               c.side == ConstraintSide::kUpper ? ConstraintSide::kUpper : ConstraintSide::kLower);
   }
+  if (tiny_) {
+    const int ld = static_cast<int>(R_.outerStride());
+    tinyUpperTSolve(R_.data(), ld, q, ys.data());
+    double* t = coef_.data();
+    tinyMulT(Q_.data(), static_cast<int>(Q_.outerStride()), n, q, v_.data(), t);
+    for (int k = 0; k < q; ++k) ys[k] += t[k];
+    tinyUpperSolve(R_.data(), ld, q, ys.data());
+    ys = -ys;
+    return;
+  }
   auto Rq = R_.topLeftCorner(q, q);
   Rq.triangularView<Eigen::Upper>().transpose().solveInPlace(ys);
   ys.noalias() += Q_.topLeftCorner(n, q).transpose() * v_.head(n);
@@ -388,6 +466,26 @@ void ActiveSetSolver::computePrimal(const double* /*g*/) {
   // x = -L⁻ᵀ (v + Q R y)
   const int n = n_;
   const int q = q_;
+  if (tiny_) {
+    const int ldr = static_cast<int>(R_.outerStride());
+    double* t = coef_.data();
+    for (int k = 0; k < q; ++k) {  // t = R y
+      double s = 0.0;
+      for (int j = k; j < q; ++j) s += R_.data()[j * ldr + k] * y_[j];
+      t[k] = s;
+    }
+    double* w = work_n_.data();
+    for (int i = 0; i < n; ++i) w[i] = v_[i];
+    tinyMulAdd(Q_.data(), static_cast<int>(Q_.outerStride()), n, q, t, 1.0, w);
+    const int ldl = static_cast<int>(Linv_.outerStride());
+    for (int j = 0; j < n; ++j) {  // x = -L⁻ᵀ w: column j of L⁻¹ below the diagonal
+      const double* c = Linv_.data() + j * ldl;
+      double s = 0.0;
+      for (int i = j; i < n; ++i) s += c[i] * w[i];
+      x_[j] = -s;
+    }
+    return;
+  }
   auto t = coef_.head(q);
   t.noalias() = R_.topLeftCorner(q, q).triangularView<Eigen::Upper>() * y_.head(q);
   auto w = work_n_.head(n);
@@ -455,12 +553,10 @@ inline bool ActiveSetSolver::prepareRow(const QpView& p, int i, double nr2) {
 
 bool ActiveSetSolver::prepareRows(const QpView& p) {
   if (rows_ready_) return true;
+  if (tiny_) return prepareRowsTiny(p);
   for (int i = 0; i < p.m; ++i) {
     const double* a = p.A + static_cast<std::ptrdiff_t>(i) * p.n;
     if (!prepareRow(p, i, dotN(a, a, p.n))) return false;
-    if (tiny_) {
-      for (int j = 0; j < p.n; ++j) acol_[j * p.m + i] = a[j] * row_scale_[i];
-    }
   }
   rows_ready_ = true;
   return true;
@@ -480,6 +576,56 @@ const double* ActiveSetSolver::tinyRowValues(const QpView& p) {
     for (int i = 0; i < m; ++i) value[i] += col[i] * xj;
   }
   return value;
+}
+
+bool ActiveSetSolver::prepareRowsTiny(const QpView& p) {
+  // As prepareRow for every row, in loops over rows that vectorise: the column-major copy of A,
+  // the squared norms, scales and scaled bounds; rows with a zero or non-finite norm then go
+  // through prepareRow (which reports them).
+  const int n = p.n;
+  const int m = p.m;
+  const double tol = settings_.primal_tolerance;
+  double* acol = acol_.data();
+  double* nr2 = gap_.data();  // scratch: the tiny scan keeps no slack bounds
+  for (int j = 0; j < n; ++j) {
+    double* col = acol + j * m;
+    for (int i = 0; i < m; ++i) col[i] = p.A[i * n + j];
+  }
+  for (int i = 0; i < m; ++i) nr2[i] = acol[i] * acol[i];
+  for (int j = 1; j < n; ++j) {
+    const double* col = acol + j * m;
+    for (int i = 0; i < m; ++i) nr2[i] += col[i] * col[i];
+  }
+  double* scale = row_scale_.data();
+  double* lo_s = lo_s_.data();
+  double* hi_s = hi_s_.data();
+  double* lo_t = lo_t_.data();
+  double* hi_t = hi_t_.data();
+  bool odd = false;
+  for (int i = 0; i < m; ++i) {
+    const double sc = 1.0 / std::sqrt(nr2[i]);
+    const double lo = p.lbA[i];
+    const double hi = p.ubA[i];
+    const double ls = lo > -kInfinity ? lo * sc : -kInf;
+    const double hs = hi < kInfinity ? hi * sc : kInf;
+    scale[i] = sc;
+    lo_s[i] = ls;
+    hi_s[i] = hs;
+    lo_t[i] = ls - tol * std::max(1.0, std::abs(ls));
+    hi_t[i] = hs + tol * std::max(1.0, std::abs(hs));
+    odd |= !(nr2[i] > 0.0 && nr2[i] < kInf);
+  }
+  if (odd) {
+    for (int i = 0; i < m; ++i) {
+      if (!(nr2[i] > 0.0 && nr2[i] < kInf) && !prepareRow(p, i, nr2[i])) return false;
+    }
+  }
+  for (int j = 0; j < n; ++j) {
+    double* col = acol + j * m;
+    for (int i = 0; i < m; ++i) col[i] *= scale[i];
+  }
+  rows_ready_ = true;
+  return true;
 }
 
 int ActiveSetSolver::mostViolated(const QpView& p, bool bland, ConstraintSide& side,

@@ -100,6 +100,7 @@ class ActiveSetSolver {
   // a zero row whose bounds exclude 0), recorded in bad_row_.
   bool prepareRow(const QpView& p, int i, double norm2);
   bool prepareRows(const QpView& p);  // every row, unless the first scan has done it
+  bool prepareRowsTiny(const QpView& p);  // the same for tiny_, and the column-major copy
   bool rowIsZero(const QpView& p, int row) const;
   const double* tinyRowValues(const QpView& p);  // scaled A·x into ax_ (tiny_ only)
   // Most violated inactive constraint (scaled); returns index or -1 and its side and violation.
