@@ -394,7 +394,8 @@ void ActiveSetSolver::removeActive(int k) {
   for (int c = k; c < q - 1; ++c) {
     const double a = R_(c, c);
     const double b = R_(c + 1, c);
-    const double h = std::hypot(a, b);
+    // |a|, |b| are norms of mapped normals, far from overflow: no need for std::hypot's care.
+    const double h = std::sqrt(a * a + b * b);
     if (h == 0.0) continue;
     const double cs = a / h;
     const double sn = b / h;
@@ -578,13 +579,46 @@ const double* ActiveSetSolver::tinyRowValues(const QpView& p) {
   return value;
 }
 
+bool ActiveSetSolver::scaleRows(const QpView& p, const double* nr2) {
+  // prepareRow for every row given its squared norm, in a loop without branches (it vectorises);
+  // rows with a zero or non-finite norm then go through prepareRow, which reports bad ones.
+  const int m = p.m;
+  double* scale = row_scale_.data();
+  double* lo_s = lo_s_.data();
+  double* hi_s = hi_s_.data();
+  bool odd = false;
+  for (int i = 0; i < m; ++i) {
+    const double sc = 1.0 / std::sqrt(nr2[i]);
+    const double lo = p.lbA[i];
+    const double hi = p.ubA[i];
+    scale[i] = sc;
+    lo_s[i] = lo > -kInfinity ? lo * sc : -kInf;
+    hi_s[i] = hi < kInfinity ? hi * sc : kInf;
+    odd |= !(nr2[i] > 0.0 && nr2[i] < kInf);
+  }
+  if (tiny_) {
+    const double tol = settings_.primal_tolerance;
+    double* lo_t = lo_t_.data();
+    double* hi_t = hi_t_.data();
+    for (int i = 0; i < m; ++i) {
+      lo_t[i] = lo_s[i] - tol * std::max(1.0, std::abs(lo_s[i]));
+      hi_t[i] = hi_s[i] + tol * std::max(1.0, std::abs(hi_s[i]));
+    }
+  }
+  if (odd) {
+    for (int i = 0; i < m; ++i) {
+      if (!(nr2[i] > 0.0 && nr2[i] < kInf) && !prepareRow(p, i, nr2[i])) return false;
+    }
+  }
+  return true;
+}
+
 bool ActiveSetSolver::prepareRowsTiny(const QpView& p) {
   // As prepareRow for every row, in loops over rows that vectorise: the column-major copy of A,
   // the squared norms, scales and scaled bounds; rows with a zero or non-finite norm then go
   // through prepareRow (which reports them).
   const int n = p.n;
   const int m = p.m;
-  const double tol = settings_.primal_tolerance;
   double* acol = acol_.data();
   double* nr2 = gap_.data();  // scratch: the tiny scan keeps no slack bounds
   for (int j = 0; j < n; ++j) {
@@ -596,30 +630,8 @@ bool ActiveSetSolver::prepareRowsTiny(const QpView& p) {
     const double* col = acol + j * m;
     for (int i = 0; i < m; ++i) nr2[i] += col[i] * col[i];
   }
-  double* scale = row_scale_.data();
-  double* lo_s = lo_s_.data();
-  double* hi_s = hi_s_.data();
-  double* lo_t = lo_t_.data();
-  double* hi_t = hi_t_.data();
-  bool odd = false;
-  for (int i = 0; i < m; ++i) {
-    const double sc = 1.0 / std::sqrt(nr2[i]);
-    const double lo = p.lbA[i];
-    const double hi = p.ubA[i];
-    const double ls = lo > -kInfinity ? lo * sc : -kInf;
-    const double hs = hi < kInfinity ? hi * sc : kInf;
-    scale[i] = sc;
-    lo_s[i] = ls;
-    hi_s[i] = hs;
-    lo_t[i] = ls - tol * std::max(1.0, std::abs(ls));
-    hi_t[i] = hs + tol * std::max(1.0, std::abs(hs));
-    odd |= !(nr2[i] > 0.0 && nr2[i] < kInf);
-  }
-  if (odd) {
-    for (int i = 0; i < m; ++i) {
-      if (!(nr2[i] > 0.0 && nr2[i] < kInf) && !prepareRow(p, i, nr2[i])) return false;
-    }
-  }
+  if (!scaleRows(p, nr2)) return false;
+  const double* scale = row_scale_.data();
   for (int j = 0; j < n; ++j) {
     double* col = acol + j * m;
     for (int i = 0; i < m; ++i) col[i] *= scale[i];
@@ -665,22 +677,26 @@ int ActiveSetSolver::mostViolated(const QpView& p, bool bland, ConstraintSide& s
     const double* hi_s = hi_s_.data();
     const double* lo_t = lo_t_.data();
     const double* hi_t = hi_t_.data();
-    // Selection without data-dependent branches (which rows are violated changes every
-    // iteration): violated beyond the tolerance (value outside [lo_t, hi_t]), inactive, and more
-    // violated than the best so far.
-    const ConstraintSide* row_side = side_of + n;
-    int row_best = -1;
-    double row_v = bland && best >= 0 ? kInf : best_v;
+    // Violation beyond the tolerance (value outside [lo_t, hi_t]) or 0, in a loop without
+    // branches (it vectorises); then the largest among inactive rows.
+    double* score = gap_.data();  // the tiny scan keeps no slack bounds
     for (int i = 0; i < m; ++i) {
       const double val = value[i];
       const double lv = lo_s[i] - val;
       const double hv = val - hi_s[i];
       const double v = lv > hv ? lv : hv;
-      const bool better = ((val < lo_t[i]) | (val > hi_t[i])) & (v > row_v) &
-                          (row_side[i] == ConstraintSide::kInactive);
-      row_v = better ? v : row_v;
-      row_best = better ? i : row_best;
-      if (bland && row_best >= 0) break;  // Bland's rule: the first violated row
+      const bool violated = (val < lo_t[i]) | (val > hi_t[i]);
+      score[i] = violated ? v : 0.0;
+    }
+    const ConstraintSide* row_side = side_of + n;
+    int row_best = -1;
+    double row_v = bland && best >= 0 ? kInf : best_v;
+    for (int i = 0; i < m; ++i) {
+      if (score[i] > row_v && row_side[i] == ConstraintSide::kInactive) {
+        row_v = score[i];
+        row_best = i;
+        if (bland) break;  // Bland's rule: the first violated row
+      }
     }
     if (row_best >= 0) {
       take(n + row_best, row_v,
@@ -696,19 +712,27 @@ int ActiveSetSolver::mostViolated(const QpView& p, bool bland, ConstraintSide& s
       d = (x_.head(n) - x_ref_.head(n)).norm();
     }
     const bool prepare = !rows_ready_;  // first pass of a solve: norms fused with the products
+    if (prepare) {
+      // One pass over A for every row's aᵀx and ‖a‖² (into ax_ and gap_), then the scales and
+      // scaled bounds in a loop that vectorises; bad rows end the solve (bad_row_).
+      for (int i = 0; i < m; ++i) {
+        ax_[i] = dotAndNorm2(p.A + static_cast<std::ptrdiff_t>(i) * n, x, n, gap_[i]);
+      }
+      if (!scaleRows(p, gap_.data())) return -1;
+      rows_ready_ = true;
+    }
     int evaluated = 0;
     for (int i = 0; i < m; ++i) {
-      const double* a = p.A + static_cast<std::ptrdiff_t>(i) * n;
+      if (side_of[n + i] != ConstraintSide::kInactive) {
+        gap_[i] = -kInf;  // working-set rows keep no slack bound
+        continue;
+      }
       double value;
-      if (prepare) {  // bad_row_ says what was wrong
-        double nr2;
-        value = dotAndNorm2(a, x, n, nr2);
-        if (!prepareRow(p, i, nr2)) return -1;
-        if (side_of[n + i] != ConstraintSide::kInactive) continue;
+      if (prepare) {
+        value = ax_[i];
       } else {
-        if (side_of[n + i] != ConstraintSide::kInactive) continue;
         if (!full && gap_[i] > d) continue;  // its slack is positive: no product needed
-        value = dotN(a, x, n);
+        value = dotN(p.A + static_cast<std::ptrdiff_t>(i) * n, x, n);
       }
       ++evaluated;
       value *= row_scale_[i];
@@ -725,7 +749,6 @@ int ActiveSetSolver::mostViolated(const QpView& p, bool bland, ConstraintSide& s
         take(n + i, -hi_gap, ConstraintSide::kUpper, p.lbA[i], p.ubA[i]);
       }
     }
-    if (prepare) rows_ready_ = true;
     gaps_valid_ = true;
     // After a full pass the gaps are fresh. When a screened pass had to evaluate many rows (x
     // moved far from x_ref_), re-base next time so that the bound tightens again.

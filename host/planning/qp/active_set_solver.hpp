@@ -101,6 +101,7 @@ class ActiveSetSolver {
   bool prepareRow(const QpView& p, int i, double norm2);
   bool prepareRows(const QpView& p);  // every row, unless the first scan has done it
   bool prepareRowsTiny(const QpView& p);  // the same for tiny_, and the column-major copy
+  bool scaleRows(const QpView& p, const double* norm2);  // prepareRow for all rows, vectorised
   bool rowIsZero(const QpView& p, int row) const;
   const double* tinyRowValues(const QpView& p);  // scaled A·x into ax_ (tiny_ only)
   // Most violated inactive constraint (scaled); returns index or -1 and its side and violation.
