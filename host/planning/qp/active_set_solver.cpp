@@ -816,7 +816,9 @@ void ActiveSetSolver::reuseWorkingSet(const QpView& p) {
         keep = hi < kInfinity;
       if (keep && c.index >= n) {
         // An unchanged row is not zero (zero rows never enter the working set).
-        if (A.row(c.index - n).transpose() != row_copy_.col(k).head(n)) {
+        // Bitwise (memcmp vectorises and stops early): -0 vs 0 counts as changed, harmlessly.
+        if (std::memcmp(A.row(c.index - n).data(), row_copy_.col(k).data(),
+                        sizeof(double) * static_cast<std::size_t>(n)) != 0) {
           keep = false;
           changed = c.side != ConstraintSide::kEquality && !rowIsZero(p, c.index - n);
         }
