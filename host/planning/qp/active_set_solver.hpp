@@ -99,7 +99,7 @@ class ActiveSetSolver {
   // Norm and scaled bounds of row i (and its NaN/inf check). False for a bad row (non-finite, or
   // a zero row whose bounds exclude 0), recorded in bad_row_.
   bool prepareRow(const QpView& p, int i, double norm2);
-  bool prepareRows(const QpView& p);  // every row, unless the first scan has done it
+  bool prepareRows(const QpView& p);      // every row, unless the first scan has done it
   bool prepareRowsTiny(const QpView& p);  // the same for tiny_, and the column-major copy
   bool scaleRows(const QpView& p, const double* norm2);  // prepareRow for all rows, vectorised
   bool rowIsZero(const QpView& p, int row) const;
@@ -131,16 +131,16 @@ class ActiveSetSolver {
   // least gap_[i] - ‖x - x_ref_‖ (|aᵀΔx| ≤ ‖a‖‖Δx‖), so rows with gap_[i] > ‖x - x_ref_‖
   // need no product. -inf forces an evaluation (rows just dropped from the working set).
   Eigen::VectorXd gap_, x_ref_;
-  bool scan_full_ = true;   // next scan evaluates every row and re-bases x_ref_
+  bool scan_full_ = true;  // next scan evaluates every row and re-bases x_ref_
   // At most kTinyVariables variables: the scan evaluates every row from acol_ (column-major copy
   // of the scaled rows, m·n) instead of screening; gap_ then holds scores, not slack bounds.
   static constexpr int kTinyVariables = 8;
   bool tiny_ = false;
   Eigen::VectorXd acol_;
   Eigen::VectorXd lo_t_, hi_t_;  // tiny_: lo_s_, hi_s_ moved out by the tolerance
-  bool gaps_valid_ = false;  // gap_ and x_ref_ belong to the current problem data
-  bool rows_ready_ = false;  // row_scale_, lo_s_, hi_s_ computed for the current problem
-  int bad_row_ = -1;         // set by prepareRow
+  bool gaps_valid_ = false;      // gap_ and x_ref_ belong to the current problem data
+  bool rows_ready_ = false;      // row_scale_, lo_s_, hi_s_ computed for the current problem
+  int bad_row_ = -1;             // set by prepareRow
   bool bad_row_infeasible_ = false;
   Eigen::MatrixXd row_copy_;  // column k: the A row of working-set entry k (rows only)
   Eigen::VectorXd raw_row_;   // the A row last mapped by mapNormal

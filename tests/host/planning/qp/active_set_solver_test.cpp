@@ -241,6 +241,60 @@ TEST(ActiveSetSolver, EmptyIntervalIsInfeasibleAndNaNIsInvalid) {
   EXPECT_EQ(s.solve(p.view()).status, QpStatus::kInvalidInput);
 }
 
+// Solvers with capacity ≤ 8 variables take the tiny path (column-major scan, plain-loop
+// kernels); larger capacities the general one (slack-screened scan, Eigen kernels). Same answers.
+TEST(ActiveSetSolver, TinyAndGeneralPathsAgree) {
+  std::mt19937 rng(21);
+  std::vector<QpProblem> problems;
+  for (int i = 0; i < 40; ++i) problems.push_back(test::makePlaneShapedQp(10, rng));
+  for (int i = 0; i < 40; ++i) {
+    problems.push_back(
+        test::makeKnownSolutionQp({.n = 5, .m = 41, .active_rows = 3, .active_bounds = 1}, rng)
+            .problem);
+  }
+  ActiveSetSolver tiny(5, 41);
+  ActiveSetSolver general(9, 41);
+  for (std::size_t i = 0; i < problems.size(); ++i) {
+    const QpProblem& p = problems[i];
+    const QpResult a = tiny.solve(p.view());
+    const QpResult b = general.solve(p.view());
+    ASSERT_EQ(a.status, QpStatus::kOptimal) << "problem " << i;
+    ASSERT_EQ(b.status, QpStatus::kOptimal) << "problem " << i;
+    EXPECT_LT((tiny.x() - general.x()).lpNorm<Eigen::Infinity>(), 1e-9) << "problem " << i;
+    EXPECT_EQ(a.active_count, b.active_count) << "problem " << i;
+    EXPECT_LE(kktOf(tiny, p).max(), 1e-8) << "problem " << i;
+    EXPECT_LE(a.max_violation, 10 * tiny.settings().primal_tolerance);
+  }
+}
+
+// A bad row is found in the first scan (fused with the first A·x) on both paths; the working set
+// that may hold its normal is not reused.
+TEST(ActiveSetSolver, BadRowsAreReportedOnBothPaths) {
+  for (const int capacity : {3, 12}) {
+    QpProblem p = QpProblem::unconstrained(3, 4);
+    p.g << -1, -2, -3;
+    p.A << 1, 0, 0, 0, 1, 1, 1, 1, 1, 0, 0, 0;
+    p.lbA << -1, -1, 0.5, -1;
+    p.ubA << 1, 1, 0.5, 1;  // row 2 is an equality: in the working set before the first scan
+    ActiveSetSolver s(capacity, 4);
+    ASSERT_EQ(s.solve(p.view()).status, QpStatus::kOptimal) << capacity;
+    p.A(2, 1) = std::numeric_limits<double>::quiet_NaN();
+    QpResult r = s.solve(p.view(), WarmStart::kPrevious);
+    EXPECT_EQ(r.status, QpStatus::kInvalidInput) << capacity;
+    EXPECT_EQ(r.violated_constraint, 3 + 2) << capacity;
+    p.A(2, 1) = 1;
+    p.lbA[3] = 0.25;  // row 3 is zero: 0 ≥ 0.25 cannot hold
+    r = s.solve(p.view(), WarmStart::kPrevious);
+    EXPECT_EQ(r.status, QpStatus::kInfeasible) << capacity;
+    EXPECT_EQ(r.violated_constraint, 3 + 3) << capacity;
+    p.lbA[3] = -1;
+    r = s.solve(p.view(), WarmStart::kPrevious);
+    ASSERT_EQ(r.status, QpStatus::kOptimal) << capacity;
+    EXPECT_LE(kktOf(s, p).max(), 1e-9) << capacity;
+    EXPECT_NEAR(s.x().sum(), 0.5, 1e-12) << capacity;  // the equality row holds
+  }
+}
+
 TEST(ActiveSetSolver, CapacityIsChecked) {
   QpProblem p = QpProblem::unconstrained(5, 3);
   ActiveSetSolver s(4, 3);
