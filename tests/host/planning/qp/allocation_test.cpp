@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <random>
+#include <vector>
 
 #include "planning/qp/active_set_solver.hpp"
 #include "support/allocation_counter.hpp"
@@ -35,6 +36,11 @@ TEST(ActiveSetSolverAllocations, NoneInsideSolve) {
   infeasible.A << 1, 1;
   infeasible.lbA << 3;
   ActiveSetSolver small(20, 60);
+  // The tiny path (≤ 8 variables: the plane QPs), cold and warm.
+  std::vector<QpProblem> planes;
+  for (int i = 0; i < 8; ++i) planes.push_back(test::makePlaneShapedQp(10, rng));
+  ActiveSetSolver plane(5, planes[0].m());
+  ASSERT_EQ(plane.factorizeHessian(planes[0].H.data(), 5), QpStatus::kOptimal);
 
   ASSERT_EQ(solver.factorizeHessian(problems[0].H.data(), n), QpStatus::kOptimal);
   test::ScopedAllocationCounter counter;
@@ -48,11 +54,19 @@ TEST(ActiveSetSolverAllocations, NoneInsideSolve) {
     optimal += solver.solve(v, active).status == QpStatus::kOptimal;
   }
   optimal += small.solve(known.problem.view()).status == QpStatus::kOptimal;  // with H
+  int plane_optimal = 0;
+  for (std::size_t i = 0; i < planes.size(); ++i) {
+    QpView v = planes[i].view();
+    v.H = nullptr;
+    plane_optimal += plane.solve(v, i % 2 ? WarmStart::kPrevious : WarmStart::kCold).status ==
+                     QpStatus::kOptimal;
+  }
   EXPECT_EQ(small.solve(infeasible.view()).status, QpStatus::kInfeasible);
   const auto c = counter.count();
   EXPECT_EQ(c.allocations, 0u) << c.bytes << " bytes";
   EXPECT_EQ(c.deallocations, 0u);
   EXPECT_GT(optimal, 15);
+  EXPECT_EQ(plane_optimal, 8);
 }
 
 }  // namespace
