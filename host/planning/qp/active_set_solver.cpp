@@ -26,18 +26,10 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 // aᵀb, and aᵀb with aᵀa in one pass over a. The scans call these once per row: Eigen's
 // reduction keeps one or two accumulators (latency-bound, about 3× slower than a product over many
 // rows at n = 140); four independent 4-wide accumulators hide the FMA latency. Tiny sizes (the
-// plane QP: n = 5) as plain loops.
+// plane QP: n = 5) as plain loops. Vec4 is a GCC/Clang vector extension: 4 doubles (AVX2 with
+// x86-64-v3, two SSE/NEON registers elsewhere), kept inside these functions: passing it by value
+// would change the ABI between -march settings (-Wpsabi).
 typedef double Vec4 __attribute__((vector_size(32)));
-
-inline Vec4 load4(const double* p) {
-  Vec4 v;
-  std::memcpy(&v, p, sizeof v);
-  return v;
-}
-
-inline double sum4(Vec4 v) {
-  return (v[0] + v[1]) + (v[2] + v[3]);
-}
 
 inline double dotN(const double* a, const double* b, int n) {
   if (n < 16) {
@@ -46,15 +38,29 @@ inline double dotN(const double* a, const double* b, int n) {
     return s;
   }
   Vec4 s0 = {}, s1 = {}, s2 = {}, s3 = {};
+  Vec4 a0, a1, a2, a3, b0, b1, b2, b3;
   int j = 0;
   for (; j + 16 <= n; j += 16) {
-    s0 += load4(a + j) * load4(b + j);
-    s1 += load4(a + j + 4) * load4(b + j + 4);
-    s2 += load4(a + j + 8) * load4(b + j + 8);
-    s3 += load4(a + j + 12) * load4(b + j + 12);
+    std::memcpy(&a0, a + j, sizeof a0);
+    std::memcpy(&a1, a + j + 4, sizeof a1);
+    std::memcpy(&a2, a + j + 8, sizeof a2);
+    std::memcpy(&a3, a + j + 12, sizeof a3);
+    std::memcpy(&b0, b + j, sizeof b0);
+    std::memcpy(&b1, b + j + 4, sizeof b1);
+    std::memcpy(&b2, b + j + 8, sizeof b2);
+    std::memcpy(&b3, b + j + 12, sizeof b3);
+    s0 += a0 * b0;
+    s1 += a1 * b1;
+    s2 += a2 * b2;
+    s3 += a3 * b3;
   }
-  for (; j + 4 <= n; j += 4) s0 += load4(a + j) * load4(b + j);
-  double s = sum4((s0 + s1) + (s2 + s3));
+  for (; j + 4 <= n; j += 4) {
+    std::memcpy(&a0, a + j, sizeof a0);
+    std::memcpy(&b0, b + j, sizeof b0);
+    s0 += a0 * b0;
+  }
+  const Vec4 t = (s0 + s1) + (s2 + s3);
+  double s = (t[0] + t[1]) + (t[2] + t[3]);
   for (; j < n; ++j) s += a[j] * b[j];
   return s;
 }
@@ -71,20 +77,28 @@ inline double dotAndNorm2(const double* a, const double* b, int n, double& aa) {
     return s;
   }
   Vec4 s0 = {}, s1 = {}, q0 = {}, q1 = {};
+  Vec4 a0, a1, b0, b1;
   int j = 0;
   for (; j + 8 <= n; j += 8) {
-    const Vec4 a0 = load4(a + j), a1 = load4(a + j + 4);
-    s0 += a0 * load4(b + j);
-    s1 += a1 * load4(b + j + 4);
+    std::memcpy(&a0, a + j, sizeof a0);
+    std::memcpy(&a1, a + j + 4, sizeof a1);
+    std::memcpy(&b0, b + j, sizeof b0);
+    std::memcpy(&b1, b + j + 4, sizeof b1);
+    s0 += a0 * b0;
+    s1 += a1 * b1;
     q0 += a0 * a0;
     q1 += a1 * a1;
   }
   for (; j + 4 <= n; j += 4) {
-    const Vec4 a0 = load4(a + j);
-    s0 += a0 * load4(b + j);
+    std::memcpy(&a0, a + j, sizeof a0);
+    std::memcpy(&b0, b + j, sizeof b0);
+    s0 += a0 * b0;
     q0 += a0 * a0;
   }
-  double s = sum4(s0 + s1), q = sum4(q0 + q1);
+  const Vec4 ts = s0 + s1;
+  const Vec4 tq = q0 + q1;
+  double s = (ts[0] + ts[1]) + (ts[2] + ts[3]);
+  double q = (tq[0] + tq[1]) + (tq[2] + tq[3]);
   for (; j < n; ++j) {
     s += a[j] * b[j];
     q += a[j] * a[j];
