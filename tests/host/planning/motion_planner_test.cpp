@@ -133,11 +133,8 @@ TEST_F(MotionPlannerTest, PlansKeepRobotVerticesBeyondThePlanesByDsafe) {
         for (int i = 0; i < v.count; ++i) {
           // At least the relaxed floor (3 cm); the linearisation error of Algorithm 1 is a few mm
           // on the first steps (what is executed before the next plan) and grows along the horizon.
-          // 2.5 cm, not 2: on this scenario the far steps sit at 2.1-2.3 cm, and which side of 2 cm
-          // they fall on flips with 1e-13 relative changes of the plane QPs' data (rounding of the
-          // QP solver; checked on the qp branch by scaling g by 1 + 1e-13).
           const double floor = std::min(bounds_.d_safe, 0.03);
-          const double tolerance = k <= 2 ? 0.005 : 0.025;
+          const double tolerance = k <= 2 ? 0.005 : 0.02;
           EXPECT_GE(pl.a.dot(v.position[i]) - pl.b - v.radius[i], floor - tolerance)
               << "cycle " << c << " step " << k << " vertex " << i;
           ++checked;
