@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <limits>
 
 namespace hri::qp {
@@ -19,6 +20,130 @@ bool boundsEqual(double lo, double hi) {
 
 using RowMap = Eigen::Map<const RowMatrixXd>;
 using VecMap = Eigen::Map<const Eigen::VectorXd>;
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+// aᵀb, and aᵀb with aᵀa in one pass over a. The scans call these once per row: Eigen's
+// reduction keeps one or two accumulators (latency-bound, about 3× slower than a product over many
+// rows at n = 140); four independent 4-wide accumulators hide the FMA latency. Tiny sizes (the
+// plane QP: n = 5) as plain loops. Vec4 is a GCC/Clang vector extension: 4 doubles (AVX2 with
+// x86-64-v3, two SSE/NEON registers elsewhere), kept inside these functions: passing it by value
+// would change the ABI between -march settings (-Wpsabi).
+typedef double Vec4 __attribute__((vector_size(32)));
+
+inline double dotN(const double* a, const double* b, int n) {
+  if (n < 16) {
+    double s = 0.0;
+    for (int j = 0; j < n; ++j) s += a[j] * b[j];
+    return s;
+  }
+  Vec4 s0 = {}, s1 = {}, s2 = {}, s3 = {};
+  Vec4 a0, a1, a2, a3, b0, b1, b2, b3;
+  int j = 0;
+  for (; j + 16 <= n; j += 16) {
+    std::memcpy(&a0, a + j, sizeof a0);
+    std::memcpy(&a1, a + j + 4, sizeof a1);
+    std::memcpy(&a2, a + j + 8, sizeof a2);
+    std::memcpy(&a3, a + j + 12, sizeof a3);
+    std::memcpy(&b0, b + j, sizeof b0);
+    std::memcpy(&b1, b + j + 4, sizeof b1);
+    std::memcpy(&b2, b + j + 8, sizeof b2);
+    std::memcpy(&b3, b + j + 12, sizeof b3);
+    s0 += a0 * b0;
+    s1 += a1 * b1;
+    s2 += a2 * b2;
+    s3 += a3 * b3;
+  }
+  for (; j + 4 <= n; j += 4) {
+    std::memcpy(&a0, a + j, sizeof a0);
+    std::memcpy(&b0, b + j, sizeof b0);
+    s0 += a0 * b0;
+  }
+  const Vec4 t = (s0 + s1) + (s2 + s3);
+  double s = (t[0] + t[1]) + (t[2] + t[3]);
+  for (; j < n; ++j) s += a[j] * b[j];
+  return s;
+}
+
+// Returns aᵀb and stores aᵀa.
+inline double dotAndNorm2(const double* a, const double* b, int n, double& aa) {
+  if (n < 16) {
+    double s = 0.0, q = 0.0;
+    for (int j = 0; j < n; ++j) {
+      s += a[j] * b[j];
+      q += a[j] * a[j];
+    }
+    aa = q;
+    return s;
+  }
+  Vec4 s0 = {}, s1 = {}, q0 = {}, q1 = {};
+  Vec4 a0, a1, b0, b1;
+  int j = 0;
+  for (; j + 8 <= n; j += 8) {
+    std::memcpy(&a0, a + j, sizeof a0);
+    std::memcpy(&a1, a + j + 4, sizeof a1);
+    std::memcpy(&b0, b + j, sizeof b0);
+    std::memcpy(&b1, b + j + 4, sizeof b1);
+    s0 += a0 * b0;
+    s1 += a1 * b1;
+    q0 += a0 * a0;
+    q1 += a1 * a1;
+  }
+  for (; j + 4 <= n; j += 4) {
+    std::memcpy(&a0, a + j, sizeof a0);
+    std::memcpy(&b0, b + j, sizeof b0);
+    s0 += a0 * b0;
+    q0 += a0 * a0;
+  }
+  const Vec4 ts = s0 + s1;
+  const Vec4 tq = q0 + q1;
+  double s = (ts[0] + ts[1]) + (ts[2] + ts[3]);
+  double q = (tq[0] + tq[1]) + (tq[2] + tq[3]);
+  for (; j < n; ++j) {
+    s += a[j] * b[j];
+    q += a[j] * a[j];
+  }
+  aa = q;
+  return s;
+}
+
+// Tiny sizes (n ≤ 8, the plane QP): plain loops on the column-major workspace (leading dimension
+// ld). Eigen's dynamic-size kernels cost more in call and blocking overhead than the arithmetic.
+// out = Qᵀw (Q: n × q)
+inline void tinyMulT(const double* Q, int ld, int n, int q, const double* w, double* out) {
+  for (int k = 0; k < q; ++k) {
+    const double* c = Q + k * ld;
+    double s = 0.0;
+    for (int i = 0; i < n; ++i) s += c[i] * w[i];
+    out[k] = s;
+  }
+}
+// w += sign·Q r
+inline void tinyMulAdd(const double* Q, int ld, int n, int q, const double* r, double sign,
+                       double* w) {
+  for (int k = 0; k < q; ++k) {
+    const double* c = Q + k * ld;
+    const double rk = sign * r[k];
+    for (int i = 0; i < n; ++i) w[i] += c[i] * rk;
+  }
+}
+// b ← R⁻¹b, R upper triangular q × q
+inline void tinyUpperSolve(const double* R, int ld, int q, double* b) {
+  for (int k = q - 1; k >= 0; --k) {
+    double s = b[k];
+    for (int j = k + 1; j < q; ++j) s -= R[j * ld + k] * b[j];
+    b[k] = s / R[k * ld + k];
+  }
+}
+// b ← R⁻ᵀb
+inline void tinyUpperTSolve(const double* R, int ld, int q, double* b) {
+  for (int k = 0; k < q; ++k) {
+    const double* c = R + k * ld;
+    double s = b[k];
+    for (int j = 0; j < k; ++j) s -= c[j] * b[j];
+    b[k] = s / c[k];
+  }
+}
 
 }  // namespace
 
@@ -61,6 +186,16 @@ ActiveSetSolver::ActiveSetSolver(int max_variables, int max_rows, QpSettings set
       work_n2_(nmax_),
       g_prox_(nmax_),
       x_prev_(nmax_),
+      lo_s_(std::max(1, mmax_)),
+      hi_s_(std::max(1, mmax_)),
+      blo_(nmax_),
+      bhi_(nmax_),
+      gap_(std::max(1, mmax_)),
+      x_ref_(nmax_),
+      tiny_(nmax_ <= kTinyVariables),
+      acol_(tiny_ ? nmax_ * std::max(1, mmax_) : 0),
+      lo_t_(tiny_ ? std::max(1, mmax_) : 0),
+      hi_t_(tiny_ ? std::max(1, mmax_) : 0),
       row_copy_(nmax_, nmax_),
       raw_row_(nmax_),
       active_(nmax_),
@@ -180,11 +315,30 @@ void ActiveSetSolver::mapNormal(const QpView& p, int idx) {
     raw_is_row_ = false;
     return;
   }
-  RowMap A(p.A, p.m, n);
-  raw_row_.head(n) = A.row(idx - n).transpose();
+  const double* a = p.A + static_cast<std::ptrdiff_t>(idx - n) * n;
+  raw_row_.head(n) = VecMap(a, n);
   raw_is_row_ = true;
-  mapped_.head(n).noalias() =
-      Linv_.topLeftCorner(n, n).triangularView<Eigen::Lower>() * A.row(idx - n).transpose();
+  // L⁻¹ is lower triangular: entries of a before its first nonzero leave the head of L⁻¹a zero,
+  // entries after its last nonzero drop columns. MPC rows of step k only involve u_0..u_{k-1}.
+  if (tiny_) {  // mapped = L⁻¹a, column by column of L⁻¹
+    const int ldl = static_cast<int>(Linv_.outerStride());
+    double* out = mapped_.data();
+    for (int i = 0; i < n; ++i) out[i] = 0.0;
+    for (int j = 0; j < n; ++j) {
+      const double* c = Linv_.data() + j * ldl;
+      for (int i = j; i < n; ++i) out[i] += c[i] * a[j];
+    }
+    return;
+  }
+  int first = 0, last = n - 1;
+  while (first < n && a[first] == 0.0) ++first;
+  while (last > first && a[last] == 0.0) --last;
+  mapped_.head(first).setZero();
+  if (first == n) return;
+  const int len = last - first + 1;
+  mapped_.segment(first, n - first).noalias() =
+      Linv_.block(first, first, n - first, len).triangularView<Eigen::Lower>() *
+      VecMap(a + first, len);
 }
 
 bool ActiveSetSolver::appendActive(int idx, ConstraintSide side, double y0) {
@@ -193,28 +347,49 @@ bool ActiveSetSolver::appendActive(int idx, ConstraintSide side, double y0) {
   auto Qq = Q_.topLeftCorner(n, q);
   auto r = rhs_.head(q);
   auto w = work_n_.head(n);
-  const double norm_m = mapped_.head(n).norm();
+  const double norm_m = std::sqrt(dotN(mapped_.data(), mapped_.data(), n));
   // Classical Gram-Schmidt with one conditional re-orthogonalisation ("twice is enough").
-  r.noalias() = Qq.transpose() * mapped_.head(n);
-  w = mapped_.head(n);
-  w.noalias() -= Qq * r;
-  double norm_w = w.norm();
-  if (norm_w < 0.7 * norm_m) {
-    auto r2 = coef_.head(q);
-    r2.noalias() = Qq.transpose() * w;
-    w.noalias() -= Qq * r2;
-    r += r2;
+  double norm_w;
+  if (tiny_) {
+    const int ld = static_cast<int>(Q_.outerStride());
+    tinyMulT(Q_.data(), ld, n, q, mapped_.data(), r.data());
+    w = mapped_.head(n);
+    tinyMulAdd(Q_.data(), ld, n, q, r.data(), -1.0, w.data());
+    norm_w = std::sqrt(dotN(w.data(), w.data(), n));
+    if (norm_w < 0.7 * norm_m) {
+      double* r2 = coef_.data();
+      tinyMulT(Q_.data(), ld, n, q, w.data(), r2);
+      tinyMulAdd(Q_.data(), ld, n, q, r2, -1.0, w.data());
+      for (int k = 0; k < q; ++k) r[k] += r2[k];
+      norm_w = std::sqrt(dotN(w.data(), w.data(), n));
+    }
+  } else {
+    r.noalias() = Qq.transpose() * mapped_.head(n);
+    w = mapped_.head(n);
+    w.noalias() -= Qq * r;
     norm_w = w.norm();
+    if (norm_w < 0.7 * norm_m) {
+      auto r2 = coef_.head(q);
+      r2.noalias() = Qq.transpose() * w;
+      w.noalias() -= Qq * r2;
+      r += r2;
+      norm_w = w.norm();
+    }
   }
   if (q >= n || !(norm_w > settings_.dependency_tolerance * norm_m)) {
     // Dependent: coef_ = p with L⁻¹a ≈ M_W p = Q R p.
     coef_.head(q) = r;
-    R_.topLeftCorner(q, q).triangularView<Eigen::Upper>().solveInPlace(coef_.head(q));
+    if (tiny_) {
+      tinyUpperSolve(R_.data(), static_cast<int>(R_.outerStride()), q, coef_.data());
+    } else {
+      R_.topLeftCorner(q, q).triangularView<Eigen::Upper>().solveInPlace(coef_.head(q));
+    }
     return false;
   }
   Q_.col(q).head(n) = w / norm_w;
   R_.col(q).head(q) = r;
   R_(q, q) = norm_w;
+  if (idx >= n) gap_[idx - n] = -kInf;  // evaluated again once it leaves the working set
   active_[q] = {idx, side};
   y_[q] = y0;
   side_of_[idx] = side;
@@ -233,7 +408,8 @@ void ActiveSetSolver::removeActive(int k) {
   for (int c = k; c < q - 1; ++c) {
     const double a = R_(c, c);
     const double b = R_(c + 1, c);
-    const double h = std::hypot(a, b);
+    // |a|, |b| are norms of mapped normals, far from overflow: no need for std::hypot's care.
+    const double h = std::sqrt(a * a + b * b);
     if (h == 0.0) continue;
     const double cs = a / h;
     const double sn = b / h;
@@ -284,6 +460,16 @@ void ActiveSetSolver::computeDualCandidate(const QpView& p) {
         bound(p, c.index,
               c.side == ConstraintSide::kUpper ? ConstraintSide::kUpper : ConstraintSide::kLower);
   }
+  if (tiny_) {
+    const int ld = static_cast<int>(R_.outerStride());
+    tinyUpperTSolve(R_.data(), ld, q, ys.data());
+    double* t = coef_.data();
+    tinyMulT(Q_.data(), static_cast<int>(Q_.outerStride()), n, q, v_.data(), t);
+    for (int k = 0; k < q; ++k) ys[k] += t[k];
+    tinyUpperSolve(R_.data(), ld, q, ys.data());
+    ys = -ys;
+    return;
+  }
   auto Rq = R_.topLeftCorner(q, q);
   Rq.triangularView<Eigen::Upper>().transpose().solveInPlace(ys);
   ys.noalias() += Q_.topLeftCorner(n, q).transpose() * v_.head(n);
@@ -295,6 +481,26 @@ void ActiveSetSolver::computePrimal(const double* /*g*/) {
   // x = -L⁻ᵀ (v + Q R y)
   const int n = n_;
   const int q = q_;
+  if (tiny_) {
+    const int ldr = static_cast<int>(R_.outerStride());
+    double* t = coef_.data();
+    for (int k = 0; k < q; ++k) {  // t = R y
+      double s = 0.0;
+      for (int j = k; j < q; ++j) s += R_.data()[j * ldr + k] * y_[j];
+      t[k] = s;
+    }
+    double* w = work_n_.data();
+    for (int i = 0; i < n; ++i) w[i] = v_[i];
+    tinyMulAdd(Q_.data(), static_cast<int>(Q_.outerStride()), n, q, t, 1.0, w);
+    const int ldl = static_cast<int>(Linv_.outerStride());
+    for (int j = 0; j < n; ++j) {  // x = -L⁻ᵀ w: column j of L⁻¹ below the diagonal
+      const double* c = Linv_.data() + j * ldl;
+      double s = 0.0;
+      for (int i = j; i < n; ++i) s += c[i] * w[i];
+      x_[j] = -s;
+    }
+    return;
+  }
   auto t = coef_.head(q);
   t.noalias() = R_.topLeftCorner(q, q).triangularView<Eigen::Upper>() * y_.head(q);
   auto w = work_n_.head(n);
@@ -304,81 +510,298 @@ void ActiveSetSolver::computePrimal(const double* /*g*/) {
   x_.head(n) = -x_.head(n);
 }
 
-double ActiveSetSolver::constraintValue(const QpView& p, int idx) const {
-  if (idx < p.n) return x_[idx];
-  return ax_[idx - p.n];
+bool ActiveSetSolver::rowIsZero(const QpView& p, int row) const {
+  const double* a = p.A + static_cast<std::ptrdiff_t>(row) * p.n;
+  for (int j = 0; j < p.n; ++j) {
+    if (a[j] != 0.0) return false;
+  }
+  return true;
+}
+
+void ActiveSetSolver::prepareBounds(const QpView& p) {
+  const double tol = settings_.primal_tolerance;
+  // A bound is violated when (lo - x) > tol·max(1, |lo|), i.e. x < blo_.
+  for (int i = 0; i < p.n; ++i) {
+    const double lo = p.lb ? p.lb[i] : -kInfinity;
+    const double hi = p.ub ? p.ub[i] : kInfinity;
+    blo_[i] = lo > -kInfinity ? lo - tol * std::max(1.0, std::abs(lo)) : -kInf;
+    bhi_[i] = hi < kInfinity ? hi + tol * std::max(1.0, std::abs(hi)) : kInf;
+  }
+}
+
+inline bool ActiveSetSolver::prepareRow(const QpView& p, int i, double nr2) {
+  if (!std::isfinite(nr2)) {
+    bad_row_ = p.n + i;
+    bad_row_infeasible_ = false;
+    return false;
+  }
+  const double lo = p.lbA[i];
+  const double hi = p.ubA[i];
+  if (nr2 == 0.0) {
+    // A zero row is the constant 0: infeasible if its bounds exclude 0, otherwise irrelevant.
+    row_scale_[i] = 0.0;
+    lo_s_[i] = -kInf;
+    hi_s_[i] = kInf;
+    if (tiny_) {
+      lo_t_[i] = -kInf;
+      hi_t_[i] = kInf;
+    }
+    const double tol = settings_.primal_tolerance;
+    if (lo > tol || hi < -tol) {
+      bad_row_ = p.n + i;
+      bad_row_infeasible_ = true;
+      return false;
+    }
+    return true;
+  }
+  const double scale = 1.0 / std::sqrt(nr2);
+  row_scale_[i] = scale;
+  lo_s_[i] = lo > -kInfinity ? lo * scale : -kInf;
+  hi_s_[i] = hi < kInfinity ? hi * scale : kInf;
+  if (tiny_) {
+    const double tol = settings_.primal_tolerance;
+    lo_t_[i] = lo_s_[i] - tol * std::max(1.0, std::abs(lo_s_[i]));
+    hi_t_[i] = hi_s_[i] + tol * std::max(1.0, std::abs(hi_s_[i]));
+  }
+  return true;
+}
+
+bool ActiveSetSolver::prepareRows(const QpView& p) {
+  if (rows_ready_) return true;
+  if (tiny_) return prepareRowsTiny(p);
+  for (int i = 0; i < p.m; ++i) {
+    const double* a = p.A + static_cast<std::ptrdiff_t>(i) * p.n;
+    if (!prepareRow(p, i, dotN(a, a, p.n))) return false;
+  }
+  rows_ready_ = true;
+  return true;
+}
+
+const double* ActiveSetSolver::tinyRowValues(const QpView& p) {
+  // ax_ = scaled A·x from the column-major copy: n axpys of length m, which vectorise.
+  const int n = p.n;
+  const int m = p.m;
+  const double* acol = acol_.data();
+  const double* x = x_.data();
+  double* value = ax_.data();
+  for (int i = 0; i < m; ++i) value[i] = acol[i] * x[0];
+  for (int j = 1; j < n; ++j) {
+    const double xj = x[j];
+    const double* col = acol + j * m;
+    for (int i = 0; i < m; ++i) value[i] += col[i] * xj;
+  }
+  return value;
+}
+
+bool ActiveSetSolver::scaleRows(const QpView& p, const double* nr2) {
+  // prepareRow for every row given its squared norm, in a loop without branches (it vectorises);
+  // rows with a zero or non-finite norm then go through prepareRow, which reports bad ones.
+  const int m = p.m;
+  double* scale = row_scale_.data();
+  double* lo_s = lo_s_.data();
+  double* hi_s = hi_s_.data();
+  bool odd = false;
+  for (int i = 0; i < m; ++i) {
+    const double sc = 1.0 / std::sqrt(nr2[i]);
+    const double lo = p.lbA[i];
+    const double hi = p.ubA[i];
+    scale[i] = sc;
+    lo_s[i] = lo > -kInfinity ? lo * sc : -kInf;
+    hi_s[i] = hi < kInfinity ? hi * sc : kInf;
+    odd |= !(nr2[i] > 0.0 && nr2[i] < kInf);
+  }
+  if (tiny_) {
+    const double tol = settings_.primal_tolerance;
+    double* lo_t = lo_t_.data();
+    double* hi_t = hi_t_.data();
+    for (int i = 0; i < m; ++i) {
+      lo_t[i] = lo_s[i] - tol * std::max(1.0, std::abs(lo_s[i]));
+      hi_t[i] = hi_s[i] + tol * std::max(1.0, std::abs(hi_s[i]));
+    }
+  }
+  if (odd) {
+    for (int i = 0; i < m; ++i) {
+      if (!(nr2[i] > 0.0 && nr2[i] < kInf) && !prepareRow(p, i, nr2[i])) return false;
+    }
+  }
+  return true;
+}
+
+bool ActiveSetSolver::prepareRowsTiny(const QpView& p) {
+  // As prepareRow for every row, in loops over rows that vectorise: the column-major copy of A,
+  // the squared norms, scales and scaled bounds; rows with a zero or non-finite norm then go
+  // through prepareRow (which reports them).
+  const int n = p.n;
+  const int m = p.m;
+  double* acol = acol_.data();
+  double* nr2 = gap_.data();  // scratch: the tiny scan keeps no slack bounds
+  for (int j = 0; j < n; ++j) {
+    double* col = acol + j * m;
+    for (int i = 0; i < m; ++i) col[i] = p.A[i * n + j];
+  }
+  for (int i = 0; i < m; ++i) nr2[i] = acol[i] * acol[i];
+  for (int j = 1; j < n; ++j) {
+    const double* col = acol + j * m;
+    for (int i = 0; i < m; ++i) nr2[i] += col[i] * col[i];
+  }
+  if (!scaleRows(p, nr2)) return false;
+  const double* scale = row_scale_.data();
+  for (int j = 0; j < n; ++j) {
+    double* col = acol + j * m;
+    for (int i = 0; i < m; ++i) col[i] *= scale[i];
+  }
+  rows_ready_ = true;
+  return true;
 }
 
 int ActiveSetSolver::mostViolated(const QpView& p, bool bland, ConstraintSide& side,
                                   double& violation) {
   const int n = p.n;
   const int m = p.m;
-  if (m > 0) {
-    RowMap A(p.A, m, n);
-    ax_.head(m).noalias() = A * x_.head(n);
-  }
   const double tol = settings_.primal_tolerance;
+  const double* x = x_.data();
+  const ConstraintSide* side_of = side_of_.data();
   int best = -1;
   double best_v = 0.0;
-  auto consider = [&](int idx, double value, double lo, double hi, double scale) {
-    if (side_of_[idx] != ConstraintSide::kInactive) return false;
-    double v = 0.0;
-    ConstraintSide s = ConstraintSide::kInactive;
-    if (lo > -kInfinity && (lo - value) * scale > tol * std::max(1.0, std::abs(lo) * scale)) {
-      v = (lo - value) * scale;
-      s = ConstraintSide::kLower;
-    } else if (hi < kInfinity && (value - hi) * scale > tol * std::max(1.0, std::abs(hi) * scale)) {
-      v = (value - hi) * scale;
-      s = ConstraintSide::kUpper;
-    }
-    if (s == ConstraintSide::kInactive) return false;
+  // Bland's rule takes the first violated index, otherwise the most violated one wins.
+  auto take = [&](int idx, double v, ConstraintSide s, double lo, double hi) {
+    if (bland ? best >= 0 : !(v > best_v)) return;
     if (boundsEqual(lo, hi)) s = ConstraintSide::kEquality;  // a skipped (dependent) equality
-    if (v > best_v) {
-      best_v = v;
-      best = idx;
-      side = s;
-    }
-    return bland;  // Bland's rule: the first violated index, not the most violated
+    best_v = v;
+    best = idx;
+    side = s;
   };
-  if (p.lb != nullptr || p.ub != nullptr) {
-    for (int i = 0; i < n; ++i) {
-      const double lo = p.lb ? p.lb[i] : -kInfinity;
-      const double hi = p.ub ? p.ub[i] : kInfinity;
-      if (consider(i, x_[i], lo, hi, 1.0)) {
-        violation = best_v;
-        return best;
-      }
+  for (int i = 0; i < n; ++i) {
+    if (side_of[i] != ConstraintSide::kInactive) continue;
+    const double xi = x[i];
+    if (xi < blo_[i]) {
+      take(i, p.lb[i] - xi, ConstraintSide::kLower, p.lb[i], p.ub ? p.ub[i] : kInfinity);
+    } else if (xi > bhi_[i]) {
+      take(i, xi - p.ub[i], ConstraintSide::kUpper, p.lb ? p.lb[i] : -kInfinity, p.ub[i]);
     }
   }
-  for (int i = 0; i < m; ++i) {
-    if (consider(n + i, ax_[i], p.lbA[i], p.ubA[i], row_scale_[i])) {
-      violation = best_v;
-      return best;
+  if (m > 0 && tiny_) {
+    // Few variables (the plane QP): every row, branch-free, from a column-major copy of the
+    // scaled rows (m-long axpys vectorise; per-row dot products of 5 entries do not).
+    if (!rows_ready_) {
+      if (!prepareRows(p)) return -1;  // bad_row_ says what was wrong
     }
+    const double* value = tinyRowValues(p);
+    const double* lo_s = lo_s_.data();
+    const double* hi_s = hi_s_.data();
+    const double* lo_t = lo_t_.data();
+    const double* hi_t = hi_t_.data();
+    // Violation beyond the tolerance (value outside [lo_t, hi_t]) or 0, in a loop without
+    // branches (it vectorises); then the largest among inactive rows.
+    double* score = gap_.data();  // the tiny scan keeps no slack bounds
+    for (int i = 0; i < m; ++i) {
+      const double val = value[i];
+      const double lv = lo_s[i] - val;
+      const double hv = val - hi_s[i];
+      const double v = lv > hv ? lv : hv;
+      const bool violated = (val < lo_t[i]) | (val > hi_t[i]);
+      score[i] = violated ? v : 0.0;
+    }
+    const ConstraintSide* row_side = side_of + n;
+    int row_best = -1;
+    double row_v = bland && best >= 0 ? kInf : best_v;
+    for (int i = 0; i < m; ++i) {
+      if (score[i] > row_v && row_side[i] == ConstraintSide::kInactive) {
+        row_v = score[i];
+        row_best = i;
+        if (bland) break;  // Bland's rule: the first violated row
+      }
+    }
+    if (row_best >= 0) {
+      take(n + row_best, row_v,
+           lo_s[row_best] - value[row_best] > 0.0 ? ConstraintSide::kLower : ConstraintSide::kUpper,
+           p.lbA[row_best], p.ubA[row_best]);
+    }
+  } else if (m > 0) {
+    const bool full = scan_full_ || !gaps_valid_;
+    double d = 0.0;
+    if (full) {
+      x_ref_.head(n) = x_.head(n);
+    } else {
+      d = (x_.head(n) - x_ref_.head(n)).norm();
+    }
+    const bool prepare = !rows_ready_;  // first pass of a solve: norms fused with the products
+    if (prepare) {
+      // One pass over A for every row's aᵀx and ‖a‖² (into ax_ and gap_), then the scales and
+      // scaled bounds in a loop that vectorises; bad rows end the solve (bad_row_).
+      for (int i = 0; i < m; ++i) {
+        ax_[i] = dotAndNorm2(p.A + static_cast<std::ptrdiff_t>(i) * n, x, n, gap_[i]);
+      }
+      if (!scaleRows(p, gap_.data())) return -1;
+      rows_ready_ = true;
+    }
+    int evaluated = 0;
+    for (int i = 0; i < m; ++i) {
+      if (side_of[n + i] != ConstraintSide::kInactive) {
+        gap_[i] = -kInf;  // working-set rows keep no slack bound
+        continue;
+      }
+      double value;
+      if (prepare) {
+        value = ax_[i];
+      } else {
+        if (!full && gap_[i] > d) continue;  // its slack is positive: no product needed
+        value = dotN(p.A + static_cast<std::ptrdiff_t>(i) * n, x, n);
+      }
+      ++evaluated;
+      value *= row_scale_[i];
+      const double lo_gap = value - lo_s_[i];
+      const double hi_gap = hi_s_[i] - value;
+      const double gap = std::min(lo_gap, hi_gap);  // scaled slack, negative when violated
+      gap_[i] = gap - d;  // keeps slack(x') ≥ gap_[i] - ‖x' - x_ref_‖ for every later x'
+      if (!(gap < 0.0)) continue;
+      // Violated beyond the tolerance: (lo - aᵀx)/‖a‖ > tol·max(1, |lo|/‖a‖).
+      if (lo_gap < 0.0) {
+        if (-lo_gap > tol * std::max(1.0, std::abs(lo_s_[i])))
+          take(n + i, -lo_gap, ConstraintSide::kLower, p.lbA[i], p.ubA[i]);
+      } else if (-hi_gap > tol * std::max(1.0, std::abs(hi_s_[i]))) {
+        take(n + i, -hi_gap, ConstraintSide::kUpper, p.lbA[i], p.ubA[i]);
+      }
+    }
+    gaps_valid_ = true;
+    // After a full pass the gaps are fresh. When a screened pass had to evaluate many rows (x
+    // moved far from x_ref_), re-base next time so that the bound tightens again.
+    scan_full_ = !full && 4 * evaluated > m;
   }
   violation = best_v;
   return best;
 }
 
-double ActiveSetSolver::maxViolation(const QpView& p, int& worst) const {
-  // Scaled violation of every constraint, active or not, for the current x_ and ax_.
+double ActiveSetSolver::maxViolation(const QpView& p, int& worst) {
+  // Scaled violation of every constraint, active or not, at the current x_. A row whose slack
+  // bound (gap_, see mostViolated) is positive is satisfied and needs no product: that bound is
+  // a proof, |aᵀ(x - x_ref)| ≤ ‖a‖‖x - x_ref‖. Every other row is evaluated exactly.
   const int n = p.n;
   double worst_v = 0.0;
   worst = -1;
-  auto check = [&](int idx, double value, double lo, double hi, double scale) {
+  auto check = [&](int idx, double value, double lo, double hi) {
     double v = 0.0;
-    if (lo > -kInfinity)
-      v = std::max(v, (lo - value) * scale / std::max(1.0, std::abs(lo) * scale));
-    if (hi < kInfinity) v = std::max(v, (value - hi) * scale / std::max(1.0, std::abs(hi) * scale));
+    if (lo > -kInfinity) v = std::max(v, (lo - value) / std::max(1.0, std::abs(lo)));
+    if (hi < kInfinity) v = std::max(v, (value - hi) / std::max(1.0, std::abs(hi)));
     if (v > worst_v) {
       worst_v = v;
       worst = idx;
     }
   };
   for (int i = 0; i < n; ++i) {
-    check(i, x_[i], p.lb ? p.lb[i] : -kInfinity, p.ub ? p.ub[i] : kInfinity, 1.0);
+    check(i, x_[i], p.lb ? p.lb[i] : -kInfinity, p.ub ? p.ub[i] : kInfinity);
   }
-  for (int i = 0; i < p.m; ++i) check(n + i, ax_[i], p.lbA[i], p.ubA[i], row_scale_[i]);
+  if (p.m > 0 && tiny_ && prepareRows(p)) {
+    const double* value = tinyRowValues(p);
+    for (int i = 0; i < p.m; ++i) check(n + i, value[i], lo_s_[i], hi_s_[i]);
+  } else if (p.m > 0 && prepareRows(p)) {
+    const double d = gaps_valid_ ? (x_.head(n) - x_ref_.head(n)).norm() : kInf;
+    for (int i = 0; i < p.m; ++i) {
+      if (side_of_[n + i] == ConstraintSide::kInactive && gap_[i] > d) continue;
+      const double value = dotN(p.A + static_cast<std::ptrdiff_t>(i) * n, x_.data(), n);
+      check(n + i, value * row_scale_[i], lo_s_[i], hi_s_[i]);
+    }
+  }
   return worst_v;
 }
 
@@ -406,11 +829,12 @@ void ActiveSetSolver::reuseWorkingSet(const QpView& p) {
       else
         keep = hi < kInfinity;
       if (keep && c.index >= n) {
-        if (row_scale_[c.index - n] == 0.0) {
+        // An unchanged row is not zero (zero rows never enter the working set).
+        // Bitwise (memcmp vectorises and stops early): -0 vs 0 counts as changed, harmlessly.
+        if (std::memcmp(A.row(c.index - n).data(), row_copy_.col(k).data(),
+                        sizeof(double) * static_cast<std::size_t>(n)) != 0) {
           keep = false;
-        } else if (A.row(c.index - n).transpose() != row_copy_.col(k).head(n)) {
-          keep = false;
-          changed = c.side != ConstraintSide::kEquality;
+          changed = c.side != ConstraintSide::kEquality && !rowIsZero(p, c.index - n);
         }
       }
     }
@@ -460,28 +884,12 @@ QpResult ActiveSetSolver::solveFrom(const QpView& p, const ActiveConstraint* gue
     r.status = QpStatus::kInvalidInput;
     return r;
   }
-  // Row norms (and a NaN/inf scan of A) once per solve: violations are compared scaled.
+  // Row norms and the NaN/inf scan of A happen in the first scan of the solve (fused with the
+  // first A·x); a bad row ends the solve there.
   const int n = p.n;
-  if (p.m > 0) {
-    RowMap A(p.A, p.m, n);
-    for (int i = 0; i < p.m; ++i) {
-      const double nr = A.row(i).norm();
-      if (!std::isfinite(nr)) {
-        r.status = QpStatus::kInvalidInput;
-        r.violated_constraint = n + i;
-        return r;
-      }
-      row_scale_[i] = nr > 0.0 ? 1.0 / nr : 0.0;
-      // A zero row is the constant 0: infeasible if its bounds exclude 0, otherwise irrelevant.
-      if (nr == 0.0 &&
-          (p.lbA[i] > settings_.primal_tolerance || p.ubA[i] < -settings_.primal_tolerance)) {
-        r.status = QpStatus::kInfeasible;
-        r.violated_constraint = n + i;
-        return r;
-      }
-    }
-  }
-
+  prepareBounds(p);
+  rows_ready_ = false;
+  bad_row_ = -1;
   if (!regularised_) {
     r = solveOnce(p, p.g, guess, guess_count, reuse);
   } else {
@@ -523,6 +931,8 @@ QpResult ActiveSetSolver::solveOnce(const QpView& p, const double* g, const Acti
   const int total = n + p.m;
   const int max_iter = settings_.max_iterations > 0 ? settings_.max_iterations : 5 * total + 100;
   v_.head(n).noalias() = Linv_.topLeftCorner(n, n).triangularView<Eigen::Lower>() * VecMap(g, n);
+  scan_full_ = true;  // new data (or new g): no slack bound is known yet
+  gaps_valid_ = false;
   if (reuse && reusable_) {
     reuseWorkingSet(p);
   } else {
@@ -535,8 +945,8 @@ QpResult ActiveSetSolver::solveOnce(const QpView& p, const double* g, const Acti
   // Equalities are always in the working set; a dependent one is skipped here and, if it is
   // inconsistent with the others, shows up as violated below (reported infeasible).
   for (int i = 0; i < total; ++i) {
-    if (i >= n && row_scale_[i - n] == 0.0) continue;  // zero row: checked at the end
     if (side_of_[i] == ConstraintSide::kInactive && boundsEqual(lowerOf(i), upperOf(i))) {
+      if (i >= n && rowIsZero(p, i - n)) continue;  // zero row: checked in the first scan
       mapNormal(p, i);
       appendActive(i, ConstraintSide::kEquality, 0.0);
     }
@@ -544,7 +954,7 @@ QpResult ActiveSetSolver::solveOnce(const QpView& p, const double* g, const Acti
   for (int k = 0; k < guess_count && q_ < n; ++k) {
     const ActiveConstraint c = guess[k];
     if (c.index < 0 || c.index >= total || side_of_[c.index] != ConstraintSide::kInactive) continue;
-    if (c.index >= n && row_scale_[c.index - n] == 0.0) continue;
+    if (c.index >= n && rowIsZero(p, c.index - n)) continue;
     if (c.side == ConstraintSide::kLower && !(lowerOf(c.index) > -kInfinity)) continue;
     if (c.side == ConstraintSide::kUpper && !(upperOf(c.index) < kInfinity)) continue;
     if (c.side != ConstraintSide::kLower && c.side != ConstraintSide::kUpper) continue;
@@ -595,6 +1005,14 @@ QpResult ActiveSetSolver::solveOnce(const QpView& p, const double* g, const Acti
     ConstraintSide side = ConstraintSide::kInactive;
     double violation = 0.0;
     const int j = mostViolated(p, bland, side, violation);
+    if (bad_row_ >= 0) {  // NaN/inf in A, or a zero row whose bounds exclude 0
+      r.status = bad_row_infeasible_ ? QpStatus::kInfeasible : QpStatus::kInvalidInput;
+      r.violated_constraint = bad_row_;
+      q_ = 0;  // the working set may hold that row's NaN normal: never reuse it
+      reusable_ = false;
+      r.iterations = it;
+      return r;
+    }
     if (j < 0) {
       // Our own check of the result: every constraint, active ones included.
       int worst = -1;
@@ -667,6 +1085,12 @@ QpResult ActiveSetSolver::solveOnce(const QpView& p, const double* g, const Acti
     int worst = -1;
     r.max_violation = maxViolation(p, worst);
     if (r.violated_constraint < 0) r.violated_constraint = worst;
+    if (bad_row_ >= 0) {  // found by maxViolation: the loop ended before its first scan
+      r.status = bad_row_infeasible_ ? QpStatus::kInfeasible : QpStatus::kInvalidInput;
+      r.violated_constraint = bad_row_;
+      q_ = 0;
+      reusable_ = false;
+    }
   }
   return r;
 }
