@@ -2,7 +2,8 @@
 # hri-motion developer entry point: one script sets up a fresh Debian 12 machine and runs things.
 #   ./dev.sh deps    install the Debian packages the project needs (needs root or sudo)
 #   ./dev.sh demo    deps + release build + the main job: hri experiment1 (closed-loop simulation)
-#   ./dev.sh test    deps + every test stage: release (unit+bench smoke), ASan/UBSan, ...
+#   ./dev.sh test    deps + every test stage: release (unit+bench smoke), ASan/UBSan, ..., HIL
+#   ./dev.sh hil     deps + the vcan hardware-in-the-loop scenarios in a qemu VM (docs/hil.md)
 set -euo pipefail
 cd "$(dirname "$0")"
 
@@ -14,6 +15,7 @@ PACKAGES=(
   libccd-dev liburdfdom-dev libtinyxml2-dev
   libopencv-dev libopencv-contrib-dev libopenni2-dev
   clang libclang-rt-14-dev clang-format
+  qemu-system-x86 linux-image-amd64 busybox-static can-utils cpio
 )
 
 as_root() { if [ "$(id -u)" -eq 0 ]; then "$@"; else sudo "$@"; fi; }
@@ -37,6 +39,16 @@ demo() {
   ./build/release/bin/hri experiment1 --out out/experiment1
 }
 
+# vcan HIL: the real programs on a real SocketCAN bus inside a qemu VM (ctest label hil).
+hil() {
+  deps
+  local t0=$SECONDS
+  cmake --preset release -DHRI_BUILD_HIL=ON >/dev/null
+  cmake --build build/release --target hri hri-executor hri-armsim
+  ctest --test-dir build/release -L hil --output-on-failure
+  echo "[hil] passed in $((SECONDS - t0)) s; artefacts in build/release/hil-artifacts"
+}
+
 test_all() {
   deps
   local t0=$SECONDS
@@ -44,6 +56,8 @@ test_all() {
   cmake --workflow --preset release
   echo "=== stage 2/2: AddressSanitizer + UndefinedBehaviorSanitizer ==="
   cmake --workflow --preset asan
+  echo "=== stage: vcan hardware-in-the-loop (qemu VM) ==="
+  hil
   echo "=== all test stages passed in $((SECONDS - t0)) s ==="
 }
 
@@ -51,5 +65,6 @@ case "${1:-}" in
   deps) deps ;;
   demo) demo ;;
   test) test_all ;;
-  *) echo "usage: $0 deps|demo|test" >&2; exit 2 ;;
+  hil) hil ;;
+  *) echo "usage: $0 deps|demo|test|hil" >&2; exit 2 ;;
 esac

@@ -34,3 +34,24 @@ if(CMAKE_SYSTEM_NAME STREQUAL "Linux")
   add_executable(hri-armsim armsim/main.cpp)
   target_link_libraries(hri-armsim PRIVATE hri_armsim_app hri_warnings)
 endif()
+
+# vcan hardware-in-the-loop (docs/hil.md): the real programs on a real SocketCAN bus inside a qemu
+# VM (this machine's kernel has no SocketCAN). Off by default so that the release / asan
+# workflows stay fast; ./dev.sh hil turns it on. One VM boot runs all four scenarios (fixture);
+# each scenario's ctest reads its PASS/FAIL line.
+option(HRI_BUILD_HIL "Register the vcan HIL tests (qemu VM, ctest label hil)" OFF)
+if(HRI_BUILD_HIL AND HRI_BUILD_HOST AND HRI_BUILD_TESTS AND CMAKE_SYSTEM_NAME STREQUAL "Linux")
+  set(HRI_HIL_OUT ${CMAKE_BINARY_DIR}/hil-artifacts)
+  set(HRI_HIL_RUN ${CMAKE_CURRENT_SOURCE_DIR}/vm/run_vm.sh $<TARGET_FILE_DIR:hri> ${HRI_HIL_OUT})
+  add_custom_target(hil-vm COMMAND ${HRI_HIL_RUN} DEPENDS hri hri-executor hri-armsim
+                    USES_TERMINAL COMMENT "vcan HIL scenarios in a qemu VM")
+  add_test(NAME hil_vm_run
+           COMMAND sh -c "\"$0\" \"$1\" \"$2\"; grep -q '^HIL-RESULT' \"$2/results.txt\""
+                   ${HRI_HIL_RUN})
+  set_tests_properties(hil_vm_run PROPERTIES LABELS hil FIXTURES_SETUP hil_vm TIMEOUT 600
+                                             RUN_SERIAL ON)
+  foreach(s nominal host-killed drive-silent injection)
+    add_test(NAME hil_${s} COMMAND grep "^HIL ${s} PASS" ${HRI_HIL_OUT}/results.txt)
+    set_tests_properties(hil_${s} PROPERTIES LABELS hil FIXTURES_REQUIRED hil_vm)
+  endforeach()
+endif()

@@ -5,6 +5,7 @@
 #include <CLI/CLI.hpp>
 
 #include <cmath>
+#include <csignal>
 #include <cstdio>
 
 #include "armsim/simulated_arm.hpp"
@@ -12,6 +13,11 @@
 
 namespace hri::armsim {
 namespace {
+
+volatile std::sig_atomic_t g_stop = 0;
+void onStopSignal(int) {
+  g_stop = 1;
+}
 
 std::uint64_t nowUs() {
   timespec ts{};
@@ -27,7 +33,8 @@ int runArmsimMain(int argc, char** argv) {
   std::string ifname;
   int joints = kNumJoints;
   double rate_hz = 2000, duration_s = 0, fault_at_s = -1;
-  int fault_joint = -1;
+  int fault_joint = -1, silent_joint = -1;
+  double silent_at_s = -1;
   app.add_option("--bus", ifname, "SocketCAN interface (e.g. vcan0)")->required();
   app.add_option("--joints", joints, "number of drives (nodes 1..joints)")->check(CLI::Range(1, 7));
   app.add_option("--rate", rate_hz, "simulation / polling rate in Hz")
@@ -36,6 +43,9 @@ int runArmsimMain(int argc, char** argv) {
       ->check(CLI::Range(0.0, 1e7));
   app.add_option("--fault-joint", fault_joint, "joint (0-based) to fault")->check(CLI::Range(0, 6));
   app.add_option("--fault-at", fault_at_s, "seconds after start to inject the fault");
+  app.add_option("--silent-joint", silent_joint, "joint (0-based) that stops answering")
+      ->check(CLI::Range(0, 6));
+  app.add_option("--silent-at", silent_at_s, "seconds after start when it stops answering");
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -54,20 +64,41 @@ int runArmsimMain(int argc, char** argv) {
   const std::uint64_t start = nowUs();
   arm.init(model, bus, start);
   const auto poll_us = static_cast<std::int64_t>(1e6 / rate_hz);
-  bool faulted = false;
-  for (;;) {
+  bool faulted = false, silenced = false;
+  std::uint64_t last_moving_us = 0;
+  std::signal(SIGTERM, onStopSignal);
+  std::signal(SIGINT, onStopSignal);
+  std::printf("hri-armsim: %d drives on %s\n", arm.joints(), ifname.c_str());
+  std::fflush(stdout);
+  while (g_stop == 0) {
     const std::uint64_t now = nowUs();
     if (duration_s > 0 && now - start > duration_s * 1e6) break;
     if (!faulted && fault_joint >= 0 && fault_at_s >= 0 && now - start > fault_at_s * 1e6) {
       arm.drive(fault_joint).injectFault();
       faulted = true;
+      std::printf("hri-armsim: drive fault injected on joint %d\n", fault_joint);
+      std::fflush(stdout);
+    }
+    if (!silenced && silent_joint >= 0 && silent_at_s >= 0 && now - start > silent_at_s * 1e6) {
+      arm.drive(silent_joint).setSilent(true);
+      silenced = true;
+      std::printf("hri-armsim: joint %d stops answering\n", silent_joint);
+      std::fflush(stdout);
     }
     arm.process(now);
+    if (arm.velocities().cwiseAbs().maxCoeff() > 1e-3) last_moving_us = now;
     timespec ts{0, static_cast<long>(poll_us * 1000)};
     ::nanosleep(&ts, nullptr);
   }
-  std::printf("hri-armsim: done, send errors %llu\n",
-              static_cast<unsigned long long>(arm.sendErrors()));
+  // Final state, for the HIL checks: the arm's true velocities and every drive's CiA 402 state.
+  std::printf("hri-armsim: done, send errors %llu, max |qd| %.3e rad/s, states",
+              static_cast<unsigned long long>(arm.sendErrors()),
+              arm.velocities().cwiseAbs().maxCoeff());
+  for (int j = 0; j < arm.joints(); ++j) {
+    std::printf(" %s", canopen::toString(arm.drive(j).state()));
+  }
+  std::printf("\nhri-armsim: last moving (|qd| > 1e-3 rad/s) at monotonic %.3f s, now %.3f s\n",
+              last_moving_us * 1e-6, nowUs() * 1e-6);
   return 0;
 }
 

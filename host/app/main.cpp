@@ -14,6 +14,7 @@ int runExperiment1(int argc, char** argv);
 int runCampaign(int argc, char** argv);
 int runRobot(int argc, char** argv);
 int runCanBudget(int argc, char** argv);
+int runRun(int argc, char** argv);
 int runPerceive(int argc, char** argv);
 int runRenderScene(int argc, char** argv);
 int runPredictEval(int argc, char** argv);
@@ -42,6 +43,8 @@ constexpr Command kCommands[] = {
      hri::app::runCampaign},
     {"can-budget", "worst-case CAN load of the drive buses ([--rate HZ] [--fd] [--buses K])",
      hri::app::runCanBudget},
+    {"run", "the real loop over CAN: planner -> hri-executor -> drives (hri run --bus IF|loopback)",
+     hri::app::runRun},
 };
 
 void usage(std::FILE* out) {

@@ -7,6 +7,7 @@ hri_add_test(hri_executor_core_test
 if(HRI_BUILD_LINUX_PORTS AND CMAKE_SYSTEM_NAME STREQUAL "Linux")
   hri_add_test(hri_executor_linux_test
     SOURCES ports/executor_config_test.cpp ports/executor_app_test.cpp ports/periodic_loop_test.cpp
+            ports/executor_loop_test.cpp
     LIBS hri_executor_linux hri_allocation_counter)
 endif()
 

@@ -3,6 +3,7 @@
 #include <CLI/CLI.hpp>
 
 #include <cmath>
+#include <csignal>
 #include <cstdio>
 #include <memory>
 #include <string>
@@ -11,10 +12,16 @@
 #include "harness/closed_loop.hpp"
 #include "harness/scripted_planner.hpp"
 #include "ports/linux/executor_config.hpp"
+#include "ports/linux/executor_loop.hpp"
 #include "ports/linux/periodic_loop.hpp"
 
 namespace hri::firmware::linux_port {
 namespace {
+
+volatile std::sig_atomic_t g_stop = 0;
+void onStopSignal(int) {
+  g_stop = 1;
+}
 
 struct Options {
   std::string host_bus, arm_bus, bus, config, log;
@@ -79,36 +86,31 @@ int runSocketCan(const Options& o, const ExecutorFileConfig& fc, std::uint64_t p
     std::fprintf(stderr, "hri-executor: arm bus: %s\n", error.c_str());
     return 1;
   }
-  bus::CanBus& arm_bus = shared ? static_cast<bus::CanBus&>(host) : arm;
-  ExecutorNode node;
-  if (!node.init(fc.node, monotonicNowUs())) {
+  // Everything the loop touches lives here, set up before the loop: a cycle allocates nothing
+  // (tests/firmware/ports/executor_loop_test.cpp runs this loop body under the counting hooks).
+  ExecutorLoop loop;
+  if (!loop.init(fc.node, host, shared ? nullptr : &arm, monotonicNowUs())) {
     std::fprintf(stderr, "hri-executor: executor configuration rejected\n");
     return 2;
   }
   const RealtimeSetup rt = configureRealtime(!o.no_mlock, o.rt_priority);
   std::printf("hri-executor: %s\n", rt.message.c_str());
-  ArmTxQueue arm_tx;
-  HostTxQueue host_tx;
+  std::printf("hri-executor: running at %.0f Hz on host bus %s, arm bus %s\n", 1e6 / period_us,
+              o.host_bus.c_str(), o.arm_bus.c_str());
+  std::fflush(stdout);
   const auto cycles = o.duration_s > 0
                           ? static_cast<std::uint64_t>(std::llround(o.duration_s * 1e6 / period_us))
                           : 0;
-  std::uint64_t bus_errors = 0;
+  g_stop = 0;
+  std::signal(SIGTERM, onStopSignal);
+  std::signal(SIGINT, onStopSignal);
   JitterStats stats = runPeriodic(period_us, cycles, [&](std::uint64_t now) {
-    protocol::CanFrame f;
-    while (host.receive(f, 0) == bus::BusStatus::kOk) {
-      node.onHostFrame(f, now);
-      if (shared) node.onArmFrame(f, now);
-    }
-    if (!shared) {
-      while (arm.receive(f, 0) == bus::BusStatus::kOk) node.onArmFrame(f, now);
-    }
-    node.step(now, arm_tx, host_tx);
-    while (arm_tx.pop(f)) bus_errors += arm_bus.send(f) != bus::BusStatus::kOk;
-    while (host_tx.pop(f)) bus_errors += host.send(f) != bus::BusStatus::kOk;
-    return true;
+    loop.cycle(now);
+    return g_stop == 0;
   });
-  std::printf("hri-executor: %s; send errors %llu\n", stats.summary().c_str(),
-              static_cast<unsigned long long>(bus_errors));
+  std::printf("hri-executor: %s\n", stats.summary().c_str());
+  loop.printCounters(stdout);
+  std::fflush(stdout);
   return 0;
 }
 

@@ -1,0 +1,86 @@
+// hri run: the real host loop. The planner plans every Δt on an absolute deadline, sends each plan
+// over CAN to the executor, plans from the plan the executor acknowledged, and reports the
+// robot-hand clearance computed from the drives' measured joint positions.
+#include <cstdio>
+#include <string>
+
+#include "app/cli_parse.hpp"
+#include "app/sim_options.hpp"
+#include "link/host_run.hpp"
+
+namespace hri::app {
+
+int runRun(int argc, char** argv) {
+  CLI::App cli{
+      "Run the host loop over CAN: planner -> plans on the bus -> hri-executor -> drives; the "
+      "human is a simulated hand scenario",
+      "hri run"};
+  SimOptions o;
+  addSimOptions(cli, o);
+  link::RunConfig rc;
+  std::string report;
+  double lead_ms = rc.lead_us / 1000.0, wait_s = rc.wait_executor_s;
+  cli.add_option("--bus", rc.bus,
+                 "SocketCAN interface carrying plans and executor status (e.g. vcan0), or "
+                 "'loopback' (executor and simulated drives in this process)")
+      ->required();
+  cli.add_option("--arm-bus", rc.arm_bus,
+                 "SocketCAN interface of the drives, read for the measured arm state (default: "
+                 "--bus)");
+  bool fast = false;
+  cli.add_flag("--fast", fast, "loopback: test time, as fast as possible (default: real time)");
+  cli.add_option("--lead-ms", lead_ms, "a plan starts this long after its planning deadline")
+      ->check(CLI::Range(1.0, 90.0))
+      ->capture_default_str();
+  cli.add_option("--wait-executor", wait_s, "seconds to wait for the executor and drives")
+      ->check(CLI::Range(0.1, 600.0))
+      ->capture_default_str();
+  cli.add_option("--log", rc.log_path, "candump log of the frames the host sees (loopback: all)");
+  cli.add_option("--report", report, "write the JSON report here");
+  if (auto code = parseOrExit(cli, argc, argv)) return *code;
+  rc.real_time = !fast;
+  if (!rc.real_time && rc.bus != "loopback") {
+    std::fprintf(stderr, "hri run: error: --fast needs --bus loopback\n");
+    return kExitBadInput;
+  }
+  if (rc.bus == "loopback" && !rc.arm_bus.empty()) {
+    std::fprintf(stderr, "hri run: error: --arm-bus is for SocketCAN interfaces only\n");
+    return kExitBadInput;
+  }
+  std::string error;
+  if (!makeSimConfig(o, rc.sim, error)) {
+    std::fprintf(stderr, "hri run: error: %s\n", error.c_str());
+    return kExitBadInput;
+  }
+  if (rc.sim.perception != "ideal") {
+    std::fprintf(stderr, "hri run: error: --perception %s is not supported (ideal only)\n",
+                 rc.sim.perception.c_str());
+    return kExitBadInput;
+  }
+  rc.scenario = o.scenario;
+  rc.lead_us = static_cast<std::uint32_t>(lead_ms * 1000.0);
+  rc.wait_executor_s = wait_s;
+  std::printf("hri run: bus %s, behaviour %s, scenario %s, %.1f s, predictor %s%s\n",
+              rc.bus.c_str(), rc.sim.behaviour.id.c_str(), rc.scenario.c_str(), rc.sim.duration_s,
+              rc.sim.predictor.c_str(),
+              rc.bus == "loopback" ? (rc.real_time ? ", real time" : ", test time") : "");
+  std::fflush(stdout);
+  const link::RunReport r = link::runHost(rc);
+  if (!r.error.empty()) {
+    std::fprintf(stderr, "hri run: error: %s\n", r.error.c_str());
+    return r.error_code == kExitBadInput ? kExitBadInput : kExitFailed;
+  }
+  link::printRunReport(r);
+  if (!report.empty()) {
+    const std::string err = link::writeRunReport(report, r);
+    if (!err.empty()) {
+      std::fprintf(stderr, "hri run: error: %s\n", err.c_str());
+      return kExitBadInput;
+    }
+    std::printf("wrote %s\n", report.c_str());
+  }
+  std::printf("hri run: %s\n", r.passed() ? "PASS" : "FAIL");
+  return r.passed() ? kExitOk : kExitFailed;
+}
+
+}  // namespace hri::app

@@ -1,0 +1,12 @@
+# link/: the host end of the real loop (hri run): the planner over CAN to the executor.
+find_package(nlohmann_json 3 REQUIRED)
+add_library(hri_link STATIC
+  absolute_ticker.cpp
+  arm_feedback.cpp
+  host_run.cpp
+  mpc_plan_source.cpp
+  run_metrics.cpp)
+target_link_libraries(hri_link PUBLIC hri_host_includes hri_sim hri_planning hri_prediction
+                               hri_robot hri_loopback_harness hri_can_bus
+                               PRIVATE nlohmann_json::nlohmann_json hri_warnings)
+target_compile_definitions(hri_link PRIVATE HRI_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -1,0 +1,310 @@
+#include "link/host_run.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <memory>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "bus/candump_log.hpp"
+#include "bus/socketcan_bus.hpp"
+#include "harness/closed_loop.hpp"
+#include "harness/host_plan_link.hpp"
+#include "link/absolute_ticker.hpp"
+#include "link/arm_feedback.hpp"
+#include "link/logging_bus.hpp"
+#include "link/mpc_plan_source.hpp"
+
+namespace hri::link {
+namespace {
+
+// What both transports share: the planner, the feedback, the metrics and the bookkeeping.
+struct Session {
+  explicit Session(const RunConfig& c) : cfg(c) {}
+  const RunConfig& cfg;
+  MpcPlanSource source;
+  ArmFeedback feedback;
+  std::unique_ptr<RunMetrics> metrics;
+  std::uint16_t last_ack = 0;
+  bool have_ack = false;
+  int acks = 0;
+  std::uint64_t next_metric_us = 0;
+
+  void afterFeedback(const harness::HostPlanLink& link, std::uint64_t now_us, bool stopped) {
+    source.setMeasured({feedback.positions(), feedback.velocities()}, feedback.complete());
+    if (link.haveStatus() && link.status().last_plan_id != 0 &&
+        (!have_ack || link.status().last_plan_id != last_ack)) {
+      last_ack = link.status().last_plan_id;
+      have_ack = true;
+      ++acks;
+    }
+    if (!source.started() || !feedback.complete() || now_us < next_metric_us) return;
+    next_metric_us = now_us + cfg.tick_us;
+    // The drives follow the executor's command with a lag: allow 100 ms after the plan's end.
+    const bool after_end = stopped && now_us >= source.lastPlanEndUs() + 100000;
+    metrics->sample(source.scenarioTime(now_us), feedback.positions(), feedback.velocities(),
+                    after_end);
+  }
+};
+
+double percentile(std::vector<double> v, double q) {
+  if (v.empty()) return 0.0;
+  std::sort(v.begin(), v.end());
+  return v[std::min(v.size() - 1, static_cast<std::size_t>(q * v.size()))];
+}
+
+void finish(const Session& s, const harness::HostPlanLink& link, RunReport& r) {
+  r.plans_sent = static_cast<int>(link.plansSent());
+  r.send_errors = static_cast<int>(link.sendErrors());
+  r.plans_acknowledged = s.acks;
+  r.plans_from_ack = s.source.plansFromAck();
+  r.plans_not_at_rest = s.source.plansNotAtRest();
+  r.infeasible_cycles = s.source.infeasible();
+  r.moves_completed = s.source.movesCompleted();
+  r.executor_emcy = link.emcyCount();
+  r.executor_fault_flags = link.haveStatus() ? link.status().fault_flags : 0;
+  r.metrics = s.metrics->data();
+  r.at_rest_after_stop = r.metrics.samples_after_plan_end > 0 &&
+                         r.metrics.max_speed_after_plan_end <= s.cfg.rest_speed;
+  std::vector<double> ms;
+  for (const PlanCycleRecord& c : s.source.cycles()) ms.push_back(c.ms);
+  r.mpc_median_ms = percentile(ms, 0.5);
+  r.mpc_p99_ms = percentile(ms, 0.99);
+  r.mpc_max_ms = ms.empty() ? 0.0 : *std::max_element(ms.begin(), ms.end());
+  r.feedback_frames = s.feedback.frames();
+}
+
+void runLoopback(const RunConfig& cfg, Session& s, RunReport& r) {
+  harness::ClosedLoopConfig lc;
+  lc.period_us = cfg.executor_period_us;
+  lc.replan_us = cfg.replan_us;
+  lc.lead_us = cfg.lead_us;
+  lc.arm.q0 = cfg.sim.task.poses[0];
+  lc.log_path = cfg.log_path;
+  harness::ClosedLoop loop(lc, s.source);
+  bus::LoopbackBus::Port& monitor = loop.armBus().addPort();  // the host's view of the arm bus
+  std::unique_ptr<AbsoluteTicker> ticker;
+  if (cfg.real_time) ticker = std::make_unique<AbsoluteTicker>(cfg.executor_period_us);
+  auto step = [&](bool stopped) {
+    if (ticker) ticker->wait();
+    loop.tick();
+    s.feedback.drain(monitor, loop.now());
+    s.afterFeedback(loop.link(), loop.now(), stopped);
+  };
+  const std::uint64_t give_up = loop.now() + static_cast<std::uint64_t>(cfg.wait_executor_s * 1e6);
+  while (!s.source.started() && loop.now() < give_up) step(false);
+  if (!s.source.started()) {
+    r.error = "the in-process executor never enabled the drives";
+    r.error_code = 1;
+    return;
+  }
+  const std::uint64_t end = loop.now() + static_cast<std::uint64_t>(cfg.sim.duration_s * 1e6);
+  while (loop.now() < end) step(false);
+  loop.stopPlanning();
+  const std::uint64_t settle_end =
+      s.source.lastPlanEndUs() + 100000 + static_cast<std::uint64_t>(cfg.settle_s * 1e6);
+  while (loop.now() < settle_end) step(true);
+  finish(s, loop.link(), r);
+  const auto& ec = loop.node().executor().counters();
+  r.executor_plans_accepted = ec.accepted;
+  r.executor_plans_rejected = loop.node().counters().plans_rejected;
+  if (ticker) {
+    r.host_cycles = ticker->cycles();
+    r.host_deadline_misses = ticker->misses();
+    r.host_max_lateness_us = ticker->maxLatenessUs();
+  }
+}
+
+void runSocketCan(const RunConfig& cfg, Session& s, RunReport& r) {
+  bus::SocketCanBus plan_sock, feedback_sock;
+  std::string why;
+  if (!plan_sock.open(cfg.bus, false, &why)) {
+    r.error = "bus interface '" + cfg.bus + "': " + why;
+    r.error_code = 2;
+    return;
+  }
+  if (!feedback_sock.open(r.arm_bus, false, &why)) {
+    r.error = "arm bus interface '" + r.arm_bus + "': " + why;
+    r.error_code = 2;
+    return;
+  }
+  const bus::CanFilter host_filters[] = {{protocol::kExecutorStatusId, 0x7FF},
+                                         {protocol::kExecutorEmcyId, 0x7FF}};
+  plan_sock.setFilters(host_filters, 2);
+  std::size_t nf = 0;
+  const bus::CanFilter* ff = ArmFeedback::filters(nf);
+  feedback_sock.setFilters(ff, nf);
+  bus::CandumpWriter log;
+  bus::CandumpWriter* logp = nullptr;
+  if (!cfg.log_path.empty()) {
+    if (!log.open(cfg.log_path)) {
+      r.error = "cannot create log file '" + cfg.log_path + "'";
+      r.error_code = 2;
+      return;
+    }
+    logp = &log;
+  }
+  LoggingBus plan_bus(plan_sock, logp, monotonicUs);
+  LoggingBus feedback_bus(feedback_sock, logp, monotonicUs);
+  harness::HostPlanLink link(plan_bus, harness::HostPlanLinkConfig{});
+  AbsoluteTicker ticker(cfg.tick_us);
+  auto poll = [&](std::uint64_t now, bool stopped) {
+    link.poll();
+    s.feedback.drain(feedback_bus, now);
+    s.afterFeedback(link, now, stopped);
+  };
+  const std::uint64_t give_up =
+      monotonicUs() + static_cast<std::uint64_t>(cfg.wait_executor_s * 1e6);
+  std::uint64_t now = monotonicUs();
+  while (!(link.drivesEnabled() && s.feedback.complete()) && now < give_up) {
+    now = ticker.wait();
+    poll(now, false);
+  }
+  if (!link.drivesEnabled() || !s.feedback.complete()) {
+    r.error = "no executor status with the drives enabled on '" + cfg.bus +
+              (s.feedback.complete() ? "'" : "' and no drive feedback on '" + r.arm_bus + "'") +
+              " within " + std::to_string(cfg.wait_executor_s) +
+              " s (are hri-executor and the drives running?)";
+    r.error_code = 1;
+    return;
+  }
+  std::uint64_t next_plan = now;
+  const std::uint64_t end = now + static_cast<std::uint64_t>(cfg.sim.duration_s * 1e6);
+  std::printf("hri run: drives enabled, planning on %s every %.0f ms\n", cfg.bus.c_str(),
+              cfg.replan_us / 1000.0);
+  std::fflush(stdout);
+  while (now < end) {
+    now = ticker.wait();
+    poll(now, false);
+    if (now < next_plan) continue;
+    harness::PlanRequest req;
+    req.now_us = now;
+    req.start_us = next_plan + cfg.lead_us;
+    req.base = link.ackedPlan();  // never an unacknowledged plan
+    JointPlan plan;
+    if (s.source.nextPlan(req, plan)) link.sendPlan(plan);
+    while (next_plan <= monotonicUs()) next_plan += cfg.replan_us;
+  }
+  const std::uint64_t settle_end =
+      s.source.lastPlanEndUs() + 100000 + static_cast<std::uint64_t>(cfg.settle_s * 1e6);
+  while (now < settle_end) {
+    now = ticker.wait();
+    poll(now, true);
+  }
+  finish(s, link, r);
+  r.host_cycles = ticker.cycles();
+  r.host_deadline_misses = ticker.misses();
+  r.host_max_lateness_us = ticker.maxLatenessUs();
+  log.flush();
+}
+
+}  // namespace
+
+bool RunReport::passed() const {
+  return error.empty() && plans_acknowledged > 0 && metrics.collisions_while_moving == 0 &&
+         at_rest_after_stop && plans_not_at_rest == 0;
+}
+
+RunReport runHost(const RunConfig& cfg) {
+  RunReport r;
+  r.transport = cfg.bus == "loopback" ? "loopback" : "socketcan";
+  r.bus = cfg.bus;
+  r.arm_bus = cfg.arm_bus.empty() ? cfg.bus : cfg.arm_bus;
+  r.behaviour = cfg.sim.behaviour.id;
+  r.scenario = cfg.scenario;
+  r.predictor = cfg.sim.predictor;
+  r.duration_s = cfg.sim.duration_s;
+  Session s(cfg);
+  if (!s.source.init(cfg.sim, cfg.scenario, r.error)) {
+    r.error_code = 2;
+    return r;
+  }
+  r.d_safe = s.source.dSafe();
+  s.metrics = std::make_unique<RunMetrics>(s.source.kinematics(), s.source.scenario(),
+                                           cfg.sim.hand_radius_m);
+  if (r.transport == "loopback") {
+    runLoopback(cfg, s, r);
+  } else {
+    runSocketCan(cfg, s, r);
+  }
+  return r;
+}
+
+std::string writeRunReport(const std::string& path, const RunReport& r) {
+  nlohmann::json j;
+  j["transport"] = r.transport;
+  j["bus"] = r.bus;
+  j["arm_bus"] = r.arm_bus;
+  j["behaviour"] = r.behaviour;
+  j["scenario"] = r.scenario;
+  j["predictor"] = r.predictor;
+  j["duration_s"] = r.duration_s;
+  j["d_safe_m"] = r.d_safe;
+  j["plans_sent"] = r.plans_sent;
+  j["plans_acknowledged"] = r.plans_acknowledged;
+  j["plans_from_acknowledged"] = r.plans_from_ack;
+  j["plans_not_at_rest"] = r.plans_not_at_rest;
+  j["infeasible_cycles"] = r.infeasible_cycles;
+  j["moves_completed"] = r.moves_completed;
+  j["send_errors"] = r.send_errors;
+  j["executor_emcy"] = r.executor_emcy;
+  j["executor_fault_flags"] = r.executor_fault_flags;
+  j["executor_plans_accepted"] = r.executor_plans_accepted;
+  j["executor_plans_rejected"] = r.executor_plans_rejected;
+  const auto& m = r.metrics;
+  j["min_clearance_m"] = std::isfinite(m.min_clearance_m) ? nlohmann::json(m.min_clearance_m)
+                                                          : nlohmann::json(nullptr);
+  j["collisions_while_moving"] = m.collisions_while_moving;
+  j["contacts_at_rest"] = m.contacts_at_rest;
+  j["clearance_samples"] = m.samples_with_hand;
+  j["max_speed_after_plan_end_rad_s"] = m.max_speed_after_plan_end;
+  j["at_rest_after_stop"] = r.at_rest_after_stop;
+  j["mpc_ms"] = {{"median", r.mpc_median_ms}, {"p99", r.mpc_p99_ms}, {"max", r.mpc_max_ms}};
+  j["host_loop"] = {{"cycles", r.host_cycles},
+                    {"deadline_misses", r.host_deadline_misses},
+                    {"max_lateness_us", r.host_max_lateness_us}};
+  j["feedback_frames"] = r.feedback_frames;
+  j["passed"] = r.passed();
+  std::ofstream f(path);
+  if (!f) return "cannot write report '" + path + "'";
+  f << j.dump(2) << "\n";
+  return f ? "" : "cannot write report '" + path + "'";
+}
+
+void printRunReport(const RunReport& r) {
+  const auto& m = r.metrics;
+  std::printf("%-38s %s (%s, arm bus %s)\n", "transport", r.transport.c_str(), r.bus.c_str(),
+              r.arm_bus.c_str());
+  std::printf("%-38s %s / %s / %s\n", "behaviour / scenario / predictor", r.behaviour.c_str(),
+              r.scenario.c_str(), r.predictor.c_str());
+  std::printf("%-38s %d sent, %d acknowledged, %d planned from an ack\n", "plans", r.plans_sent,
+              r.plans_acknowledged, r.plans_from_ack);
+  if (r.executor_plans_accepted >= 0) {
+    std::printf("%-38s %lld accepted, %lld rejected\n", "executor (in-process)",
+                static_cast<long long>(r.executor_plans_accepted),
+                static_cast<long long>(r.executor_plans_rejected));
+  }
+  std::printf("%-38s %d\n", "moves completed (pick/place)", r.moves_completed);
+  std::printf("%-38s %.3f (d_safe %.3f)\n", "min clearance, measured arm (m)",
+              std::isfinite(m.min_clearance_m) ? m.min_clearance_m : -1.0, r.d_safe);
+  std::printf("%-38s %d (contacts at rest %d, of %d samples)\n", "collisions while moving",
+              m.collisions_while_moving, m.contacts_at_rest, m.samples_with_hand);
+  std::printf("%-38s %d of %d; infeasible cycles %d\n", "plans not ending at rest",
+              r.plans_not_at_rest, r.plans_sent, r.infeasible_cycles);
+  std::printf("%-38s %s (max %.2e rad/s over %d samples)\n", "at rest after the last plan",
+              r.at_rest_after_stop ? "yes" : "NO", m.max_speed_after_plan_end,
+              m.samples_after_plan_end);
+  std::printf("%-38s %u EMCY, fault flags 0x%02x\n", "executor reports", r.executor_emcy,
+              static_cast<unsigned>(r.executor_fault_flags));
+  std::printf("%-38s %.2f / %.2f / %.2f ms\n", "MPC cycle median / p99 / max", r.mpc_median_ms,
+              r.mpc_p99_ms, r.mpc_max_ms);
+  std::printf("%-38s %llu cycles, %llu misses, max lateness %llu us\n", "host loop",
+              static_cast<unsigned long long>(r.host_cycles),
+              static_cast<unsigned long long>(r.host_deadline_misses),
+              static_cast<unsigned long long>(r.host_max_lateness_us));
+}
+
+}  // namespace hri::link

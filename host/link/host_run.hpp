@@ -1,0 +1,59 @@
+#pragma once
+// The real host loop of `hri run`: MpcPlanSource plans every Δt on an absolute deadline, plans go
+// over CAN (HostPlanLink, plan codec), the executor's status frames say which plan it plays, and
+// the next plan continues that acknowledged plan. The arm state for the safety figures comes from
+// the drives' TPDOs on the arm bus. Two transports:
+//   loopback: executor + simulated drives in this process (harness::ClosedLoop), in real time or
+//             in test time (as fast as possible, deterministic);
+//   SocketCAN: a separate hri-executor and drives (hri-armsim or real ones) on interfaces.
+// The host and the executor share CLOCK_MONOTONIC (plans carry start times in that time base),
+// i.e. they run on the same machine (or VM).
+#include <cstdint>
+#include <string>
+
+#include "link/run_metrics.hpp"
+#include "sim/closed_loop_sim.hpp"
+
+namespace hri::link {
+
+struct RunConfig {
+  sim::SimConfig sim;                       // behaviour, task, predictor, duration_s, seed, ...
+  std::string scenario = "intrusion";       // simulated hand
+  std::string bus = "loopback";             // "loopback" or a SocketCAN interface (plans, status)
+  std::string arm_bus;                      // SocketCAN: where the drive TPDOs are read ("" = bus)
+  bool real_time = true;                    // loopback: paced by the clock, or test time
+  std::uint32_t replan_us = 100000;         // Δt
+  std::uint32_t lead_us = 20000;            // a plan starts this long after its planning deadline
+  std::uint32_t tick_us = 10000;            // host loop: status / feedback poll and metrics period
+  std::uint32_t executor_period_us = 4000;  // loopback executor
+  double settle_s = 0.5;                    // after the last plan's end: watch the arm this long
+  double wait_executor_s = 5;  // SocketCAN: wait this long for drives enabled + feedback
+  double rest_speed = 5e-3;    // rad/s: "at rest"
+  std::string log_path;        // candump log of the frames (loopback: both buses)
+};
+
+struct RunReport {
+  std::string error;  // non-empty: did not run; error_code says why (2 bad input, 1 failure)
+  int error_code = 0;
+  std::string transport, bus, arm_bus, behaviour, scenario, predictor;
+  double duration_s = 0, d_safe = 0;
+  int plans_sent = 0, plans_acknowledged = 0, plans_from_ack = 0, plans_not_at_rest = 0;
+  int infeasible_cycles = 0, moves_completed = 0;
+  int send_errors = 0;
+  std::uint32_t executor_emcy = 0;
+  int executor_fault_flags = 0;  // last status
+  // loopback only (the executor object is in-process)
+  std::int64_t executor_plans_rejected = -1, executor_plans_accepted = -1;
+  RunMetricsData metrics;
+  bool at_rest_after_stop = false;
+  double mpc_median_ms = 0, mpc_p99_ms = 0, mpc_max_ms = 0;
+  std::uint64_t host_cycles = 0, host_deadline_misses = 0, host_max_lateness_us = 0;
+  std::uint64_t feedback_frames = 0;
+  bool passed() const;
+};
+
+RunReport runHost(const RunConfig& config);
+std::string writeRunReport(const std::string& path, const RunReport& r);  // "" or an error
+void printRunReport(const RunReport& r);
+
+}  // namespace hri::link

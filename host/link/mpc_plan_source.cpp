@@ -1,0 +1,160 @@
+#include "link/mpc_plan_source.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+
+#include "planning/behaviour.hpp"
+#include "prediction/predictor_factory.hpp"
+#include "robot/panda.hpp"
+
+namespace hri::link {
+
+MpcPlanSource::MpcPlanSource() = default;
+MpcPlanSource::~MpcPlanSource() = default;
+
+bool MpcPlanSource::init(const sim::SimConfig& config, const std::string& scenario,
+                         std::string& error) {
+  cfg_ = config;
+  robot::RobotDescription d;
+  std::string why;
+  if (!robot::panda::loadDescription(d, &why) || !kin_.init(d, &why)) {
+    error = "cannot load the Panda model: " + why;
+    return false;
+  }
+  if (cfg_.task.poses.size() < 2) {
+    error = "the task needs at least two poses";
+    return false;
+  }
+  if (!planning::validateBehaviour(cfg_.behaviour, why)) {
+    error = "behaviour " + cfg_.behaviour.id + ": " + why;
+    return false;
+  }
+  sim::Workspace ws;
+  ws.pick = kin_.endEffector(cfg_.task.poses[0]);
+  ws.place = kin_.endEffector(cfg_.task.poses[1]);
+  ws.middle = kin_.endEffector(0.5 * (cfg_.task.poses[0] + cfg_.task.poses[1]));
+  sim::ScenarioOptions so;
+  so.seed = cfg_.seed;
+  scenario_ = sim::makeScenario(scenario, ws, so, error);
+  if (!scenario_) return false;
+  // The model file carries every predictor's validated error bound, so it is always loaded.
+  const std::string path = cfg_.weights_path.empty() ? std::string(HRI_SOURCE_DIR) + "/" +
+                                                           prediction::kShippedWeightsRelativePath
+                                                     : cfg_.weights_path;
+  const prediction::lstm::LoadResult lr = prediction::lstm::loadModelFile(path, &model_);
+  if (!lr.ok) {
+    error = lr.error;
+    return false;
+  }
+  predictor_ = prediction::makePredictor(cfg_.predictor, &model_, &why);
+  if (!predictor_) {
+    error = why;
+    return false;
+  }
+  planner_ = std::make_unique<planning::MotionPlanner>(kin_, cfg_.planner);
+  const auto& lim = kin_.limits();
+  const planning::BehaviourBounds bb =
+      planning::boundsFor(cfg_.behaviour, cfg_.mapping, lim.velocity);
+  planning::MpcBounds bounds;
+  bounds.q_min = lim.lower.array() + 0.01;
+  bounds.q_max = lim.upper.array() - 0.01;
+  bounds.qd_max = bb.joint_velocity;
+  bounds.qdd_max = cfg_.acceleration_scale * lim.acceleration;
+  bounds.qdd_brake = lim.acceleration;
+  bounds.ee_speed_max = bb.ee_speed;
+  bounds.d_safe = bb.d_safe;
+  planner_->setBounds(bounds);
+  d_safe_ = bb.d_safe;
+  rng_.seed(cfg_.seed * 7919u + 17u);
+  noise_ = std::normal_distribution<double>(0.0, cfg_.observation_noise_m);
+  cycles_.reserve(static_cast<std::size_t>(cfg_.duration_s * 10 + 64));
+  return true;
+}
+
+void MpcPlanSource::observeUntil(double t) {
+  const double period = 1.0 / cfg_.camera_rate_hz;
+  while (next_obs_ <= t + 1e-9) {
+    Eigen::Vector3d p;
+    const bool present = scenario_->position(next_obs_, p);
+    if (present) p += Eigen::Vector3d(noise_(rng_), noise_(rng_), noise_(rng_));
+    predictor_->observe(next_obs_, p, present);
+    last_valid_ = present;
+    if (present) last_obs_ = p;
+    next_obs_ += period;
+  }
+}
+
+planning::HandForecast MpcPlanSource::forecast() {
+  // As in hri sim (closed_loop_sim.cpp): inflate by the hand's travel during one camera frame and
+  // one planning period; without history, a bounded 2 m/s reach.
+  planning::HandForecast f;
+  if (!last_valid_) return f;
+  const int N = planner_->settings().mpc.horizon;
+  const double dt = planner_->settings().mpc.dt;
+  const double obs_period = 1.0 / cfg_.camera_rate_hz;
+  f.present = true;
+  f.center[0] = last_obs_;
+  f.radius[0] = cfg_.hand_radius_m;
+  const bool ok = predictor_->predict(dt, N, pred_.data());
+  const double hand_speed = ok ? (pred_[0] - last_obs_).norm() / dt : 0.0;
+  const double reaction_margin = hand_speed * (obs_period + dt);
+  f.radius[0] += reaction_margin;
+  for (int k = 0; k < N; ++k) {
+    f.center[k + 1] = ok ? pred_[k] : last_obs_;
+    f.radius[k + 1] = cfg_.hand_radius_m + (ok ? predictor_->uncertaintyRadius(k) + reaction_margin
+                                               : std::min(2.0 * (k + 1) * dt, 0.4));
+  }
+  return f;
+}
+
+bool MpcPlanSource::nextPlan(const harness::PlanRequest& req, JointPlan& out) {
+  if (!planner_) return false;
+  if (!started_) {
+    if (!measured_valid_) return false;  // no feedback yet: nothing to plan from
+    started_ = true;
+    t0_us_ = req.now_us;
+    task_.init(cfg_.task, 0.0, measured_.q);
+    predictor_->reset();
+  }
+  const double t_now = scenarioTime(req.now_us);
+  const double t_start = scenarioTime(req.start_us);
+  observeUntil(t_now);
+  planning::JointState start;
+  if (req.base != nullptr) {  // the acknowledged plan, where it will be at the new start
+    const JointReference r = req.base->sample(req.start_us);
+    start.q = r.q;
+    start.qd = req.start_us >= req.base->plan.endTimeUs() ? JointVector::Zero() : r.qd;
+  } else {
+    start.q = measured_.q;  // at rest: the executor accepts a first plan near the measured pose
+    start.qd.setZero();
+  }
+  if (measured_valid_) task_.update(t_now, measured_);
+  planning::JointTrajectory traj;
+  const auto c0 = std::chrono::steady_clock::now();
+  const planning::PlanCycleStats st = planner_->plan(t_start, start, task_, forecast(), traj);
+  const auto c1 = std::chrono::steady_clock::now();
+  PlanCycleRecord rec;
+  rec.t = t_start;
+  rec.source = st.source;
+  rec.ms = std::chrono::duration<double, std::milli>(c1 - c0).count();
+  rec.from_ack = req.base != nullptr;
+  cycles_.push_back(rec);
+  from_ack_ += rec.from_ack;
+  if (!traj.endsAtRest(1e-6)) ++not_at_rest_;
+  if (st.source != planning::PlanSource::kOptimal) ++infeasible_;
+
+  JointPlan p;
+  p.id = next_id_++;
+  p.start_time_us = req.start_us;
+  p.dt_us = static_cast<std::uint32_t>(std::llround(traj.dt * 1e6));
+  p.steps = static_cast<std::uint8_t>(std::clamp(traj.steps, 1, kMaxPlanSteps));
+  p.q0 = traj.q[0];
+  p.qd0 = traj.qd[0];
+  for (int k = 0; k < p.steps; ++k) p.u[k] = traj.u[k];
+  last_end_us_ = p.endTimeUs();
+  out = p;
+  return true;
+}
+
+}  // namespace hri::link

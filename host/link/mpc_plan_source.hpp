@@ -1,0 +1,92 @@
+#pragma once
+// MpcPlanSource: the host's Algorithm-1 planner as a harness::PlanSource, so the same object
+// plans over the in-process loopback buses (harness::ClosedLoop) and over SocketCAN (HostRunLoop).
+// Each plan starts from the plan the executor ACKNOWLEDGED, evaluated at the new plan's start
+// (never from an unacknowledged one); before the first acknowledgement, from the arm's measured
+// pose at rest. The human is a simulated hand scenario, seen only through noisy camera-rate
+// observations and forecast by the predictor (as in `hri sim`).
+#include <array>
+#include <cstdint>
+#include <memory>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "harness/plan_source.hpp"
+#include "planning/motion_planner.hpp"
+#include "prediction/hand_predictor.hpp"
+#include "prediction/lstm_weights_file.hpp"
+#include "robot/robot_kinematics.hpp"
+#include "sim/closed_loop_sim.hpp"
+#include "sim/hand_scenario.hpp"
+
+namespace hri::link {
+
+struct PlanCycleRecord {
+  double t = 0;  // scenario time of the plan's start, s
+  planning::PlanSource source = planning::PlanSource::kBraking;
+  double ms = 0;  // planning time
+  bool from_ack = false;
+};
+
+class MpcPlanSource : public harness::PlanSource {
+ public:
+  MpcPlanSource();
+  ~MpcPlanSource() override;
+  // Loads the robot, predictor and scenario; false + error (naming what is wrong) otherwise.
+  bool init(const sim::SimConfig& config, const std::string& scenario, std::string& error);
+  // The latest measured arm state (drive TPDOs): task progress and the very first plan use it.
+  void setMeasured(const planning::JointState& s, bool valid) {
+    measured_ = s;
+    measured_valid_ = valid;
+  }
+  bool nextPlan(const harness::PlanRequest& request, JointPlan& out) override;
+
+  bool started() const { return started_; }
+  // Scenario time (s) of an executor-clock instant; the scenario starts with the first plan.
+  double scenarioTime(std::uint64_t t_us) const {
+    return started_ && t_us > t0_us_ ? (t_us - t0_us_) * 1e-6 : 0.0;
+  }
+  const sim::HandScenario& scenario() const { return *scenario_; }
+  const robot::RobotKinematics& kinematics() const { return kin_; }
+  const sim::SimConfig& config() const { return cfg_; }
+  double dSafe() const { return d_safe_; }
+  int movesCompleted() const { return task_.movesCompleted(); }
+  int plansMade() const { return static_cast<int>(cycles_.size()); }
+  int plansFromAck() const { return from_ack_; }
+  int plansNotAtRest() const { return not_at_rest_; }
+  int infeasible() const { return infeasible_; }
+  const std::vector<PlanCycleRecord>& cycles() const { return cycles_; }
+  // End (executor clock) of the last plan made: no plan the executor may play lasts longer.
+  std::uint64_t lastPlanEndUs() const { return last_end_us_; }
+
+ private:
+  void observeUntil(double t);
+  planning::HandForecast forecast();
+
+  sim::SimConfig cfg_;
+  robot::RobotKinematics kin_;
+  std::unique_ptr<planning::MotionPlanner> planner_;
+  prediction::lstm::ModelFile model_;  // the predictor may refer to it
+  std::unique_ptr<prediction::HandPredictor> predictor_;
+  std::unique_ptr<sim::HandScenario> scenario_;
+  planning::TaskReference task_;
+  double d_safe_ = 0;
+  std::uint32_t next_id_ = 1;
+  std::uint64_t t0_us_ = 0;
+  bool started_ = false;
+  planning::JointState measured_;
+  bool measured_valid_ = false;
+  // Observations: the camera sees the true hand plus noise at camera rate.
+  std::mt19937 rng_;
+  std::normal_distribution<double> noise_;
+  double next_obs_ = 0;
+  bool last_valid_ = false;
+  Eigen::Vector3d last_obs_ = Eigen::Vector3d::Zero();
+  std::array<Eigen::Vector3d, prediction::kMaxPredictionSteps> pred_{};
+  std::vector<PlanCycleRecord> cycles_;
+  std::uint64_t last_end_us_ = 0;
+  int from_ack_ = 0, not_at_rest_ = 0, infeasible_ = 0;
+};
+
+}  // namespace hri::link

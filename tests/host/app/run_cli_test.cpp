@@ -1,0 +1,63 @@
+// hri run end to end: the loopback bus in test time passes and writes its report; a missing
+// interface is bad input naming the interface.
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <string>
+
+namespace {
+
+struct CliRun {
+  int code;
+  std::string out;
+};
+
+CliRun run(const std::string& args) {
+  const std::string cmd = std::string(HRI_CLI) + " " + args + " 2>&1";
+  CliRun r{-1, {}};
+  FILE* p = popen(cmd.c_str(), "r");
+  if (!p) return r;
+  std::array<char, 4096> buf;
+  std::size_t n;
+  while ((n = fread(buf.data(), 1, buf.size(), p)) > 0) r.out.append(buf.data(), n);
+  const int status = pclose(p);
+  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return r;
+}
+
+TEST(HriRun, MissingInterfaceIsBadInputNamingIt) {
+  const CliRun r = run("run --bus hri-none0 --duration 1");
+  EXPECT_EQ(r.code, 2) << r.out;
+  EXPECT_NE(r.out.find("'hri-none0'"), std::string::npos) << r.out;
+}
+
+TEST(HriRun, BadFlagsAreBadInput) {
+  EXPECT_EQ(run("run").code, 2);  // --bus is required
+  EXPECT_EQ(run("run --bus hri-none0 --fast").code, 2);
+  EXPECT_EQ(run("run --bus loopback --behaviour B9").code, 2);
+  EXPECT_EQ(run("run --bus loopback --lead-ms 500").code, 2);
+}
+
+TEST(HriRun, LoopbackInTestTimePassesAndWritesItsReport) {
+  const auto dir = std::filesystem::path(HRI_BINARY_DIR) / "test-out" / "hri-run";
+  std::filesystem::create_directories(dir);
+  const auto report = dir / "run.json";
+  const auto log = dir / "run.log";
+  const CliRun r = run("run --bus loopback --fast --scenario intrusion --duration 6 --report " +
+                       report.string() + " --log " + log.string());
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_NE(r.out.find("hri run: PASS"), std::string::npos) << r.out;
+  std::ifstream f(report);
+  const nlohmann::json j = nlohmann::json::parse(f);
+  EXPECT_EQ(j["transport"], "loopback");
+  EXPECT_TRUE(j["passed"].get<bool>());
+  EXPECT_EQ(j["collisions_while_moving"], 0);
+  EXPECT_GT(j["plans_acknowledged"].get<int>(), 40);
+  EXPECT_GT(std::filesystem::file_size(log), 10000u);
+}
+
+}  // namespace

@@ -1,0 +1,89 @@
+// hri run's host loop on the in-process loopback bus, in test time: the MPC's plans go over the
+// plan codec to the executor, are acknowledged, the task progresses, the measured arm keeps clear
+// of the simulated hand, and the arm is at rest once the host stops.
+#include "link/host_run.hpp"
+
+#include <cmath>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include <hri/protocol/canopen.hpp>
+#include "link/arm_feedback.hpp"
+
+namespace hri::link {
+namespace {
+
+RunConfig loopbackConfig(const std::string& scenario, double duration_s) {
+  RunConfig c;
+  c.sim = sim::defaultSimConfig();
+  c.sim.duration_s = duration_s;
+  c.scenario = scenario;
+  c.bus = "loopback";
+  c.real_time = false;
+  return c;
+}
+
+TEST(HostRun, LoopbackWithoutHandPlansAreAcknowledgedAndTasksProgress) {
+  const RunReport r = runHost(loopbackConfig("none", 8.0));
+  ASSERT_TRUE(r.error.empty()) << r.error;
+  EXPECT_GE(r.plans_sent, 75);
+  // Every plan but the first continues an acknowledged one, and the executor takes them all.
+  EXPECT_GE(r.plans_from_ack, r.plans_sent - 2);
+  EXPECT_GE(r.plans_acknowledged, r.plans_sent - 2);
+  EXPECT_EQ(r.executor_plans_rejected, 0);
+  EXPECT_EQ(r.executor_plans_accepted, r.plans_sent);
+  EXPECT_GE(r.moves_completed, 2);
+  EXPECT_EQ(r.plans_not_at_rest, 0);
+  EXPECT_TRUE(r.at_rest_after_stop) << r.metrics.max_speed_after_plan_end;
+  EXPECT_GT(r.metrics.samples_after_plan_end, 10);
+  EXPECT_GT(r.feedback_frames, 1000u);
+  EXPECT_EQ(r.metrics.samples_with_hand, 0);
+  EXPECT_TRUE(r.passed());
+}
+
+TEST(HostRun, LoopbackIntrusionNoCollisionWhileMoving) {
+  const RunReport r = runHost(loopbackConfig("intrusion", 12.0));
+  ASSERT_TRUE(r.error.empty()) << r.error;
+  EXPECT_GT(r.metrics.samples_with_hand, 100);
+  EXPECT_TRUE(std::isfinite(r.metrics.min_clearance_m));
+  EXPECT_EQ(r.metrics.collisions_while_moving, 0);
+  EXPECT_GE(r.moves_completed, 1);
+  EXPECT_EQ(r.executor_plans_rejected, 0);
+  EXPECT_GE(r.plans_from_ack, r.plans_sent - 2);
+  EXPECT_TRUE(r.at_rest_after_stop) << r.metrics.max_speed_after_plan_end;
+  EXPECT_TRUE(r.passed());
+}
+
+TEST(HostRun, MissingInterfaceIsBadInputNamingIt) {
+  RunConfig c = loopbackConfig("none", 1.0);
+  c.bus = "hri-none0";
+  const RunReport r = runHost(c);
+  EXPECT_EQ(r.error_code, 2);
+  EXPECT_NE(r.error.find("'hri-none0'"), std::string::npos) << r.error;
+}
+
+TEST(HostRun, UnknownScenarioIsBadInput) {
+  const RunReport r = runHost(loopbackConfig("nowhere", 1.0));
+  EXPECT_EQ(r.error_code, 2);
+  EXPECT_NE(r.error.find("nowhere"), std::string::npos) << r.error;
+}
+
+TEST(ArmFeedback, ReadsDriveTpdosAndIgnoresOtherFrames) {
+  ArmFeedback fb;
+  for (std::uint8_t n = 1; n <= 7; ++n) {
+    EXPECT_TRUE(fb.onFrame(canopen::makeTpdo1(n, {0x0627, 1000 * n}), 5));
+    EXPECT_FALSE(fb.complete() && n < 7);
+    EXPECT_TRUE(fb.onFrame(canopen::makeTpdo2(n, -20 * n), 6));
+  }
+  EXPECT_TRUE(fb.complete());
+  EXPECT_NEAR(fb.positions()[2], 3000e-6, 1e-12);
+  EXPECT_NEAR(fb.velocities()[6], -140e-6, 1e-12);
+  // The executor's status (0x190) shares the TPDO1 range: not a drive of this arm.
+  EXPECT_FALSE(fb.onFrame(canopen::makeTpdo1(0x10, {0, 5}), 7));
+  EXPECT_FALSE(fb.onFrame(canopen::makeSync(), 7));
+  EXPECT_EQ(fb.frames(), 14u);
+}
+
+}  // namespace
+}  // namespace hri::link
