@@ -1,5 +1,6 @@
 #include "armsim/armsim_app.hpp"
 
+#include <sched.h>
 #include <time.h>
 
 #include <CLI/CLI.hpp>
@@ -7,6 +8,7 @@
 #include <cmath>
 #include <csignal>
 #include <cstdio>
+#include <vector>
 
 #include "armsim/simulated_arm.hpp"
 #include "bus/socketcan_bus.hpp"
@@ -33,7 +35,7 @@ int runArmsimMain(int argc, char** argv) {
   std::string ifname;
   int joints = kNumJoints;
   double rate_hz = 2000, duration_s = 0, fault_at_s = -1;
-  int fault_joint = -1, silent_joint = -1;
+  int fault_joint = -1, silent_joint = -1, rt_priority = 0;
   double silent_at_s = -1;
   app.add_option("--bus", ifname, "SocketCAN interface (e.g. vcan0)")->required();
   app.add_option("--joints", joints, "number of drives (nodes 1..joints)")->check(CLI::Range(1, 7));
@@ -46,6 +48,10 @@ int runArmsimMain(int argc, char** argv) {
   app.add_option("--silent-joint", silent_joint, "joint (0-based) that stops answering")
       ->check(CLI::Range(0, 6));
   app.add_option("--silent-at", silent_at_s, "seconds after start when it stops answering");
+  std::vector<double> q0{0.0, -0.3, 0.0, -2.0, 0.0, 1.8, 0.8};
+  app.add_option("--q0", q0, "initial joint positions, rad (7 values)")->expected(kNumJoints);
+  app.add_option("--rt-priority", rt_priority, "SCHED_FIFO priority (0: normal scheduling)")
+      ->check(CLI::Range(0, 99));
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -57,9 +63,16 @@ int runArmsimMain(int argc, char** argv) {
     std::fprintf(stderr, "hri-armsim: %s\n", error.c_str());
     return 1;
   }
+  if (rt_priority > 0) {
+    sched_param sp{};
+    sp.sched_priority = rt_priority;
+    if (::sched_setscheduler(0, SCHED_FIFO, &sp) != 0) {
+      std::printf("hri-armsim: SCHED_FIFO not permitted: running with normal scheduling\n");
+    }
+  }
   ArmModel model;
   model.joints = joints;
-  model.q0 << 0.0, -0.3, 0.0, -2.0, 0.0, 1.8, 0.8;
+  for (int j = 0; j < kNumJoints; ++j) model.q0[j] = q0[j];
   SimulatedArm arm;
   const std::uint64_t start = nowUs();
   arm.init(model, bus, start);

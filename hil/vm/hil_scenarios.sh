@@ -11,11 +11,15 @@ OUT=${OUT:-./hil-out}
 IFACE=${IFACE:-vcan0}
 RATE=${RATE:-250}          # executor / bus cycle (Hz)
 ARMSIM_RATE=${ARMSIM_RATE:-1000}
+# The drives start at the task's pick pose (host/sim defaultSimConfig), where hri sim starts too.
+HB_MS=${HB_MS:-300}         # executor's heartbeat consumer time (drives produce every 100 ms)
+WAIT_S=${WAIT_S:-20}        # how long hri run waits for the executor and the drives
 LEAD_MS=${LEAD_MS:-40}      # plans start this long after their planning deadline
 NOMINAL_S=${NOMINAL_S:-10}  # host run length of scenarios 1 and 4
 WEIGHTS=${WEIGHTS:-}
 ONLY=${ONLY:-}              # run only this scenario (1..4)
 mkdir -p "$OUT"
+printf 'rate_hz = %s\nheartbeat_consumer_ms = %s\n' "$RATE" "$HB_MS" > "$OUT/executor.conf"
 passes=0
 total=0
 W=""
@@ -28,12 +32,14 @@ start_bus() {
   name=$1; shift
   candump -L "$IFACE" > "$OUT/$name.candump.log" 2>/dev/null &
   CANDUMP=$!
-  "$BIN/hri-armsim" --bus "$IFACE" --rate "$ARMSIM_RATE" "$@" > "$OUT/$name.armsim.txt" 2>&1 &
+  "$BIN/hri-armsim" --bus "$IFACE" --rate "$ARMSIM_RATE" --rt-priority 70 \
+    --q0 -0.7 0.25 0 -2.1 0 2.35 0.785 "$@" > "$OUT/$name.armsim.txt" 2>&1 &
   ARMSIM=$!
   sleep 0.3
-  "$BIN/hri-executor" --host-bus "$IFACE" --arm-bus "$IFACE" --rate "$RATE" \
+  "$BIN/hri-executor" --host-bus "$IFACE" --arm-bus "$IFACE" --config "$OUT/executor.conf" \
     > "$OUT/$name.executor.txt" 2>&1 &
   EXECUTOR=$!
+  sleep 1
 }
 stop_bus() {
   kill -TERM "$EXECUTOR" 2>/dev/null; wait "$EXECUTOR" 2>/dev/null
@@ -52,7 +58,7 @@ jitter() { sed -n 's/^hri-executor: \(cycles .*\)$/\1/p' "$1" | tail -1; }
 
 scenario_nominal() {
   start_bus nominal
-  "$BIN/hri" run --bus "$IFACE" --scenario intrusion --duration "$NOMINAL_S" --lead-ms "$LEAD_MS" \
+  "$BIN/hri" run --bus "$IFACE" --scenario intrusion --duration "$NOMINAL_S" --lead-ms "$LEAD_MS" --wait-executor "$WAIT_S" \
     $W --report "$OUT/nominal.report.json" > "$OUT/nominal.host.txt" 2>&1
   code=$?
   stop_bus
@@ -68,7 +74,7 @@ scenario_nominal() {
 
 scenario_host_killed() {
   start_bus host-killed
-  "$BIN/hri" run --bus "$IFACE" --scenario none --duration 60 --lead-ms "$LEAD_MS" $W \
+  "$BIN/hri" run --bus "$IFACE" --scenario none --duration 60 --lead-ms "$LEAD_MS" --wait-executor "$WAIT_S" $W \
     > "$OUT/host-killed.host.txt" 2>&1 &
   HOST=$!
   i=0
@@ -97,7 +103,7 @@ scenario_host_killed() {
 
 scenario_drive_silent() {
   start_bus drive-silent --silent-joint 3 --silent-at 6
-  "$BIN/hri" run --bus "$IFACE" --scenario none --duration 8 --lead-ms "$LEAD_MS" $W \
+  "$BIN/hri" run --bus "$IFACE" --scenario none --duration 8 --lead-ms "$LEAD_MS" --wait-executor "$WAIT_S" $W \
     > "$OUT/drive-silent.host.txt" 2>&1
   stop_bus
   e="$OUT/drive-silent.executor.txt"
@@ -113,7 +119,7 @@ scenario_drive_silent() {
 
 scenario_injection() {
   start_bus injection
-  "$BIN/hri" run --bus "$IFACE" --scenario intrusion --duration "$NOMINAL_S" --lead-ms "$LEAD_MS" \
+  "$BIN/hri" run --bus "$IFACE" --scenario intrusion --duration "$NOMINAL_S" --lead-ms "$LEAD_MS" --wait-executor "$WAIT_S" \
     $W --report "$OUT/injection.report.json" > "$OUT/injection.host.txt" 2>&1 &
   HOST=$!
   sleep 3

@@ -46,7 +46,7 @@ cp "$m/net/can/can.ko" "$m/net/can/can-raw.ko" "$m/drivers/net/can/dev/can-dev.k
    "$m/drivers/net/can/vcan.ko" "$root/lib/modules/"
 copy_with_libs() {  # program -> dest dir, and every library ldd names at its own path
   cp -L "$1" "$2/"
-  ldd "$1" | awk '/=> \// { print $3 } /^\s*\/lib/ { print $1 }' | while read -r lib; do
+  ldd "$1" | awk '/=> \// { print $3 } /^[ \t]*\// { print $1 }' | while read -r lib; do
     mkdir -p "$root$(dirname "$lib")"
     [ -e "$root$lib" ] || cp -L "$lib" "$root$lib"
   done
@@ -84,7 +84,9 @@ accel=(-accel tcg)
 if [ -w /dev/kvm ]; then accel=(-accel kvm); fi
 append="console=ttyS0 quiet panic=-1"
 [ -n "$only" ] && append="$append ONLY=$only"
-[ -n "${HIL_RATE:-}" ] && append="$append RATE=$HIL_RATE"
+# Rates for software emulation (docs/hil.md): the executor at 100 Hz, drives polled at 500 Hz, a
+# 1 s heartbeat consumer time. Override with HIL_RATE / HIL_ARMSIM_RATE / HIL_HB_MS.
+append="$append RATE=${HIL_RATE:-100} ARMSIM_RATE=${HIL_ARMSIM_RATE:-500} HB_MS=${HIL_HB_MS:-1000}"
 t0=$SECONDS
 set +e
 timeout "$timeout_s" qemu-system-x86_64 "${accel[@]}" -cpu max -m 2048 -smp 2 -nographic \

@@ -64,6 +64,8 @@ void finish(const Session& s, const harness::HostPlanLink& link, RunReport& r) {
   r.plans_not_at_rest = s.source.plansNotAtRest();
   r.infeasible_cycles = s.source.infeasible();
   r.moves_completed = s.source.movesCompleted();
+  r.planner_resets = s.source.plannerResets();
+  r.plans_replaced_by_braking = s.source.plansReplacedByBraking();
   r.executor_emcy = link.emcyCount();
   r.executor_fault_flags = link.haveStatus() ? link.status().fault_flags : 0;
   r.metrics = s.metrics->data();
@@ -249,6 +251,8 @@ std::string writeRunReport(const std::string& path, const RunReport& r) {
   j["plans_not_at_rest"] = r.plans_not_at_rest;
   j["infeasible_cycles"] = r.infeasible_cycles;
   j["moves_completed"] = r.moves_completed;
+  j["planner_resets"] = r.planner_resets;
+  j["plans_replaced_by_braking"] = r.plans_replaced_by_braking;
   j["send_errors"] = r.send_errors;
   j["executor_emcy"] = r.executor_emcy;
   j["executor_fault_flags"] = r.executor_fault_flags;
@@ -288,6 +292,8 @@ void printRunReport(const RunReport& r) {
                 static_cast<long long>(r.executor_plans_rejected));
   }
   std::printf("%-38s %d\n", "moves completed (pick/place)", r.moves_completed);
+  std::printf("%-38s %d resets, %d plans replaced by braking\n", "planner (ack was not last plan)",
+              r.planner_resets, r.plans_replaced_by_braking);
   std::printf("%-38s %.3f (d_safe %.3f)\n", "min clearance, measured arm (m)",
               std::isfinite(m.min_clearance_m) ? m.min_clearance_m : -1.0, r.d_safe);
   std::printf("%-38s %d (contacts at rest %d, of %d samples)\n", "collisions while moving",

@@ -130,10 +130,22 @@ bool MpcPlanSource::nextPlan(const harness::PlanRequest& req, JointPlan& out) {
     start.qd.setZero();
   }
   if (measured_valid_) task_.update(t_now, measured_);
+  if (last_made_id_ != 0 && (req.base == nullptr || req.base->plan.id != last_made_id_)) {
+    planner_->reset();
+    ++resets_;
+  }
   planning::JointTrajectory traj;
   const auto c0 = std::chrono::steady_clock::now();
   const planning::PlanCycleStats st = planner_->plan(t_start, start, task_, forecast(), traj);
   const auto c1 = std::chrono::steady_clock::now();
+  const double dev = std::max((traj.q[0] - start.q).cwiseAbs().maxCoeff(),
+                              (traj.qd[0] - start.qd).cwiseAbs().maxCoeff());
+  if (!(dev <= 1e-9)) {
+    traj =
+        planning::brakingTrajectory(start, planner_->bounds().qdd_brake,
+                                    planner_->settings().mpc.dt, planner_->settings().mpc.horizon);
+    ++replaced_;
+  }
   PlanCycleRecord rec;
   rec.t = t_start;
   rec.source = st.source;
@@ -146,6 +158,7 @@ bool MpcPlanSource::nextPlan(const harness::PlanRequest& req, JointPlan& out) {
 
   JointPlan p;
   p.id = next_id_++;
+  last_made_id_ = p.id;
   p.start_time_us = req.start_us;
   p.dt_us = static_cast<std::uint32_t>(std::llround(traj.dt * 1e6));
   p.steps = static_cast<std::uint8_t>(std::clamp(traj.steps, 1, kMaxPlanSteps));

@@ -56,6 +56,12 @@ class MpcPlanSource : public harness::PlanSource {
   int plansFromAck() const { return from_ack_; }
   int plansNotAtRest() const { return not_at_rest_; }
   int infeasible() const { return infeasible_; }
+  // Cycles whose acknowledged plan was not the last one made (lost, late or rejected): the
+  // planner's own previous plan is then not what the arm plays, so it is reset.
+  int plannerResets() const { return resets_; }
+  // Plans whose start did not continue the acknowledged plan (the planner's shifted-previous
+  // fallback after a reset or a skipped cycle), replaced by braking from the right state.
+  int plansReplacedByBraking() const { return replaced_; }
   const std::vector<PlanCycleRecord>& cycles() const { return cycles_; }
   // End (executor clock) of the last plan made: no plan the executor may play lasts longer.
   std::uint64_t lastPlanEndUs() const { return last_end_us_; }
@@ -86,6 +92,8 @@ class MpcPlanSource : public harness::PlanSource {
   std::array<Eigen::Vector3d, prediction::kMaxPredictionSteps> pred_{};
   std::vector<PlanCycleRecord> cycles_;
   std::uint64_t last_end_us_ = 0;
+  std::uint32_t last_made_id_ = 0;
+  int resets_ = 0, replaced_ = 0;
   int from_ack_ = 0, not_at_rest_ = 0, infeasible_ = 0;
 };
 

@@ -38,6 +38,12 @@ void ExecutorLoop::printCounters(std::FILE* out) const {
                e.drive_faults, e.heartbeat_losses, n.emcy_sent,
                node_.lastOutput().quick_stop ? 1 : 0, toString(node_.lastOutput().mode),
                static_cast<unsigned long long>(send_errors_));
+  for (int v = 1; v < static_cast<int>(PlanVerdict::kCount); ++v) {
+    if (e.rejected[v] != 0) {
+      std::fprintf(out, "hri-executor: rejected %u plans: %s\n", e.rejected[v],
+                   toString(static_cast<PlanVerdict>(v)));
+    }
+  }
 }
 
 }  // namespace hri::firmware::linux_port
