@@ -82,11 +82,13 @@ rm -rf "$root"
 
 accel=(-accel tcg)
 if [ -w /dev/kvm ]; then accel=(-accel kvm); fi
-append="console=ttyS0 quiet panic=-1"
+append="console=ttyS0 quiet panic=-1 no_timer_check"
 [ -n "$only" ] && append="$append ONLY=$only"
-# Rates for software emulation (docs/hil.md): the executor at 100 Hz, drives polled at 500 Hz, a
-# 1 s heartbeat consumer time. Override with HIL_RATE / HIL_ARMSIM_RATE / HIL_HB_MS.
-append="$append RATE=${HIL_RATE:-100} ARMSIM_RATE=${HIL_ARMSIM_RATE:-500} HB_MS=${HIL_HB_MS:-1000}"
+# Rates for software emulation (docs/hil.md): the executor at 100 Hz, drives polled at 250 Hz, a
+# 1 s heartbeat consumer time, 20 s host runs (the emulated CPU plans ~100x slower than this
+# machine). Override with HIL_RATE / HIL_ARMSIM_RATE / HIL_HB_MS / HIL_NOMINAL_S.
+append="$append RATE=${HIL_RATE:-100} ARMSIM_RATE=${HIL_ARMSIM_RATE:-250} HB_MS=${HIL_HB_MS:-1000}"
+append="$append NOMINAL_S=${HIL_NOMINAL_S:-20}"
 t0=$SECONDS
 set +e
 timeout "$timeout_s" qemu-system-x86_64 "${accel[@]}" -cpu max -m 2048 -smp 2 -nographic \

@@ -47,6 +47,10 @@ struct Session {
     const bool after_end = stopped && now_us >= source.lastPlanEndUs() + 100000;
     metrics->sample(source.scenarioTime(now_us), feedback.positions(), feedback.velocities(),
                     after_end);
+    if (const PlanTrajectory* acked = link.ackedPlan()) {
+      metrics->trackingError(
+          (acked->sample(now_us).q - feedback.positions()).cwiseAbs().maxCoeff());
+    }
   }
 };
 
@@ -264,6 +268,7 @@ std::string writeRunReport(const std::string& path, const RunReport& r) {
   j["collisions_while_moving"] = m.collisions_while_moving;
   j["contacts_at_rest"] = m.contacts_at_rest;
   j["clearance_samples"] = m.samples_with_hand;
+  j["max_tracking_error_rad"] = m.max_tracking_error_rad;
   j["max_speed_after_plan_end_rad_s"] = m.max_speed_after_plan_end;
   j["at_rest_after_stop"] = r.at_rest_after_stop;
   j["mpc_ms"] = {{"median", r.mpc_median_ms}, {"p99", r.mpc_p99_ms}, {"max", r.mpc_max_ms}};
@@ -298,6 +303,7 @@ void printRunReport(const RunReport& r) {
               std::isfinite(m.min_clearance_m) ? m.min_clearance_m : -1.0, r.d_safe);
   std::printf("%-38s %d (contacts at rest %d, of %d samples)\n", "collisions while moving",
               m.collisions_while_moving, m.contacts_at_rest, m.samples_with_hand);
+  std::printf("%-38s %.4f rad\n", "max |q measured - q acked plan|", m.max_tracking_error_rad);
   std::printf("%-38s %d of %d; infeasible cycles %d\n", "plans not ending at rest",
               r.plans_not_at_rest, r.plans_sent, r.infeasible_cycles);
   std::printf("%-38s %s (max %.2e rad/s over %d samples)\n", "at rest after the last plan",

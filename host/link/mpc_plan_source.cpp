@@ -129,7 +129,18 @@ bool MpcPlanSource::nextPlan(const harness::PlanRequest& req, JointPlan& out) {
     start.q = measured_.q;  // at rest: the executor accepts a first plan near the measured pose
     start.qd.setZero();
   }
-  if (measured_valid_) task_.update(t_now, measured_);
+  // Task progress follows the acknowledged plan (what the planner commands and plans from); the
+  // executor plays velocities open loop, so the measured pose may lag it (RunMetrics reports by
+  // how much). Before any acknowledgement: the measured state.
+  if (req.base != nullptr) {
+    const JointReference r = req.base->sample(req.now_us);
+    planning::JointState now_state;
+    now_state.q = r.q;
+    now_state.qd = req.now_us >= req.base->plan.endTimeUs() ? JointVector::Zero() : r.qd;
+    task_.update(t_now, now_state);
+  } else if (measured_valid_) {
+    task_.update(t_now, measured_);
+  }
   if (last_made_id_ != 0 && (req.base == nullptr || req.base->plan.id != last_made_id_)) {
     planner_->reset();
     ++resets_;

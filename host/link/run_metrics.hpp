@@ -18,6 +18,7 @@ struct RunMetricsData {
   int samples = 0, samples_with_hand = 0;
   double max_speed_after_plan_end = 0;  // rad/s, measured, once the last plan has ended
   int samples_after_plan_end = 0;
+  double max_tracking_error_rad = 0;  // max |q_measured - q of the acknowledged plan|, per joint
 };
 
 class RunMetrics {
@@ -28,6 +29,9 @@ class RunMetrics {
   // acknowledged plan has ended (plus the drives' settling time).
   void sample(double t, const robot::JointVector& q, const robot::JointVector& qd,
               bool after_plan_end);
+  void trackingError(double e) {
+    if (e > d_.max_tracking_error_rad) d_.max_tracking_error_rad = e;
+  }
   const RunMetricsData& data() const { return d_; }
 
  private:
