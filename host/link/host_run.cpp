@@ -31,6 +31,7 @@ struct Session {
   std::uint16_t last_ack = 0;
   bool have_ack = false;
   int acks = 0;
+  int late_plans = 0;
   std::uint64_t next_metric_us = 0;
 
   void afterFeedback(const harness::HostPlanLink& link, std::uint64_t now_us, bool stopped) {
@@ -68,6 +69,7 @@ void finish(const Session& s, const harness::HostPlanLink& link, RunReport& r) {
   r.plans_not_at_rest = s.source.plansNotAtRest();
   r.infeasible_cycles = s.source.infeasible();
   r.moves_completed = s.source.movesCompleted();
+  r.plans_dropped_late = s.late_plans;
   r.planner_resets = s.source.plannerResets();
   r.plans_replaced_by_braking = s.source.plansReplacedByBraking();
   r.executor_emcy = link.emcyCount();
@@ -191,7 +193,15 @@ void runSocketCan(const RunConfig& cfg, Session& s, RunReport& r) {
     req.start_us = next_plan + cfg.lead_us;
     req.base = link.ackedPlan();  // never an unacknowledged plan
     JointPlan plan;
-    if (s.source.nextPlan(req, plan)) link.sendPlan(plan);
+    if (s.source.nextPlan(req, plan)) {
+      // A plan finished after its start would make the executor jump (or reject it): drop it,
+      // the executor keeps playing the acknowledged plan and the next cycle plans again.
+      if (monotonicUs() < req.start_us) {
+        link.sendPlan(plan);
+      } else {
+        ++s.late_plans;
+      }
+    }
     while (next_plan <= monotonicUs()) next_plan += cfg.replan_us;
   }
   const std::uint64_t settle_end =
@@ -255,6 +265,7 @@ std::string writeRunReport(const std::string& path, const RunReport& r) {
   j["plans_not_at_rest"] = r.plans_not_at_rest;
   j["infeasible_cycles"] = r.infeasible_cycles;
   j["moves_completed"] = r.moves_completed;
+  j["plans_dropped_late"] = r.plans_dropped_late;
   j["planner_resets"] = r.planner_resets;
   j["plans_replaced_by_braking"] = r.plans_replaced_by_braking;
   j["send_errors"] = r.send_errors;
@@ -297,6 +308,7 @@ void printRunReport(const RunReport& r) {
                 static_cast<long long>(r.executor_plans_rejected));
   }
   std::printf("%-38s %d\n", "moves completed (pick/place)", r.moves_completed);
+  std::printf("%-38s %d\n", "plans dropped (ready after start)", r.plans_dropped_late);
   std::printf("%-38s %d resets, %d plans replaced by braking\n", "planner (ack was not last plan)",
               r.planner_resets, r.plans_replaced_by_braking);
   std::printf("%-38s %.3f (d_safe %.3f)\n", "min clearance, measured arm (m)",

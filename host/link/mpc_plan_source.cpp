@@ -66,6 +66,15 @@ bool MpcPlanSource::init(const sim::SimConfig& config, const std::string& scenar
   bounds.d_safe = bb.d_safe;
   planner_->setBounds(bounds);
   d_safe_ = bb.d_safe;
+  {  // One throw-away cycle, so that the first real one is not slowed by cold caches and pages.
+    planning::TaskReference warm;
+    planning::JointState rest;
+    rest.q = cfg_.task.poses[0];
+    warm.init(cfg_.task, 0.0, rest.q);
+    planning::JointTrajectory traj;
+    planner_->plan(0.0, rest, warm, planning::HandForecast{}, traj);
+    planner_->reset();
+  }
   rng_.seed(cfg_.seed * 7919u + 17u);
   noise_ = std::normal_distribution<double>(0.0, cfg_.observation_noise_m);
   cycles_.reserve(static_cast<std::size_t>(cfg_.duration_s * 10 + 64));
