@@ -88,7 +88,7 @@ append="console=ttyS0 quiet panic=-1 no_timer_check"
 # 1 s heartbeat consumer time, 20 s host runs (the emulated CPU plans ~100x slower than this
 # machine). Override with HIL_RATE / HIL_ARMSIM_RATE / HIL_HB_MS / HIL_NOMINAL_S.
 append="$append RATE=${HIL_RATE:-100} ARMSIM_RATE=${HIL_ARMSIM_RATE:-250} HB_MS=${HIL_HB_MS:-1000}"
-append="$append NOMINAL_S=${HIL_NOMINAL_S:-20}"
+append="$append NOMINAL_S=${HIL_NOMINAL_S:-20} LEAD_MS=${HIL_LEAD_MS:-80}"
 t0=$SECONDS
 set +e
 timeout "$timeout_s" qemu-system-x86_64 "${accel[@]}" -cpu max -m 2048 -smp 2 -nographic \

@@ -69,7 +69,7 @@ void finish(const Session& s, const harness::HostPlanLink& link, RunReport& r) {
   r.plans_not_at_rest = s.source.plansNotAtRest();
   r.infeasible_cycles = s.source.infeasible();
   r.moves_completed = s.source.movesCompleted();
-  r.plans_dropped_late = s.late_plans;
+  r.plans_late = s.late_plans;
   r.planner_resets = s.source.plannerResets();
   r.plans_replaced_by_braking = s.source.plansReplacedByBraking();
   r.executor_emcy = link.emcyCount();
@@ -194,13 +194,11 @@ void runSocketCan(const RunConfig& cfg, Session& s, RunReport& r) {
     req.base = link.ackedPlan();  // never an unacknowledged plan
     JointPlan plan;
     if (s.source.nextPlan(req, plan)) {
-      // A plan finished after its start would make the executor jump (or reject it): drop it,
-      // the executor keeps playing the acknowledged plan and the next cycle plans again.
-      if (monotonicUs() < req.start_us) {
-        link.sendPlan(plan);
-      } else {
-        ++s.late_plans;
-      }
+      // A plan ready only after its start is still sent (dropping it would leave the planner's
+      // previous plan unacknowledged and force a reset): the executor checks continuity at the
+      // plan's start and then plays it from now. Counted, as a sign that the lead is too short.
+      if (monotonicUs() >= req.start_us) ++s.late_plans;
+      link.sendPlan(plan);
     }
     while (next_plan <= monotonicUs()) next_plan += cfg.replan_us;
   }
@@ -265,7 +263,7 @@ std::string writeRunReport(const std::string& path, const RunReport& r) {
   j["plans_not_at_rest"] = r.plans_not_at_rest;
   j["infeasible_cycles"] = r.infeasible_cycles;
   j["moves_completed"] = r.moves_completed;
-  j["plans_dropped_late"] = r.plans_dropped_late;
+  j["plans_ready_after_start"] = r.plans_late;
   j["planner_resets"] = r.planner_resets;
   j["plans_replaced_by_braking"] = r.plans_replaced_by_braking;
   j["send_errors"] = r.send_errors;
@@ -308,7 +306,7 @@ void printRunReport(const RunReport& r) {
                 static_cast<long long>(r.executor_plans_rejected));
   }
   std::printf("%-38s %d\n", "moves completed (pick/place)", r.moves_completed);
-  std::printf("%-38s %d\n", "plans dropped (ready after start)", r.plans_dropped_late);
+  std::printf("%-38s %d\n", "plans ready after their start (late)", r.plans_late);
   std::printf("%-38s %d resets, %d plans replaced by braking\n", "planner (ack was not last plan)",
               r.planner_resets, r.plans_replaced_by_braking);
   std::printf("%-38s %.3f (d_safe %.3f)\n", "min clearance, measured arm (m)",

@@ -40,7 +40,7 @@ struct RunReport {
   int plans_sent = 0, plans_acknowledged = 0, plans_from_ack = 0, plans_not_at_rest = 0;
   int infeasible_cycles = 0, moves_completed = 0;
   int planner_resets = 0, plans_replaced_by_braking = 0;
-  int plans_dropped_late = 0;  // SocketCAN: planning ended after the plan's start time
+  int plans_late = 0;  // SocketCAN: planning ended after the plan's start (sent)
   int send_errors = 0;
   std::uint32_t executor_emcy = 0;
   int executor_fault_flags = 0;  // last status
