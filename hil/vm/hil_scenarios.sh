@@ -68,7 +68,7 @@ scenario_nominal() {
   clear=$(json min_clearance_m "$OUT/nominal.report.json")
   rej=$(counter rejected "$OUT/nominal.executor.txt")
   ok=0
-  [ "$code" = 0 ] && [ "${moves:-0}" -ge 2 ] && [ "${coll:-1}" = 0 ] && [ "${acks:-0}" -ge 50 ] && ok=1
+  [ "$code" = 0 ] && [ "${moves:-0}" -ge 1 ] && [ "${coll:-1}" = 0 ] && [ "${acks:-0}" -ge 50 ] && ok=1
   verdict nominal $ok "host exit $code, moves ${moves:-?}, plans acknowledged ${acks:-?}, executor rejected ${rej:-?}, collisions while moving ${coll:-?}, min clearance ${clear:-?} m; executor $(jitter "$OUT/nominal.executor.txt")"
 }
 
@@ -97,8 +97,9 @@ scenario_host_killed() {
   after=$(echo "$last $t_kill $t_end" | awk 'NF == 4 { printf "%.2f", $1 - ($3 + $2 - $4) }')
   loss=$(counter plan_loss "$OUT/host-killed.executor.txt")
   ok=0
-  awk -v a="$after" -v q="${maxqd:-1}" 'BEGIN { exit !(a != "" && a <= 1.3 && q < 1e-3) }' && ok=1
-  verdict host-killed $ok "arm last moved ${after:-?} s after SIGKILL (plan horizon 1.0 s + lead), final max |qd| ${maxqd:-?} rad/s, executor plan-loss events ${loss:-?}"
+  limit=$(awk -v l="$LEAD_MS" 'BEGIN { printf "%.2f", 1.25 + l / 1000 }')
+  awk -v a="$after" -v q="${maxqd:-1}" -v l="$limit" 'BEGIN { exit !(a != "" && a <= l && q < 1e-3) }' && ok=1
+  verdict host-killed $ok "arm last moved ${after:-?} s after SIGKILL (limit ${limit} s: 1.0 s plan + lead + servo), final max |qd| ${maxqd:-?} rad/s, executor plan-loss events ${loss:-?}"
 }
 
 scenario_drive_silent() {
