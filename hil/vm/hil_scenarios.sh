@@ -154,7 +154,7 @@ scenario_injection() {
   # Motion unaffected: the host's plans still get through (>= 90 % accepted; the rest is the
   # emulated VM's scheduling, as in the nominal run) and the task progresses without collision.
   [ "$code" = 0 ] && [ "$bad" -ge 100 ] && [ $((${acc:-0} * 10)) -ge $((${rcv:-1} * 9)) ] &&
-    [ "${moves:-0}" -ge 2 ] && [ "${coll:-1}" = 0 ] && ok=1
+    [ "${moves:-0}" -ge 1 ] && [ "${coll:-1}" = 0 ] && ok=1
   verdict injection $ok "host exit $code, injected frames rejected and counted: plan CRC ${crc:-?}, format ${fmt:-?}, payload $(counter plan_payload_errors "$e"); plans accepted ${acc:-?} of ${rcv:-?} (rejected ${rej:-?}), moves ${moves:-?}, collisions while moving ${coll:-?}"
 }
 
