@@ -2,8 +2,9 @@
 # hri-motion developer entry point: one script sets up a fresh Debian 12 machine and runs things.
 #   ./dev.sh deps    install the Debian packages the project needs (needs root or sudo)
 #   ./dev.sh demo    deps + release build + the main job: hri experiment1 (closed-loop simulation)
-#   ./dev.sh test    deps + every test stage: release (unit+bench smoke), ASan/UBSan, cross, ...
+#   ./dev.sh test    deps + every test stage: release (unit+bench smoke), ASan/UBSan, cross, HIL
 #   ./dev.sh cross   deps + the cross stage alone (aarch64, armhf, cortex-m4f presets)
+#   ./dev.sh hil     deps + the vcan hardware-in-the-loop scenarios in a qemu VM (docs/hil.md)
 set -euo pipefail
 cd "$(dirname "$0")"
 
@@ -17,6 +18,7 @@ PACKAGES=(
   clang libclang-rt-14-dev clang-format
   g++-aarch64-linux-gnu g++-arm-linux-gnueabihf gcc-arm-none-eabi libstdc++-arm-none-eabi-newlib
   qemu-user qemu-system-arm
+  qemu-system-x86 linux-image-amd64 busybox-static can-utils cpio
 )
 
 as_root() { if [ "$(id -u)" -eq 0 ]; then "$@"; else sudo "$@"; fi; }
@@ -53,15 +55,27 @@ cross() {
   done
 }
 
+# vcan HIL: the real programs on a real SocketCAN bus inside a qemu VM (ctest label hil).
+hil() {
+  deps
+  local t0=$SECONDS
+  cmake --preset release -DHRI_BUILD_HIL=ON >/dev/null
+  cmake --build build/release --target hri hri-executor hri-armsim
+  ctest --test-dir build/release -L hil --output-on-failure
+  echo "[hil] passed in $((SECONDS - t0)) s; artefacts in build/release/hil-artifacts"
+}
+
 test_all() {
   deps
   local t0=$SECONDS
-  echo "=== stage 1/3: release build, unit tests and benchmark smoke runs ==="
+  echo "=== stage 1/4: release build, unit tests and benchmark smoke runs ==="
   cmake --workflow --preset release
-  echo "=== stage 2/3: AddressSanitizer + UndefinedBehaviorSanitizer ==="
+  echo "=== stage 2/4: AddressSanitizer + UndefinedBehaviorSanitizer ==="
   cmake --workflow --preset asan
-  echo "=== stage 3/3: cross builds (aarch64, armhf via qemu-user; Cortex-M4F on qemu-system-arm) ==="
+  echo "=== stage 3/4: cross builds (aarch64, armhf via qemu-user; Cortex-M4F on qemu-system-arm) ==="
   cross
+  echo "=== stage 4/4: vcan hardware-in-the-loop (qemu VM) ==="
+  hil
   echo "=== all test stages passed in $((SECONDS - t0)) s ==="
 }
 
@@ -70,5 +84,6 @@ case "${1:-}" in
   demo) demo ;;
   test) test_all ;;
   cross) deps && cross ;;
-  *) echo "usage: $0 deps|demo|test|cross" >&2; exit 2 ;;
+  hil) hil ;;
+  *) echo "usage: $0 deps|demo|test|cross|hil" >&2; exit 2 ;;
 esac

@@ -25,7 +25,7 @@ int runCampaign(int argc, char** argv) {
   int runs = 1000;
   double duration = 8.0;
   int threads = 2;
-  std::string predictor = "lstm", report, weights;
+  std::string predictor = "cv", report, weights;
   std::vector<std::string> scenarios = {"reach-across", "pass-by", "hover", "intrusion", "replay"};
   cli.add_option("--runs", runs, "runs per behaviour")
       ->check(CLI::Range(1, 1000000))

@@ -5,7 +5,8 @@ add_library(hri_executor_bus_cycle STATIC bus_cycle.cpp)
 target_include_directories(hri_executor_bus_cycle PUBLIC ${PROJECT_SOURCE_DIR}/firmware)
 target_link_libraries(hri_executor_bus_cycle PUBLIC hri_executor_core hri_can_bus
                       PRIVATE hri_warnings)
-add_library(hri_executor_linux STATIC executor_app.cpp executor_config.cpp periodic_loop.cpp)
+add_library(hri_executor_linux STATIC executor_app.cpp executor_config.cpp executor_loop.cpp
+                                periodic_loop.cpp)
 target_include_directories(hri_executor_linux PUBLIC ${PROJECT_SOURCE_DIR}/firmware)
 target_link_libraries(hri_executor_linux PUBLIC hri_executor_bus_cycle hri_executor_core hri_can_bus
                       hri_loopback_harness
