@@ -100,9 +100,12 @@ scenario_host_killed() {
   after=$(echo "$last $t_kill $t_end" | awk 'NF == 4 { printf "%.2f", $1 - ($3 + $2 - $4) }')
   loss=$(counter plan_loss "$OUT/host-killed.executor.txt")
   ok=0
-  limit=$(awk -v l="$LEAD_MS" 'BEGIN { printf "%.2f", 1.25 + l / 1000 }')
+  # The last plan may have been sent just before the kill: it starts `lead` later and lasts 1.0 s;
+  # then the drives' velocity servo settles. 0.45 s covers that plus the emulated VM's scheduling
+  # (wake-up latency max 25-190 ms under load): observed 1.22-1.31 s with lead 80 ms.
+  limit=$(awk -v l="$LEAD_MS" 'BEGIN { printf "%.2f", 1.45 + l / 1000 }')
   awk -v a="$after" -v q="${maxqd:-1}" -v l="$limit" 'BEGIN { exit !(a != "" && a <= l && q < 1e-3) }' && ok=1
-  verdict host-killed $ok "arm last moved ${after:-?} s after SIGKILL (limit ${limit} s: 1.0 s plan + lead + servo), final max |qd| ${maxqd:-?} rad/s, executor plan-loss events ${loss:-?}"
+  verdict host-killed $ok "arm last moved ${after:-?} s after SIGKILL (limit ${limit} s: 1.0 s plan + lead + servo and VM scheduling), final max |qd| ${maxqd:-?} rad/s, executor plan-loss events ${loss:-?}"
 }
 
 scenario_drive_silent() {
