@@ -9,24 +9,13 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "support/cli_run.hpp"
+
 namespace {
 
-struct CliRun {
-  int code;
-  std::string out;
-};
-
+using hri::test::CliRun;
 CliRun run(const std::string& args) {
-  const std::string cmd = std::string(HRI_CLI) + " " + args + " 2>&1";
-  CliRun r{-1, {}};
-  FILE* p = popen(cmd.c_str(), "r");
-  if (!p) return r;
-  std::array<char, 4096> buf;
-  std::size_t n;
-  while ((n = fread(buf.data(), 1, buf.size(), p)) > 0) r.out.append(buf.data(), n);
-  const int status = pclose(p);
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
+  return hri::test::runCli(args);
 }
 
 TEST(HriRun, MissingInterfaceIsBadInputNamingIt) {
