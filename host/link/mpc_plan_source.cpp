@@ -53,19 +53,9 @@ bool MpcPlanSource::init(const sim::SimConfig& config, const std::string& scenar
     return false;
   }
   planner_ = std::make_unique<planning::MotionPlanner>(kin_, cfg_.planner);
-  const auto& lim = kin_.limits();
-  const planning::BehaviourBounds bb =
-      planning::boundsFor(cfg_.behaviour, cfg_.mapping, lim.velocity);
-  planning::MpcBounds bounds;
-  bounds.q_min = lim.lower.array() + 0.01;
-  bounds.q_max = lim.upper.array() - 0.01;
-  bounds.qd_max = bb.joint_velocity;
-  bounds.qdd_max = cfg_.acceleration_scale * lim.acceleration;
-  bounds.qdd_brake = lim.acceleration;
-  bounds.ee_speed_max = bb.ee_speed;
-  bounds.d_safe = bb.d_safe;
+  const planning::MpcBounds bounds = sim::mpcBoundsFor(cfg_, kin_.limits());
   planner_->setBounds(bounds);
-  d_safe_ = bb.d_safe;
+  d_safe_ = bounds.d_safe;
   {  // One throw-away cycle, so that the first real one is not slowed by cold caches and pages.
     planning::TaskReference warm;
     planning::JointState rest;

@@ -63,6 +63,20 @@ double percentile(std::vector<double> v, double q) {
 
 }  // namespace
 
+planning::MpcBounds mpcBoundsFor(const SimConfig& cfg, const robot::JointLimitVectors& lim) {
+  const planning::BehaviourBounds bb =
+      planning::boundsFor(cfg.behaviour, cfg.mapping, lim.velocity);
+  planning::MpcBounds bounds;
+  bounds.q_min = lim.lower.array() + 0.01;
+  bounds.q_max = lim.upper.array() - 0.01;
+  bounds.qd_max = bb.joint_velocity;
+  bounds.qdd_max = cfg.acceleration_scale * lim.acceleration;
+  bounds.qdd_brake = lim.acceleration;
+  bounds.ee_speed_max = bb.ee_speed;
+  bounds.d_safe = bb.d_safe;
+  return bounds;
+}
+
 double referenceEeSpeed(const robot::RobotKinematics& kin, const planning::TaskConfig& task) {
   if (task.poses.size() < 2) return 0.0;
   planning::TaskReference ref;
@@ -160,18 +174,9 @@ SimReport runSimulation(const SimConfig& cfg, const std::string& scenario_name,
 
   planning::MotionPlanner planner(*kin, cfg.planner);
   const auto& lim = kin->limits();
-  const planning::BehaviourBounds bb =
-      planning::boundsFor(cfg.behaviour, cfg.mapping, lim.velocity);
-  planning::MpcBounds bounds;
-  bounds.q_min = lim.lower.array() + 0.01;
-  bounds.q_max = lim.upper.array() - 0.01;
-  bounds.qd_max = bb.joint_velocity;
-  bounds.qdd_max = cfg.acceleration_scale * lim.acceleration;
-  bounds.qdd_brake = lim.acceleration;
-  bounds.ee_speed_max = bb.ee_speed;
-  bounds.d_safe = bb.d_safe;
+  const planning::MpcBounds bounds = mpcBoundsFor(cfg, lim);
   planner.setBounds(bounds);
-  rep.d_safe = bb.d_safe;
+  rep.d_safe = bounds.d_safe;
 
   rep.nominal_ee_speed_mps = referenceEeSpeed(*kin, cfg.task);
   const int N = planner.settings().mpc.horizon;
@@ -334,8 +339,8 @@ SimReport runSimulation(const SimConfig& cfg, const std::string& scenario_name,
             present ? clearance : std::numeric_limits<double>::quiet_NaN();
       }
       if (cfg.collect_log) {
-        rep.log.push_back(
-            {ts, state.q, state.qd, ee, ee_speed, present, hand, clearance, bb.d_safe, avoiding});
+        rep.log.push_back({ts, state.q, state.qd, ee, ee_speed, present, hand, clearance,
+                           bounds.d_safe, avoiding});
       }
     }
   }

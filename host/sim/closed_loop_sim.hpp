@@ -52,7 +52,7 @@ struct SimConfig {
   double observation_noise_m = 0.003;
   double hand_radius_m = 0.06;      // the true hand: a sphere (docs/simulation.md)
   double acceleration_scale = 0.5;  // of the arm's acceleration limits, for the MPC
-  std::string predictor = "cv";     // prediction::makePredictor name (docs/results.md: why not lstm)
+  std::string predictor = "cv";  // prediction::makePredictor name (docs/results.md: why not lstm)
   // "ideal": the true hand centre + Gaussian noise; "synthetic": every camera frame is rendered
   // (RGB-D, L515-like noise, marker on the hand) and goes through the perception pipeline.
   std::string perception = "ideal";
@@ -64,6 +64,11 @@ struct SimConfig {
 
 // Built-in defaults: Panda, pick-and-place between two poses on the table, N = 10, Δt = 0.1 s.
 SimConfig defaultSimConfig();
+
+// The MPC bounds of a configuration: the behaviour's joint-velocity, EE-speed and d_safe bounds,
+// joint positions 0.01 rad inside the arm's range, accelerations scaled for planning and the
+// arm's full limits for braking.
+planning::MpcBounds mpcBoundsFor(const SimConfig& config, const robot::JointLimitVectors& limits);
 
 // Peak end-effector speed of the task reference (its first segment), m/s.
 double referenceEeSpeed(const robot::RobotKinematics& kin, const planning::TaskConfig& task);
