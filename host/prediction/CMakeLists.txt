@@ -6,6 +6,7 @@ add_library(hri_prediction
   lstm_predictor.cpp
   lstm_weights_file.cpp
   trajectory.cpp
+  covering_predictor.cpp
   predictor_evaluation.cpp
   predictor_factory.cpp)
 target_link_libraries(hri_prediction PUBLIC hri_host_includes Eigen3::Eigen PRIVATE hri_warnings)

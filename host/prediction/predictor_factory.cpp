@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "prediction/baseline_predictors.hpp"
+#include "prediction/covering_predictor.hpp"
 #include "prediction/lstm_predictor.hpp"
 
 namespace hri::prediction {
@@ -23,6 +24,23 @@ void applyUncertainty(P* p, const lstm::ModelFile* model) {
 
 std::unique_ptr<HandPredictor> makePredictor(const std::string& name, const lstm::ModelFile* model,
                                              std::string* error) {
+  // "<primary>+<secondary>": the primary's forecast, enlarged per step to cover the secondary's.
+  const size_t plus = name.find('+');
+  if (plus != std::string::npos) {
+    const std::string a = name.substr(0, plus), b = name.substr(plus + 1);
+    if (a.empty() || b.empty() || b.find('+') != std::string::npos) {
+      if (error) *error = "predictor '" + name + "': expected <primary>+<secondary>, e.g. lstm+cv";
+      return nullptr;
+    }
+    std::string sub_error;
+    auto primary = makePredictor(a, model, &sub_error);
+    auto secondary = primary ? makePredictor(b, model, &sub_error) : nullptr;
+    if (!secondary) {
+      if (error) *error = "predictor '" + name + "': " + sub_error;
+      return nullptr;
+    }
+    return std::make_unique<CoveringPredictor>(std::move(primary), std::move(secondary));
+  }
   if (name == "lstm") {
     if (model == nullptr) {
       if (error) *error = "predictor 'lstm' needs a weights file";
@@ -67,7 +85,8 @@ std::unique_ptr<HandPredictor> makePredictor(const std::string& name, const lstm
   }
   if (error) {
     *error =
-        "unknown predictor '" + name + "' (expected lstm, cv, ca, zero, reach or reach:<cap m>)";
+        "unknown predictor '" + name +
+        "' (expected lstm, cv, ca, zero, reach, reach:<cap m> or <primary>+<secondary>)";
   }
   return nullptr;
 }

@@ -1,5 +1,6 @@
 #pragma once
-// Builds a predictor by name ("lstm", "cv", "ca", "zero", "reach") and applies the validated
+// Builds a predictor by name ("lstm", "cv", "ca", "zero", "reach", "reach:<cap>", or
+// "<primary>+<secondary>": CoveringPredictor) and applies the validated
 // per-step uncertainty stored in the model file (when one is given).
 #include <memory>
 #include <string>

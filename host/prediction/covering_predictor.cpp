@@ -1,0 +1,61 @@
+#include "prediction/covering_predictor.hpp"
+
+#include <algorithm>
+
+namespace hri::prediction {
+
+Sphere enclosingSphere(const Sphere& a, const Sphere& b) {
+  const Eigen::Vector3d d = b.center - a.center;
+  const double dist = d.norm();
+  if (dist + b.radius <= a.radius) return a;
+  if (dist + a.radius <= b.radius) return b;
+  // Neither contains the other (so dist > 0): the diameter runs along the line of the centres.
+  Sphere s;
+  s.radius = 0.5 * (dist + a.radius + b.radius);
+  s.center = a.center + ((s.radius - a.radius) / dist) * d;
+  return s;
+}
+
+CoveringPredictor::CoveringPredictor(std::unique_ptr<HandPredictor> primary,
+                                     std::unique_ptr<HandPredictor> secondary)
+    : primary_(std::move(primary)), secondary_(std::move(secondary)) {
+  name_ = std::string(primary_->name()) + "+" + secondary_->name();
+}
+
+void CoveringPredictor::reset() {
+  primary_->reset();
+  secondary_->reset();
+  radius_steps_ = 0;
+}
+
+void CoveringPredictor::observe(double t, const Eigen::Vector3d& p, bool valid) {
+  primary_->observe(t, p, valid);
+  secondary_->observe(t, p, valid);
+}
+
+bool CoveringPredictor::predict(double dt, int steps, Eigen::Vector3d* out) {
+  radius_steps_ = 0;
+  if (!primary_->predict(dt, steps, out)) return false;
+  steps = std::min(steps, kMaxPredictionSteps);
+  const bool both = secondary_->predict(dt, steps, secondary_out_.data());
+  for (int k = 0; k < steps; ++k) {
+    const Sphere a{out[k], primary_->uncertaintyRadius(k)};
+    if (!both) {
+      radius_[static_cast<size_t>(k)] = a.radius;
+      continue;
+    }
+    const Sphere s = enclosingSphere(a, {secondary_out_[static_cast<size_t>(k)],
+                                         secondary_->uncertaintyRadius(k)});
+    out[k] = s.center;
+    radius_[static_cast<size_t>(k)] = s.radius;
+  }
+  radius_steps_ = steps;
+  return true;
+}
+
+double CoveringPredictor::uncertaintyRadius(int k) const {
+  if (k >= 0 && k < radius_steps_) return radius_[static_cast<size_t>(k)];
+  return primary_->uncertaintyRadius(k);
+}
+
+}  // namespace hri::prediction

@@ -1,0 +1,48 @@
+#pragma once
+// Safety envelope of two predictors: per horizon step, the smallest sphere that contains the
+// inflated forecasts of both (primary: the learned forecast; secondary: a baseline that is safe
+// in the closed loop). Why: the LSTM is better on the recordings it was trained for, but at reach
+// speeds it has not seen it can forecast less motion than constant velocity does, and the
+// planner then lets the arm closer than the baseline would. Covering both keeps the learned
+// forecast where the two agree and is never less conservative than the baseline.
+#include <array>
+#include <memory>
+#include <string>
+
+#include "prediction/hand_predictor.hpp"
+
+namespace hri::prediction {
+
+struct Sphere {
+  Eigen::Vector3d center = Eigen::Vector3d::Zero();
+  double radius = 0.0;
+};
+// Smallest sphere containing both spheres (radii >= 0).
+Sphere enclosingSphere(const Sphere& a, const Sphere& b);
+
+class CoveringPredictor final : public HandPredictor {
+ public:
+  // Both are fed the same observations. name() is e.g. "lstm+cv".
+  CoveringPredictor(std::unique_ptr<HandPredictor> primary,
+                    std::unique_ptr<HandPredictor> secondary);
+  const char* name() const override { return name_.c_str(); }
+  void reset() override;
+  void observe(double t, const Eigen::Vector3d& p, bool valid) override;
+  // The primary must answer; a secondary that cannot leaves the primary's forecast as it is.
+  bool predict(double dt, int steps, Eigen::Vector3d* out) override;
+  // Radius of step k's enclosing sphere from the latest predict() (the primary's own radius for
+  // steps that call did not compute).
+  double uncertaintyRadius(int k) const override;
+
+  HandPredictor& primary() { return *primary_; }
+  HandPredictor& secondary() { return *secondary_; }
+
+ private:
+  std::unique_ptr<HandPredictor> primary_, secondary_;
+  std::string name_;
+  std::array<Eigen::Vector3d, kMaxPredictionSteps> secondary_out_{};
+  std::array<double, kMaxPredictionSteps> radius_{};
+  int radius_steps_ = 0;
+};
+
+}  // namespace hri::prediction
