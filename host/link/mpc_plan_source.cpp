@@ -96,7 +96,7 @@ planning::HandForecast MpcPlanSource::forecast() {
   f.center[0] = last_obs_;
   f.radius[0] = cfg_.hand_radius_m;
   const bool ok = predictor_->predict(dt, N, pred_.data());
-  const double hand_speed = ok ? (pred_[0] - last_obs_).norm() / dt : 0.0;
+  const double hand_speed = ok ? predictor_->firstStepSpeed(last_obs_, dt, pred_.data()) : 0.0;
   const double reaction_margin = hand_speed * (obs_period + dt);
   f.radius[0] += reaction_margin;
   for (int k = 0; k < N; ++k) {

@@ -27,3 +27,8 @@ if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
   set_source_files_properties(lstm_network.cpp PROPERTIES
                               COMPILE_OPTIONS "-Wno-uninitialized;-Wno-maybe-uninitialized")
 endif()
+
+# Diagnostic: how much of the recorded motion is predictable at all (docs/prediction.md).
+add_executable(hri-predictability-bound analysis/predictability_bound_main.cpp)
+target_link_libraries(hri-predictability-bound PRIVATE hri_prediction CLI11::CLI11 hri_warnings)
+target_compile_definitions(hri-predictability-bound PRIVATE HRI_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

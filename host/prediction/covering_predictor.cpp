@@ -35,22 +35,34 @@ void CoveringPredictor::observe(double t, const Eigen::Vector3d& p, bool valid) 
 
 bool CoveringPredictor::predict(double dt, int steps, Eigen::Vector3d* out) {
   radius_steps_ = 0;
+  first_count_ = 0;
   if (!primary_->predict(dt, steps, out)) return false;
   steps = std::min(steps, kMaxPredictionSteps);
   const bool both = secondary_->predict(dt, steps, secondary_out_.data());
+  first_[0] = out[0];
+  first_[1] = secondary_out_[0];
+  first_count_ = both ? 2 : 1;
   for (int k = 0; k < steps; ++k) {
     const Sphere a{out[k], primary_->uncertaintyRadius(k)};
     if (!both) {
       radius_[static_cast<size_t>(k)] = a.radius;
       continue;
     }
-    const Sphere s = enclosingSphere(a, {secondary_out_[static_cast<size_t>(k)],
-                                         secondary_->uncertaintyRadius(k)});
+    const Sphere s = enclosingSphere(
+        a, {secondary_out_[static_cast<size_t>(k)], secondary_->uncertaintyRadius(k)});
     out[k] = s.center;
     radius_[static_cast<size_t>(k)] = s.radius;
   }
   radius_steps_ = steps;
   return true;
+}
+
+double CoveringPredictor::firstStepSpeed(const Eigen::Vector3d& from, double dt,
+                                         const Eigen::Vector3d* out) const {
+  if (first_count_ == 0) return HandPredictor::firstStepSpeed(from, dt, out);
+  double v = 0.0;
+  for (int i = 0; i < first_count_; ++i) v = std::max(v, (first_[i] - from).norm() / dt);
+  return v;
 }
 
 double CoveringPredictor::uncertaintyRadius(int k) const {

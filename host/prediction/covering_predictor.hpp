@@ -33,6 +33,9 @@ class CoveringPredictor final : public HandPredictor {
   // Radius of step k's enclosing sphere from the latest predict() (the primary's own radius for
   // steps that call did not compute).
   double uncertaintyRadius(int k) const override;
+  // The faster of the two forecasts' first steps (the enclosing centre lies between them).
+  double firstStepSpeed(const Eigen::Vector3d& from, double dt,
+                        const Eigen::Vector3d* out) const override;
 
   HandPredictor& primary() { return *primary_; }
   HandPredictor& secondary() { return *secondary_; }
@@ -43,6 +46,8 @@ class CoveringPredictor final : public HandPredictor {
   std::array<Eigen::Vector3d, kMaxPredictionSteps> secondary_out_{};
   std::array<double, kMaxPredictionSteps> radius_{};
   int radius_steps_ = 0;
+  Eigen::Vector3d first_[2] = {Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};
+  int first_count_ = 0;  // how many of first_ the latest predict() set
 };
 
 }  // namespace hri::prediction

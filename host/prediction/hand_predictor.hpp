@@ -20,6 +20,14 @@ class HandPredictor {
   virtual bool predict(double dt, int steps, Eigen::Vector3d* out) = 0;
   // Radius to inflate the hand by at step k (validated per-step error bound, e.g. p95), metres.
   virtual double uncertaintyRadius(int k) const = 0;
+  // Speed (m/s) the latest predict() (its output `out`) gives the hand over its first step from
+  // `from` (the latest observation). The planner inflates the current hand by its travel at this
+  // speed during one reaction time. A predictor that combines several forecasts returns the
+  // fastest of them.
+  virtual double firstStepSpeed(const Eigen::Vector3d& from, double dt,
+                                const Eigen::Vector3d* out) const {
+    return (out[0] - from).norm() / dt;
+  }
 };
 
 }  // namespace hri::prediction

@@ -244,7 +244,7 @@ SimReport runSimulation(const SimConfig& cfg, const std::string& scenario_name,
       const bool ok = predictor->predict(dt, N, pred.data());
       // The plan made now takes effect until the next one: the hand may move on for one camera
       // frame and one planning period before the robot reacts. Inflate by that at its speed.
-      const double hand_speed = ok ? (pred[0] - last_obs).norm() / dt : 0.0;
+      const double hand_speed = ok ? predictor->firstStepSpeed(last_obs, dt, pred.data()) : 0.0;
       const double reaction_margin = hand_speed * (obs_period + dt);
       forecast.radius[0] += reaction_margin;
       for (int k = 0; k < N; ++k) {

@@ -25,8 +25,8 @@ TEST(EnclosingSphere, IsTheSmallestSphereHoldingBoth) {
     ASSERT_TRUE(contains(s, a)) << i;
     ASSERT_TRUE(contains(s, b)) << i;
     // Lower bound of any enclosing sphere: half the span along the centres' line, and each radius.
-    const double lower = std::max({0.5 * ((a.center - b.center).norm() + a.radius + b.radius),
-                                   a.radius, b.radius});
+    const double lower =
+        std::max({0.5 * ((a.center - b.center).norm() + a.radius + b.radius), a.radius, b.radius});
     ASSERT_NEAR(s.radius, lower, 1e-12) << i;
   }
   const Sphere big{Eigen::Vector3d::Zero(), 1.0}, small{Eigen::Vector3d(0.2, 0, 0), 0.1};
@@ -63,6 +63,12 @@ TEST(CoveringPredictor, EachStepCoversBothForecastsAndTheirRadii) {
   }
   // The forecasts part ways at 1.2 m/s: the last step's sphere spans the gap between them.
   EXPECT_GT(cover.uncertaintyRadius(kSteps - 1), 0.5 * (pc[kSteps - 1] - pz[kSteps - 1]).norm());
+  // The hand's speed for the reaction margin is the faster forecast's (constant velocity here),
+  // not the speed of the enclosing centre, which lies between the two.
+  const Eigen::Vector3d last(0.3 + 1.2 * 1.5, 0.1, 0.8);
+  EXPECT_NEAR(cover.firstStepSpeed(last, 0.1, out), cv.firstStepSpeed(last, 0.1, pc), 1e-9);
+  EXPECT_GT(cover.firstStepSpeed(last, 0.1, out), 1.0);
+  EXPECT_GT(cover.firstStepSpeed(last, 0.1, out), (out[0] - last).norm() / 0.1 + 0.1);
 }
 
 TEST(CoveringPredictor, KeepsThePrimaryWhereBothAgreeAndAllocatesNothing) {
@@ -103,8 +109,7 @@ TEST(PredictorFactory, BuildsCoveringPairsAndNamesWhatIsWrong) {
   }
   err.clear();
   EXPECT_EQ(makePredictor("lstm+cv", nullptr, &err), nullptr);
-  EXPECT_NE(err.find("'lstm+cv': predictor 'lstm' needs a weights file"), std::string::npos)
-      << err;
+  EXPECT_NE(err.find("'lstm+cv': predictor 'lstm' needs a weights file"), std::string::npos) << err;
   err.clear();
   EXPECT_EQ(makePredictor("cv+kalman", nullptr, &err), nullptr);
   EXPECT_NE(err.find("unknown predictor 'kalman'"), std::string::npos) << err;
