@@ -25,7 +25,7 @@ int runCampaign(int argc, char** argv) {
   int runs = 1000;
   double duration = 8.0;
   int threads = 2;
-  std::string predictor = "cv", report, weights;
+  std::string predictor = sim::kDefaultPredictor, report, weights;
   std::vector<std::string> scenarios = {"reach-across", "pass-by", "hover", "intrusion", "replay"};
   cli.add_option("--runs", runs, "runs per behaviour")
       ->check(CLI::Range(1, 1000000))
@@ -36,7 +36,7 @@ int runCampaign(int argc, char** argv) {
   cli.add_option("--threads", threads, "worker threads")
       ->check(CLI::Range(1, 64))
       ->capture_default_str();
-  cli.add_option("--predictor", predictor, "lstm|cv|ca|zero|reach|reach:<cap m>")
+  cli.add_option("--predictor", predictor, "lstm+cv|lstm|cv|ca|zero|reach|reach:<cap m>|<a>+<b>")
       ->capture_default_str();
   cli.add_option("--scenarios", scenarios, "scenarios to cycle through");
   cli.add_option("--weights", weights,

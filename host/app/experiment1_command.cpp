@@ -26,7 +26,7 @@ int runExperiment1(int argc, char** argv) {
   cli.add_option("--duration", o.duration, "simulated seconds per behaviour")
       ->check(CLI::Range(1.0, 600.0))
       ->capture_default_str();
-  cli.add_option("--predictor", o.predictor, "lstm|cv|ca|zero|reach|reach:<cap m>")
+  cli.add_option("--predictor", o.predictor, "lstm+cv|lstm|cv|ca|zero|reach|reach:<cap m>|<a>+<b>")
       ->capture_default_str();
   if (auto code = parseOrExit(cli, argc, argv)) return *code;
   std::error_code ec;

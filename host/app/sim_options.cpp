@@ -19,7 +19,7 @@ void addSimOptions(CLI::App& cli, SimOptions& o) {
   cli.add_option("--duration", o.duration, "simulated seconds")
       ->check(CLI::Range(0.5, 3600.0))
       ->capture_default_str();
-  cli.add_option("--predictor", o.predictor, "lstm|cv|ca|zero|reach|reach:<cap m>")
+  cli.add_option("--predictor", o.predictor, "lstm+cv|lstm|cv|ca|zero|reach|reach:<cap m>|<a>+<b>")
       ->capture_default_str();
   cli.add_option("--weights", o.weights, "LSTM weights file (default: the shipped one)");
   cli.add_option("--perception", o.perception,

@@ -14,7 +14,7 @@ struct SimOptions {
   std::string scenario = "reach-across";
   unsigned seed = 0;
   double duration = 20.0;
-  std::string predictor = "cv";  // the LSTM is not yet as safe in the loop (docs/results.md)
+  std::string predictor = sim::kDefaultPredictor;  // lstm+cv (docs/results.md)
   std::string weights;
   std::string perception = "ideal";
 };

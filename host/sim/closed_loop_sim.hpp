@@ -50,9 +50,9 @@ struct SimConfig {
   // from, instead of being "anywhere" for the first cycles.
   double camera_warmup_s = 1.0;
   double observation_noise_m = 0.003;
-  double hand_radius_m = 0.06;      // the true hand: a sphere (docs/simulation.md)
-  double acceleration_scale = 0.5;  // of the arm's acceleration limits, for the MPC
-  std::string predictor = "cv";  // prediction::makePredictor name (docs/results.md: why not lstm)
+  double hand_radius_m = 0.06;                // the true hand: a sphere (docs/simulation.md)
+  double acceleration_scale = 0.5;            // of the arm's acceleration limits, for the MPC
+  std::string predictor = kDefaultPredictor;  // prediction::makePredictor name
   // "ideal": the true hand centre + Gaussian noise; "synthetic": every camera frame is rendered
   // (RGB-D, L515-like noise, marker on the hand) and goes through the perception pipeline.
   std::string perception = "ideal";

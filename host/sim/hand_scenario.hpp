@@ -62,9 +62,12 @@ class ReplayHand : public HandScenario {
 // Experiment 1's standard scenario: the hand passes in front of the moving arm, across its path
 // (docs/results.md says why not reach-across, whose hand parks on the path and blocks it).
 inline constexpr const char* kExperiment1Scenario = "pass-by";
-// ... and its predictor: constant velocity, whose forecast of this slow crossing hand makes the
-// d_max contrast clearest at low v_max (docs/results.md has the LSTM's table beside it).
-inline constexpr const char* kExperiment1Predictor = "cv";
+// The predictor of hri sim, hri campaign and hri experiment1: the LSTM forecast, each step enlarged
+// to the smallest sphere that also holds the constant-velocity forecast (CoveringPredictor). The
+// LSTM alone collided while moving in 11 of 4000 campaign runs, constant velocity and this pair in
+// none (docs/results.md, "Closed loop: which predictor is safe").
+inline constexpr const char* kDefaultPredictor = "lstm+cv";
+inline constexpr const char* kExperiment1Predictor = kDefaultPredictor;
 const std::vector<std::string>& scenarioNames();
 
 struct ScenarioOptions {
