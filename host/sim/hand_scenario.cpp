@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <fstream>
 #include <random>
 #include <sstream>
@@ -63,7 +64,9 @@ bool loadReplay(const std::string& path, const Workspace& ws, std::vector<double
   std::string line;
   bool csv = false;
   std::vector<Eigen::Vector3d> cam;
+  std::vector<double> cam_t;
   int lineno = 0;
+  int frame = 0;
   while (std::getline(in, line)) {
     ++lineno;
     if (line.empty()) continue;
@@ -74,25 +77,33 @@ bool loadReplay(const std::string& path, const Workspace& ws, std::vector<double
     std::replace(line.begin(), line.end(), ',', ' ');
     std::istringstream ss(line);
     std::vector<double> v;
-    double x;
-    while (ss >> x) v.push_back(x);
-    if (!ss.eof() || (csv ? v.size() != 4 : v.size() < 6)) {
+    std::string token;
+    bool numbers = true;
+    while (numbers && ss >> token) {
+      // strtod also reads "nan": the recordings mark a lost detection that way.
+      char* end = nullptr;
+      v.push_back(std::strtod(token.c_str(), &end));
+      numbers = end == token.c_str() + token.size();
+    }
+    if (!numbers || (csv ? v.size() != 4 : v.size() < 6)) {
       error = path + ": line " + std::to_string(lineno) + ": expected " +
               (csv ? "4 numbers t,x,y,z" : "at least 6 numbers (left and right wrist xyz)");
       return false;
     }
-    for (double d : v) {
-      if (!std::isfinite(d)) {
-        error = path + ": line " + std::to_string(lineno) + ": not a finite number";
-        return false;
-      }
+    const bool finite = std::all_of(v.begin(), v.begin() + (csv ? 4 : 6),
+                                    [](double d) { return std::isfinite(d); });
+    if (csv && !finite) {
+      error = path + ": line " + std::to_string(lineno) + ": not a finite number";
+      return false;
     }
     if (csv) {
       t.push_back(v[0]);
       p.emplace_back(v[1], v[2], v[3]);
-    } else {
+    } else if (std::isfinite(v[3]) && std::isfinite(v[4]) && std::isfinite(v[5])) {
+      cam_t.push_back(static_cast<double>(frame) / 15.0);  // a lost frame leaves a gap in time
       cam.emplace_back(v[3], v[4], v[5]);
     }
+    ++frame;
   }
   if (csv) {
     if (t.size() < 2) {
@@ -108,13 +119,28 @@ bool loadReplay(const std::string& path, const Workspace& ws, std::vector<double
   // Camera frame -> robot frame (docs/simulation.md): the camera faces the robot from the
   // person's side, so depth runs along -x, image right along -y, image down along -z. The trial's
   // mean is placed 0.25 m in front of the middle of the robot's path, 5 cm above it; 15 Hz.
+  // The recording is raw camera data: single frames jump by up to 0.28 m (depth from the surface
+  // behind the wrist, i.e. > 4 m/s and back). Those are the camera's errors, not the hand's
+  // motion, so the simulated hand follows the centred per-axis median of 5 frames, which removes
+  // jumps of up to 2 frames; the simulator adds its own camera noise to what the predictor sees.
+  const std::vector<Eigen::Vector3d> raw = cam;
+  for (std::size_t i = 0; i < raw.size(); ++i) {
+    const std::size_t lo = i < 2 ? 0 : i - 2, hi = std::min(raw.size() - 1, i + 2);
+    for (int a = 0; a < 3; ++a) {
+      double w[5];
+      std::size_t n = 0;
+      for (std::size_t j = lo; j <= hi; ++j) w[n++] = raw[j][a];
+      std::nth_element(w, w + n / 2, w + n);
+      cam[i][a] = w[n / 2];
+    }
+  }
   Eigen::Vector3d mean = Eigen::Vector3d::Zero();
   for (const auto& c : cam) mean += c;
   mean /= static_cast<double>(cam.size());
   const Eigen::Vector3d anchor = ws.middle + Eigen::Vector3d(0.25, 0.0, 0.05);
   for (std::size_t i = 0; i < cam.size(); ++i) {
     const Eigen::Vector3d d = cam[i] - mean;
-    t.push_back(static_cast<double>(i) / 15.0);
+    t.push_back(cam_t[i] - cam_t.front());
     p.push_back(anchor + Eigen::Vector3d(-d.z(), -d.x(), -d.y()));
   }
   return true;

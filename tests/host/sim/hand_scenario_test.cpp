@@ -1,0 +1,66 @@
+// Replays of recorded hand motion: lost detections and the camera's single-frame depth jumps.
+#include "sim/hand_scenario.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <fstream>
+#include <string>
+
+namespace hri::sim {
+namespace {
+
+std::string writeRecording(const std::string& name, int frames, int spike_at, int nan_at) {
+  const std::string path = std::string(HRI_BINARY_DIR) + "/" + name;
+  std::ofstream f(path);
+  for (int i = 0; i < frames; ++i) {
+    // The right wrist (columns 4-6) at rest at depth 0.70 m; one frame jumps 0.28 m deeper.
+    const double depth = i == spike_at ? 0.98 : 0.70;
+    if (i == nan_at) {
+      f << "0.1 0.2 0.7 nan nan nan\n";
+    } else {
+      f << "0.1 0.2 0.7 -0.2 -0.1 " << depth << "\n";
+    }
+  }
+  return path;
+}
+
+TEST(ReplayScenario, FollowsTheHandNotTheCamerasDepthJumps) {
+  const Workspace ws;
+  std::string error;
+  const auto hand =
+      makeScenario("replay:" + writeRecording("spike.txt", 30, 12, -1), ws, {}, error);
+  ASSERT_NE(hand, nullptr) << error;
+  Eigen::Vector3d at_rest, at_spike;
+  ASSERT_TRUE(hand->position(5.0 / 15.0, at_rest));
+  ASSERT_TRUE(hand->position(12.0 / 15.0, at_spike));
+  EXPECT_LT((at_spike - at_rest).norm(), 1e-9);  // the raw frame is 0.28 m away
+}
+
+TEST(ReplayScenario, ALostDetectionIsAGapNotAnError) {
+  const Workspace ws;
+  std::string error;
+  const auto hand = makeScenario("replay:" + writeRecording("lost.txt", 30, -1, 10), ws, {}, error);
+  ASSERT_NE(hand, nullptr) << error;
+  Eigen::Vector3d p;
+  EXPECT_TRUE(hand->position(10.0 / 15.0, p));  // bridged between frames 9 and 11
+  EXPECT_TRUE(hand->position(29.0 / 15.0, p));  // later frames keep their recorded times
+  EXPECT_FALSE(hand->position(30.0 / 15.0 + 0.01, p));
+  // The shipped recording with two lost right-wrist frames replays too.
+  EXPECT_NE(
+      makeScenario("replay:" HRI_SOURCE_DIR "/tests/data/human-assembly/Task3/Human2/trial2.txt",
+                   ws, {}, error),
+      nullptr)
+      << error;
+}
+
+TEST(ReplayScenario, MalformedLinesAreNamed) {
+  const std::string path = std::string(HRI_BINARY_DIR) + "/bad_replay.txt";
+  std::ofstream(path) << "0.1 0.2 0.7 -0.2 -0.1 0.7\n0.1 0.2 0.7 -0.2 x 0.7\n";
+  std::string error;
+  EXPECT_EQ(makeScenario("replay:" + path, Workspace{}, {}, error), nullptr);
+  EXPECT_NE(error.find("line 2: expected at least 6 numbers"), std::string::npos) << error;
+}
+
+}  // namespace
+}  // namespace hri::sim
