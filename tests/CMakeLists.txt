@@ -24,12 +24,26 @@ hri_add_heap_symbol_check(hri_heap_check_catches_canary MODE undefined
 # Passes only on the check's own finding (not on any failure, e.g. a missing script).
 set_tests_properties(hri_heap_check_catches_canary PROPERTIES
                      PASS_REGULAR_EXPRESSION "heap symbols found \\(mode undefined\\):.*_Znw.*malloc")
-# hri-executor on Linux allocates at start-up (CLI11, std::string, the loopback harness), so the
-# executable itself is not checked; its loop body on the CAN interfaces is (and at run time:
-# BusCycle.* and PeriodicLoop.ExecutorLoopAllocatesNothingAfterStartUp).
+# hri-executor (Linux): the linked dynamic executable. Its undefined references are what our code
+# and the statically linked parts (our libraries, crt files) call in the shared libraries; none
+# may be an allocator. glibc's and libstdc++'s own internal malloc use (stdio buffers, locale,
+# the dynamic loader) happens inside libc.so / libstdc++.so, is not a reference of ours and is not
+# seen here (docs/firmware.md). The canary executable shows the check fails on an executable that
+# allocates. hri-executor-loopback (the in-process harness) allocates at start-up and is not
+# checked. Run time: BusCycle.*, ExecutorLoop.* and PeriodicLoop.ExecutorLoopAllocatesNothing*.
 if(TARGET hri_executor_bus_cycle)
   hri_add_heap_symbol_check(hri_executor_bus_cycle_no_heap_symbols MODE undefined
     FILES $<TARGET_FILE:hri_executor_bus_cycle>)
+endif()
+if(TARGET hri-executor)
+  hri_add_heap_symbol_check(hri_executor_no_heap_symbols MODE undefined
+    FILES $<TARGET_FILE:hri-executor>)
+  add_executable(hri_heap_canary_exe support/heap_canary_main.cpp)
+  target_link_libraries(hri_heap_canary_exe PRIVATE hri_heap_canary hri_warnings)
+  hri_add_heap_symbol_check(hri_heap_check_catches_canary_executable MODE undefined
+    FILES $<TARGET_FILE:hri_heap_canary_exe>)
+  set_tests_properties(hri_heap_check_catches_canary_executable PROPERTIES
+                       PASS_REGULAR_EXPRESSION "heap symbols found \\(mode undefined\\):.*_Znw")
 endif()
 
 # Bare metal: no GoogleTest; the firmware test image runs on qemu-system-arm instead.

@@ -67,7 +67,7 @@ class LoopbackBus {
   LoopbackStats stats_{};
 };
 
-class LoopbackBus::Port : public CanBus {
+class LoopbackBus::Port final : public CanBus {
  public:
   Port(LoopbackBus& bus, std::size_t capacity);
   BusStatus send(const CanFrame& f) override;

@@ -9,6 +9,7 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <cstdio>
 #include <cstring>
 
 namespace hri::bus {
@@ -17,45 +18,48 @@ SocketCanBus::~SocketCanBus() {
   if (fd_ >= 0) ::close(fd_);
 }
 
-bool SocketCanBus::open(const std::string& ifname, bool fd, std::string* error) {
-  auto fail = [&](const std::string& what) {
-    if (error) *error = what;
+bool SocketCanBus::open(const char* ifname, bool fd, char* error, std::size_t error_size) {
+  // Every failure closes the socket and leaves the reason in the caller's buffer (truncated).
+  auto fail = [&](const char* what, const char* detail) {
+    if (error != nullptr && error_size > 0) {
+      std::snprintf(error, error_size, what, ifname == nullptr ? "" : ifname, detail);
+    }
     if (fd_ >= 0) ::close(fd_);
     fd_ = -1;
     return false;
   };
-  if (ifname.empty() || ifname.size() >= IFNAMSIZ)
-    return fail("bad interface name '" + ifname + "'");
+  const std::size_t len = ifname == nullptr ? 0 : std::strlen(ifname);
+  if (len == 0 || len >= IFNAMSIZ) return fail("bad interface name '%s'%s", "");
   fd_ = ::socket(PF_CAN, SOCK_RAW, CAN_RAW);
   if (fd_ < 0) {
     const int e = errno;
     if (e == EAFNOSUPPORT) {
-      return fail("SocketCAN is not available in this kernel (socket(AF_CAN) failed: " +
-                  std::string(std::strerror(e)) +
-                  "); load the can, can-raw and vcan modules, or use the loopback bus");
+      return fail(
+          "SocketCAN is not available in this kernel (socket(AF_CAN) failed: %.0s%s); load the "
+          "can, can-raw and vcan modules, or use the loopback bus",
+          std::strerror(e));
     }
-    return fail("socket(AF_CAN) failed: " + std::string(std::strerror(e)));
+    return fail("socket(AF_CAN) failed%.0s: %s", std::strerror(e));
   }
   ifreq ifr{};
-  std::strncpy(ifr.ifr_name, ifname.c_str(), IFNAMSIZ - 1);
+  std::memcpy(ifr.ifr_name, ifname, len + 1);
   if (::ioctl(fd_, SIOCGIFINDEX, &ifr) < 0) {
-    return fail("no CAN interface '" + ifname + "': " + std::strerror(errno));
+    return fail("no CAN interface '%s': %s", std::strerror(errno));
   }
   if (fd) {
     const int on = 1;
     if (::setsockopt(fd_, SOL_CAN_RAW, CAN_RAW_FD_FRAMES, &on, sizeof on) < 0) {
-      return fail("interface '" + ifname +
-                  "' does not take CAN FD frames: " + std::strerror(errno));
+      return fail("interface '%s' does not take CAN FD frames: %s", std::strerror(errno));
     }
   }
   sockaddr_can addr{};
   addr.can_family = AF_CAN;
   addr.can_ifindex = ifr.ifr_ifindex;
   if (::bind(fd_, reinterpret_cast<sockaddr*>(&addr), sizeof addr) < 0) {
-    return fail("bind to '" + ifname + "' failed: " + std::strerror(errno));
+    return fail("bind to '%s' failed: %s", std::strerror(errno));
   }
   fd_frames_ = fd;
-  ifname_ = ifname;
+  std::memcpy(ifname_, ifname, len + 1);
   return true;
 }
 

@@ -8,7 +8,7 @@
 
 namespace hri::link {
 
-class LoggingBus : public bus::CanBus {
+class LoggingBus final : public bus::CanBus {
  public:
   using Clock = std::uint64_t (*)();
   LoggingBus(bus::CanBus& inner, bus::CandumpWriter* log, Clock clock)

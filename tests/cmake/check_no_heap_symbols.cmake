@@ -3,7 +3,9 @@
 #   malloc calloc realloc free (and aligned_alloc, posix_memalign, memalign),
 #   operator new / new[] (_Znw*, _Zna*: _Znwm/_Znam on 64-bit, _Znwj/_Znaj on 32-bit),
 #   operator delete / delete[] (_ZdlPv*, _ZdaPv*), __cxa_allocate_exception.
-# MODE undefined: only undefined references count (static libraries: what they would pull in).
+# MODE undefined: only undefined references count (static libraries: what they would pull in; a
+# dynamic executable: what its own code and its statically linked parts call in the shared
+# libraries, e.g. `_Znwm@GLIBCXX_3.4 U`: the @version suffix is ignored).
 # MODE any: definitions count too, plus newlib's reentrant family (_malloc_r, _free_r, ...) and
 # _sbrk / _sbrk_r: a fully linked bare-metal image must contain no allocator at all.
 if(NOT NM OR NOT FILES OR NOT MODE MATCHES "^(undefined|any)$")
@@ -40,6 +42,7 @@ foreach(file IN LISTS files)
     endif()
     set(name "${CMAKE_MATCH_1}")
     set(type "${CMAKE_MATCH_2}")
+    string(REGEX REPLACE "@.*$" "" name "${name}")
     math(EXPR symbols "${symbols} + 1")
     if(MODE STREQUAL "undefined" AND NOT type MATCHES "^[Uw]$")
       continue()

@@ -8,12 +8,12 @@ if(HRI_BUILD_LINUX_PORTS AND CMAKE_SYSTEM_NAME STREQUAL "Linux")
   hri_add_test(hri_executor_linux_test
     SOURCES ports/executor_config_test.cpp ports/executor_app_test.cpp ports/periodic_loop_test.cpp
             ports/bus_cycle_test.cpp
-            ports/executor_loop_test.cpp
-    LIBS hri_executor_linux hri_allocation_counter)
+            ports/executor_loop_test.cpp ports/command_line_test.cpp
+    LIBS hri_executor_linux hri_executor_loopback_app hri_allocation_counter)
 endif()
 
 hri_add_benchmark(hri_executor_bench SOURCES core/executor_bench.cpp LIBS hri_executor_core)
 if(HRI_BUILD_LINUX_PORTS AND CMAKE_SYSTEM_NAME STREQUAL "Linux")
   hri_add_benchmark(hri_executor_loop_bench SOURCES ports/executor_loop_bench.cpp
-                    LIBS hri_executor_linux)
+                    LIBS hri_executor_linux hri_loopback_harness)
 endif()

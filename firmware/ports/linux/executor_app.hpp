@@ -1,10 +1,12 @@
 #pragma once
 // hri-executor as a library entry point (tests call it in-process):
 //   hri-executor --host-bus IF --arm-bus IF [--rate HZ] [--config FILE] [--fd] [--duration S]
-//   hri-executor --bus loopback [--rate HZ] [--duration S] [--log FILE]
-// SocketCAN mode runs the ExecutorNode against real interfaces (the same one may serve both);
-// loopback mode runs it in real time against in-process simulated drives and the scripted
-// planner, and prints the loop's jitter. Returns 0 ok, 1 failure, 2 bad input.
+//                [--rt-priority P] [--no-mlock]
+// Runs the ExecutorNode against SocketCAN interfaces (the same one may serve both). Returns 0 ok,
+// 1 failure (e.g. no such interface), 2 bad input (flags, config file). The program uses no heap
+// in our code, at start-up included (own flag parser, fixed buffers; the link check
+// hri_executor_no_heap_symbols reads the executable). The in-process loopback mode, which needs
+// the heap-using harness, is the separate program hri-executor-loopback (loopback_app.hpp).
 namespace hri::firmware::linux_port {
 
 int runExecutorMain(int argc, char** argv);

@@ -1,93 +1,154 @@
 #include "ports/linux/executor_config.hpp"
 
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
-#include <fstream>
-#include <sstream>
+#include <cstring>
 
 namespace hri::firmware::linux_port {
 namespace {
 
-std::string trim(const std::string& s) {
-  const auto b = s.find_first_not_of(" \t\r");
-  if (b == std::string::npos) return "";
-  const auto e = s.find_last_not_of(" \t\r");
-  return s.substr(b, e - b + 1);
+bool isBlank(char c) {
+  return c == ' ' || c == '\t' || c == '\r';
+}
+
+// [b, e) without leading and trailing blanks.
+void trim(const char*& b, const char*& e) {
+  while (b < e && isBlank(*b)) ++b;
+  while (e > b && isBlank(e[-1])) --e;
+}
+
+// Copies [b, e) into dst as a C string, truncated to the buffer.
+template <std::size_t N>
+void copySpan(const char* b, const char* e, char (&dst)[N]) {
+  std::size_t n = static_cast<std::size_t>(e - b);
+  if (n >= N) n = N - 1;
+  std::memcpy(dst, b, n);
+  dst[n] = '\0';
+}
+
+// One "key = value" line into c; false with the reason (without the line number) in why.
+bool applyLine(const char* b, const char* e, ExecutorFileConfig& c, char* why, std::size_t size) {
+  const char* eq = static_cast<const char*>(std::memchr(b, '=', static_cast<std::size_t>(e - b)));
+  if (eq == nullptr) {
+    std::snprintf(why, size, "expected 'key = value'");
+    return false;
+  }
+  const char* kb = b;
+  const char* ke = eq;
+  const char* vb = eq + 1;
+  const char* ve = e;
+  trim(kb, ke);
+  trim(vb, ve);
+  char key[kMaxConfigLineChars + 1];
+  char value[kMaxConfigLineChars + 1];
+  copySpan(kb, ke, key);
+  copySpan(vb, ve, value);
+  char* end = nullptr;
+  const double v = std::strtod(value, &end);
+  if (value[0] == '\0' || end == nullptr || *end != '\0' || !std::isfinite(v)) {
+    std::snprintf(why, size, "value of '%s' is not a finite number: '%s'", key, value);
+    return false;
+  }
+  auto range = [&](double lo, double hi) { return v >= lo && v <= hi; };
+  auto fail = [&](const char* what) {
+    std::snprintf(why, size, "%s", what);
+    return false;
+  };
+  if (std::strcmp(key, "rate_hz") == 0) {
+    if (!range(1, 10000)) return fail("rate_hz must be in 1..10000");
+    c.rate_hz = v;
+  } else if (std::strcmp(key, "velocity_scale") == 0) {
+    if (!(v > 0 && v <= 1)) return fail("velocity_scale must be in (0, 1]");
+    c.node.executor.velocity_scale = v;
+  } else if (std::strcmp(key, "plan_timeout_ms") == 0) {
+    if (!range(1, 60000)) return fail("plan_timeout_ms must be in 1..60000");
+    c.node.executor.plan_timeout_us = static_cast<std::uint32_t>(v * 1000);
+  } else if (std::strcmp(key, "heartbeat_consumer_ms") == 0) {
+    if (!range(1, 60000)) return fail("heartbeat_consumer_ms must be in 1..60000");
+    c.node.drives.heartbeat_consumer_us = static_cast<std::uint32_t>(v * 1000);
+  } else if (std::strcmp(key, "first_node") == 0) {
+    if (!range(1, 121) || v != std::floor(v)) return fail("first_node must be in 1..121");
+    c.node.drives.first_node = static_cast<std::uint8_t>(v);
+  } else if (std::strcmp(key, "status_period_ms") == 0) {
+    if (!range(1, 10000)) return fail("status_period_ms must be in 1..10000");
+    c.node.status_period_us = static_cast<std::uint32_t>(v * 1000);
+  } else if (std::strcmp(key, "bus_cycle_divider") == 0) {
+    if (!range(1, 100) || v != std::floor(v)) return fail("bus_cycle_divider must be 1..100");
+    c.node.bus_cycle_divider = static_cast<std::uint32_t>(v);
+  } else if (std::strcmp(key, "continuity_q_tol") == 0) {
+    if (!(v > 0 && v < 1)) return fail("continuity_q_tol must be in (0, 1) rad");
+    c.node.executor.continuity_q_tol = v;
+  } else if (std::strcmp(key, "continuity_qd_tol") == 0) {
+    if (!(v > 0 && v < 10)) return fail("continuity_qd_tol must be in (0, 10) rad/s");
+    c.node.executor.continuity_qd_tol = v;
+  } else {
+    std::snprintf(why, size, "unknown key '%s'", key);
+    return false;
+  }
+  return true;
 }
 
 }  // namespace
 
-bool parseExecutorConfig(const std::string& text, ExecutorFileConfig& out, std::string* error) {
+bool parseExecutorConfig(const char* text, ExecutorFileConfig& out, char* error,
+                         std::size_t error_size) {
   ExecutorFileConfig c = out;
-  std::istringstream in(text);
-  std::string line;
+  char why[2 * kMaxConfigLineChars + 64];
   int n = 0;
-  auto fail = [&](const std::string& why) {
-    if (error) *error = "line " + std::to_string(n) + ": " + why;
-    return false;
-  };
-  while (std::getline(in, line)) {
+  const char* p = text;
+  while (*p != '\0') {
     ++n;
-    const auto hash = line.find('#');
-    if (hash != std::string::npos) line.resize(hash);
-    line = trim(line);
-    if (line.empty()) continue;
-    const auto eq = line.find('=');
-    if (eq == std::string::npos) return fail("expected 'key = value'");
-    const std::string key = trim(line.substr(0, eq));
-    const std::string value = trim(line.substr(eq + 1));
-    char* end = nullptr;
-    const double v = std::strtod(value.c_str(), &end);
-    if (value.empty() || end == nullptr || *end != '\0' || !std::isfinite(v)) {
-      return fail("value of '" + key + "' is not a finite number: '" + value + "'");
+    const char* e = std::strchr(p, '\n');
+    if (e == nullptr) e = p + std::strlen(p);
+    const char* next = *e == '\n' ? e + 1 : e;
+    if (static_cast<std::size_t>(e - p) > kMaxConfigLineChars) {
+      std::snprintf(error, error_size, "line %d: longer than %zu characters", n,
+                    kMaxConfigLineChars);
+      return false;
     }
-    auto positive = [&](double lo, double hi) { return v >= lo && v <= hi; };
-    if (key == "rate_hz") {
-      if (!positive(1, 10000)) return fail("rate_hz must be in 1..10000");
-      c.rate_hz = v;
-    } else if (key == "velocity_scale") {
-      if (!(v > 0 && v <= 1)) return fail("velocity_scale must be in (0, 1]");
-      c.node.executor.velocity_scale = v;
-    } else if (key == "plan_timeout_ms") {
-      if (!positive(1, 60000)) return fail("plan_timeout_ms must be in 1..60000");
-      c.node.executor.plan_timeout_us = static_cast<std::uint32_t>(v * 1000);
-    } else if (key == "heartbeat_consumer_ms") {
-      if (!positive(1, 60000)) return fail("heartbeat_consumer_ms must be in 1..60000");
-      c.node.drives.heartbeat_consumer_us = static_cast<std::uint32_t>(v * 1000);
-    } else if (key == "first_node") {
-      if (!positive(1, 121) || v != std::floor(v)) return fail("first_node must be in 1..121");
-      c.node.drives.first_node = static_cast<std::uint8_t>(v);
-    } else if (key == "status_period_ms") {
-      if (!positive(1, 10000)) return fail("status_period_ms must be in 1..10000");
-      c.node.status_period_us = static_cast<std::uint32_t>(v * 1000);
-    } else if (key == "bus_cycle_divider") {
-      if (!positive(1, 100) || v != std::floor(v)) return fail("bus_cycle_divider must be 1..100");
-      c.node.bus_cycle_divider = static_cast<std::uint32_t>(v);
-    } else if (key == "continuity_q_tol") {
-      if (!(v > 0 && v < 1)) return fail("continuity_q_tol must be in (0, 1) rad");
-      c.node.executor.continuity_q_tol = v;
-    } else if (key == "continuity_qd_tol") {
-      if (!(v > 0 && v < 10)) return fail("continuity_qd_tol must be in (0, 10) rad/s");
-      c.node.executor.continuity_qd_tol = v;
-    } else {
-      return fail("unknown key '" + key + "'");
+    const char* hash =
+        static_cast<const char*>(std::memchr(p, '#', static_cast<std::size_t>(e - p)));
+    if (hash != nullptr) e = hash;
+    trim(p, e);
+    if (p < e && !applyLine(p, e, c, why, sizeof why)) {
+      std::snprintf(error, error_size, "line %d: %s", n, why);
+      return false;
     }
+    p = next;
   }
   out = c;
   return true;
 }
 
-bool loadExecutorConfig(const std::string& path, ExecutorFileConfig& out, std::string* error) {
-  std::ifstream f(path);
-  if (!f) {
-    if (error) *error = "cannot read config file '" + path + "'";
+bool loadExecutorConfig(const char* path, ExecutorFileConfig& out, char* error,
+                        std::size_t error_size) {
+  std::FILE* f = std::fopen(path, "rb");
+  if (f == nullptr) {
+    std::snprintf(error, error_size, "cannot read config file '%s'", path);
     return false;
   }
-  std::stringstream ss;
-  ss << f.rdbuf();
-  std::string why;
-  if (!parseExecutorConfig(ss.str(), out, &why)) {
-    if (error) *error = path + ": " + why;
+  // One byte more than allowed, to tell a full buffer from a file that is too large.
+  static char text[kMaxConfigFileBytes + 2];
+  const std::size_t n = std::fread(text, 1, kMaxConfigFileBytes + 1, f);
+  const bool read_error = std::ferror(f) != 0;
+  std::fclose(f);
+  if (read_error) {
+    std::snprintf(error, error_size, "cannot read config file '%s'", path);
+    return false;
+  }
+  if (n > kMaxConfigFileBytes) {
+    std::snprintf(error, error_size, "%s: larger than %zu bytes", path, kMaxConfigFileBytes);
+    return false;
+  }
+  text[n] = '\0';
+  if (std::strlen(text) != n) {
+    std::snprintf(error, error_size, "%s: not a text file (NUL byte)", path);
+    return false;
+  }
+  char why[2 * kMaxConfigLineChars + 64];
+  if (!parseExecutorConfig(text, out, why, sizeof why)) {
+    std::snprintf(error, error_size, "%s: %s", path, why);
     return false;
   }
   return true;

@@ -12,13 +12,18 @@ namespace hri::firmware::linux_port {
 
 RealtimeSetup configureRealtime(bool lock_memory, int priority) {
   RealtimeSetup r;
+  std::size_t used = 0;
+  auto append = [&](const char* format, const char* detail) {
+    if (used >= sizeof r.message) return;
+    const int n = std::snprintf(r.message + used, sizeof r.message - used, format, detail);
+    if (n > 0) used += static_cast<std::size_t>(n);
+  };
   if (lock_memory) {
     if (::mlockall(MCL_CURRENT | MCL_FUTURE) == 0) {
       r.memory_locked = true;
-      r.message += "memory locked (mlockall); ";
+      append("memory locked (mlockall)%s; ", "");
     } else {
-      r.message += std::string("mlockall failed (") + std::strerror(errno) +
-                   "): pages may fault in the loop; ";
+      append("mlockall failed (%s): pages may fault in the loop; ", std::strerror(errno));
     }
   }
   if (priority > 0) {
@@ -26,14 +31,17 @@ RealtimeSetup configureRealtime(bool lock_memory, int priority) {
     sp.sched_priority = priority;
     if (::sched_setscheduler(0, SCHED_FIFO, &sp) == 0) {
       r.fifo = true;
-      r.message += "SCHED_FIFO priority " + std::to_string(priority);
+      char number[16];
+      std::snprintf(number, sizeof number, "%d", priority);
+      append("SCHED_FIFO priority %s", number);
     } else {
-      const int e = errno;
-      r.message += std::string("SCHED_FIFO not permitted (") + std::strerror(e) +
-                   "; needs CAP_SYS_NICE or an rtprio limit): running with normal scheduling";
+      append(
+          "SCHED_FIFO not permitted (%s; needs CAP_SYS_NICE or an rtprio limit): running with "
+          "normal scheduling",
+          std::strerror(errno));
     }
   } else {
-    r.message += "normal scheduling (SCHED_FIFO not requested)";
+    append("normal scheduling (SCHED_FIFO not requested)%s", "");
   }
   return r;
 }
@@ -78,9 +86,8 @@ double JitterStats::percentileUs(double p) const {
   return static_cast<double>(kBins - 1);
 }
 
-std::string JitterStats::summary() const {
-  char buf[200];
-  std::snprintf(buf, sizeof buf,
+const char* JitterStats::summary(char* buf, std::size_t size) const {
+  std::snprintf(buf, size,
                 "cycles %llu, wake-up latency p50 %.0f us, p99 %.0f us, max %.0f us, deadline "
                 "misses %llu",
                 static_cast<unsigned long long>(n_), percentileUs(50), percentileUs(99), maxUs(),

@@ -1,17 +1,17 @@
 #pragma once
 // Linux real-time plumbing for the executor: mlockall, SCHED_FIFO when permitted, and a loop on
 // an absolute deadline (clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME)) with wake-up latency
-// statistics kept in a fixed histogram (nothing allocated while running).
+// statistics kept in a fixed histogram. No heap anywhere (hri-executor links no allocator).
 #include <array>
+#include <cstddef>
 #include <cstdint>
-#include <string>
 
 namespace hri::firmware::linux_port {
 
 struct RealtimeSetup {
   bool memory_locked = false;
   bool fifo = false;
-  std::string message;  // what was done or why not, for the user
+  char message[256] = {};  // what was done or why not, for the user
 };
 // priority 0: do not ask for SCHED_FIFO.
 RealtimeSetup configureRealtime(bool lock_memory, int priority);
@@ -26,7 +26,8 @@ class JitterStats {
   double maxUs() const { return max_ns_ / 1000.0; }
   std::uint64_t samples() const { return n_; }
   std::uint64_t misses() const { return misses_; }
-  std::string summary() const;
+  // One line: cycles, wake-up latency p50 / p99 / max, deadline misses (truncated to size).
+  const char* summary(char* buf, std::size_t size) const;
 
  private:
   static constexpr std::size_t kBins = 20000;

@@ -1,5 +1,8 @@
 #include "ports/linux/executor_config.hpp"
 
+#include <cstdio>
+#include <string>
+
 #include <gtest/gtest.h>
 
 namespace hri::firmware::linux_port {
@@ -7,11 +10,11 @@ namespace {
 
 TEST(ExecutorConfig, ParsesKnownKeysWithComments) {
   ExecutorFileConfig c;
-  std::string error;
+  char error[512] = {};
   ASSERT_TRUE(
       parseExecutorConfig("# executor\nrate_hz = 500\nvelocity_scale=0.5  # half\n"
                           "plan_timeout_ms = 250\nfirst_node = 11\n",
-                          c, &error))
+                          c, error, sizeof error))
       << error;
   EXPECT_EQ(c.rate_hz, 500);
   EXPECT_EQ(c.node.executor.velocity_scale, 0.5);
@@ -21,24 +24,58 @@ TEST(ExecutorConfig, ParsesKnownKeysWithComments) {
 
 TEST(ExecutorConfig, NamesTheBadLine) {
   ExecutorFileConfig c;
-  std::string error;
-  EXPECT_FALSE(parseExecutorConfig("rate_hz = 250\nspeed = 3\n", c, &error));
-  EXPECT_EQ(error, "line 2: unknown key 'speed'");
-  EXPECT_FALSE(parseExecutorConfig("rate_hz = fast\n", c, &error));
-  EXPECT_EQ(error, "line 1: value of 'rate_hz' is not a finite number: 'fast'");
-  EXPECT_FALSE(parseExecutorConfig("velocity_scale = 1.5\n", c, &error));
-  EXPECT_EQ(error, "line 1: velocity_scale must be in (0, 1]");
-  EXPECT_FALSE(parseExecutorConfig("rate_hz = nan\n", c, &error));
-  EXPECT_FALSE(parseExecutorConfig("just words\n", c, &error));
-  EXPECT_EQ(error, "line 1: expected 'key = value'");
+  char error[512] = {};
+  EXPECT_FALSE(parseExecutorConfig("rate_hz = 250\nspeed = 3\n", c, error, sizeof error));
+  EXPECT_STREQ(error, "line 2: unknown key 'speed'");
+  EXPECT_FALSE(parseExecutorConfig("rate_hz = fast\n", c, error, sizeof error));
+  EXPECT_STREQ(error, "line 1: value of 'rate_hz' is not a finite number: 'fast'");
+  EXPECT_FALSE(parseExecutorConfig("velocity_scale = 1.5\n", c, error, sizeof error));
+  EXPECT_STREQ(error, "line 1: velocity_scale must be in (0, 1]");
+  EXPECT_FALSE(parseExecutorConfig("rate_hz = nan\n", c, error, sizeof error));
+  EXPECT_FALSE(parseExecutorConfig("just words\n", c, error, sizeof error));
+  EXPECT_STREQ(error, "line 1: expected 'key = value'");
   EXPECT_EQ(c.rate_hz, 250);  // untouched by failed parses
 }
 
 TEST(ExecutorConfig, MissingFileIsAClearError) {
   ExecutorFileConfig c;
-  std::string error;
-  EXPECT_FALSE(loadExecutorConfig("/nonexistent/executor.conf", c, &error));
-  EXPECT_EQ(error, "cannot read config file '/nonexistent/executor.conf'");
+  char error[512] = {};
+  EXPECT_FALSE(loadExecutorConfig("/nonexistent/executor.conf", c, error, sizeof error));
+  EXPECT_STREQ(error, "cannot read config file '/nonexistent/executor.conf'");
+}
+
+TEST(ExecutorConfig, LongLinesAndOversizedOrBinaryFilesAreErrors) {
+  ExecutorFileConfig c;
+  char error[512] = {};
+  const std::string long_line = "rate_hz = " + std::string(kMaxConfigLineChars, '1') + "\n";
+  EXPECT_FALSE(parseExecutorConfig(("# ok\n" + long_line).c_str(), c, error, sizeof error));
+  EXPECT_EQ(std::string(error), "line 2: longer than 255 characters");
+
+  const std::string dir = HRI_BINARY_DIR;
+  const std::string big = dir + "/executor_config_big.conf";
+  std::FILE* f = std::fopen(big.c_str(), "wb");
+  ASSERT_NE(f, nullptr);
+  for (std::size_t i = 0; i <= kMaxConfigFileBytes / 16; ++i) std::fputs("rate_hz = 250  \n", f);
+  std::fclose(f);
+  EXPECT_FALSE(loadExecutorConfig(big.c_str(), c, error, sizeof error));
+  EXPECT_EQ(std::string(error), big + ": larger than 8192 bytes");
+
+  const std::string bin = dir + "/executor_config_nul.conf";
+  f = std::fopen(bin.c_str(), "wb");
+  ASSERT_NE(f, nullptr);
+  std::fwrite("rate_hz = 250\n\0x", 1, 16, f);
+  std::fclose(f);
+  EXPECT_FALSE(loadExecutorConfig(bin.c_str(), c, error, sizeof error));
+  EXPECT_EQ(std::string(error), bin + ": not a text file (NUL byte)");
+
+  const std::string good = dir + "/executor_config_good.conf";
+  f = std::fopen(good.c_str(), "wb");
+  ASSERT_NE(f, nullptr);
+  std::fputs("rate_hz = 100\nheartbeat_consumer_ms = 1000", f);  // no final newline
+  std::fclose(f);
+  ASSERT_TRUE(loadExecutorConfig(good.c_str(), c, error, sizeof error)) << error;
+  EXPECT_EQ(c.rate_hz, 100);
+  EXPECT_EQ(c.node.drives.heartbeat_consumer_us, 1000000u);
 }
 
 }  // namespace
