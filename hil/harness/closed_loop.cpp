@@ -35,19 +35,36 @@ void ClosedLoop::hostCycle() {
     planning_ = true;
     next_plan_us_ = now_;
   }
+  if (pending_) {  // a slow planner: nothing else happens on the host until the plan is out
+    if (now_ < pending_send_us_) return;
+    source_.beforeSend(pending_plan_, now_);
+    link_.sendPlan(pending_plan_);
+    pending_ = false;
+    // Deadlines missed while planning are skipped (as the SocketCAN host loop does).
+    while (next_plan_us_ <= now_) next_plan_us_ += cfg_.replan_us;
+    return;
+  }
   if (planning_ && now_ >= next_plan_us_) {
     PlanRequest req;
     req.now_us = now_;
     req.start_us = now_ + cfg_.lead_us;
     req.base = link_.ackedPlan();
     JointPlan plan;
-    if (source_.nextPlan(req, plan)) {
-      link_.sendPlan(plan);
-    } else {
+    if (!source_.nextPlan(req, plan)) {
       planning_ = false;
       stopped_ = true;
+      return;
     }
-    next_plan_us_ += cfg_.replan_us;
+    const std::uint64_t latency = source_.planningLatencyUs();
+    if (latency == 0) {
+      source_.beforeSend(plan, now_);
+      link_.sendPlan(plan);
+      next_plan_us_ += cfg_.replan_us;
+    } else {
+      pending_plan_ = plan;
+      pending_send_us_ = now_ + latency;
+      pending_ = true;
+    }
   }
 }
 

@@ -1,7 +1,7 @@
 #pragma once
 // ClosedLoop: host planner -> host bus -> ExecutorNode -> arm bus -> SimulatedArm, all in one
 // process on two LoopbackBuses, stepped in test time (tick() = one executor period). The same
-// object runs in real time in `hri-executor --bus loopback`.
+// object runs in real time in `hri-executor-loopback`.
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -71,6 +71,10 @@ class ClosedLoop {
   firmware::HostTxQueue host_tx_;
   std::uint64_t now_ = 0;
   std::uint64_t next_plan_us_ = 0;
+  // A plan "being computed" (PlanSource::planningLatencyUs): sent at pending_send_us_.
+  JointPlan pending_plan_{};
+  std::uint64_t pending_send_us_ = 0;
+  bool pending_ = false;
   bool planning_ = false;
   bool stopped_ = false;
 };

@@ -21,6 +21,12 @@ class PlanSource {
   virtual ~PlanSource() = default;
   // false: no plan this time (the source has stopped).
   virtual bool nextPlan(const PlanRequest& request, JointPlan& out) = 0;
+  // Test-time planning latency of the plan just made: ClosedLoop sends it this long after the
+  // request (and plans nothing meanwhile), as a slow host would. 0: at once (the default).
+  virtual std::uint64_t planningLatencyUs() const { return 0; }
+  // Called with the plan just made right before it is sent at sent_us (bus time): the source
+  // may record it and re-time a plan that starts from rest (see MpcPlanSource).
+  virtual void beforeSend(JointPlan& /*plan*/, std::uint64_t /*sent_us*/) {}
 };
 
 }  // namespace hri::harness

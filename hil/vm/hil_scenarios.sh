@@ -59,7 +59,7 @@ jitter() { sed -n 's/^hri-executor: \(cycles .*\)$/\1/p' "$1" | tail -1; }
 scenario_nominal() {
   start_bus nominal
   "$BIN/hri" run --bus "$IFACE" --scenario intrusion --duration "$NOMINAL_S" --lead-ms "$LEAD_MS" --wait-executor "$WAIT_S" \
-    $W --report "$OUT/nominal.report.json" > "$OUT/nominal.host.txt" 2>&1
+    $W --report "$OUT/nominal.report.json" --trace "$OUT/nominal.trace.csv" > "$OUT/nominal.host.txt" 2>&1
   code=$?
   stop_bus
   moves=$(json moves_completed "$OUT/nominal.report.json")
@@ -68,10 +68,8 @@ scenario_nominal() {
   clear=$(json min_clearance_m "$OUT/nominal.report.json")
   rej=$(counter rejected "$OUT/nominal.executor.txt")
   ok=0
-  # Task progress is reported, not required: under software emulation some runs brake on most
-  # cycles (docs/hil.md, "Known problem"); safety and the plan traffic are required.
-  [ "$code" = 0 ] && [ "${coll:-1}" = 0 ] && [ "${acks:-0}" -ge 50 ] && ok=1
-  [ "${moves:-0}" -ge 1 ] || echo "HIL nominal WARN no task progress (moves ${moves:-?})"
+  # Task progress is required (>= 2 moves): the slow-host stall of docs/hil.md is fixed.
+  [ "$code" = 0 ] && [ "${coll:-1}" = 0 ] && [ "${acks:-0}" -ge 50 ] && [ "${moves:-0}" -ge 2 ] && ok=1
   verdict nominal $ok "host exit $code, moves ${moves:-?}, plans acknowledged ${acks:-?}, executor rejected ${rej:-?}, collisions while moving ${coll:-?}, min clearance ${clear:-?} m; executor $(jitter "$OUT/nominal.executor.txt")"
 }
 
@@ -127,7 +125,7 @@ scenario_drive_silent() {
 scenario_injection() {
   start_bus injection
   "$BIN/hri" run --bus "$IFACE" --scenario intrusion --duration "$NOMINAL_S" --lead-ms "$LEAD_MS" --wait-executor "$WAIT_S" \
-    $W --report "$OUT/injection.report.json" > "$OUT/injection.host.txt" 2>&1 &
+    $W --report "$OUT/injection.report.json" --trace "$OUT/injection.trace.csv" > "$OUT/injection.host.txt" 2>&1 &
   HOST=$!
   sleep 3
   # Corrupted plan frames (random data on the plan ids: CRC / counter / format errors), short
@@ -160,8 +158,7 @@ scenario_injection() {
   # Motion unaffected: the host's plans still get through (>= 90 % accepted; the rest is the
   # emulated VM's scheduling, as in the nominal run) and the task progresses without collision.
   [ "$code" = 0 ] && [ "$bad" -ge 100 ] && [ $((${acc:-0} * 10)) -ge $((${rcv:-1} * 9)) ] &&
-    [ "${coll:-1}" = 0 ] && ok=1
-  [ "${moves:-0}" -ge 1 ] || echo "HIL injection WARN no task progress (moves ${moves:-?})"
+    [ "${coll:-1}" = 0 ] && [ "${moves:-0}" -ge 2 ] && ok=1
   verdict injection $ok "host exit $code, injected frames rejected and counted: plan CRC ${crc:-?}, format ${fmt:-?}, payload $(counter plan_payload_errors "$e"); plans accepted ${acc:-?} of ${rcv:-?} (rejected ${rej:-?}), moves ${moves:-?}, collisions while moving ${coll:-?}"
 }
 

@@ -37,10 +37,25 @@ int runRun(int argc, char** argv) {
       ->capture_default_str();
   cli.add_option("--log", rc.log_path, "candump log of the frames the host sees (loopback: all)");
   cli.add_option("--report", report, "write the JSON report here");
+  cli.add_option("--trace", rc.trace_path,
+                 "write a per-cycle planner trace (CSV: plan start vs send time, acknowledged "
+                 "plan planned from, q̇ norm, MPC status, iterations, planes, planning time)");
+  cli.add_option("--plan-latency-ms", rc.plan_latency_ms,
+                 "testing, loopback: send each plan this long after its deadline (a slow host)")
+      ->check(CLI::Range(0.0, 2000.0));
+  cli.add_option("--plan-latency-factor", rc.plan_latency_factor,
+                 "testing, loopback: add this many times the measured planning time (the "
+                 "emulated VM is about 100x slower)")
+      ->check(CLI::Range(0.0, 10000.0));
   if (auto code = parseOrExit(cli, argc, argv)) return *code;
   rc.real_time = !fast;
   if (!rc.real_time && rc.bus != "loopback") {
     std::fprintf(stderr, "hri run: error: --fast needs --bus loopback\n");
+    return kExitBadInput;
+  }
+  if (rc.bus != "loopback" && (rc.plan_latency_ms > 0 || rc.plan_latency_factor > 0)) {
+    std::fprintf(stderr,
+                 "hri run: error: --plan-latency-ms/--plan-latency-factor need --bus loopback\n");
     return kExitBadInput;
   }
   if (rc.bus == "loopback" && !rc.arm_bus.empty()) {

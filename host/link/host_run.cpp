@@ -197,7 +197,9 @@ void runSocketCan(const RunConfig& cfg, Session& s, RunReport& r) {
       // A plan ready only after its start is still sent (dropping it would leave the planner's
       // previous plan unacknowledged and force a reset): the executor checks continuity at the
       // plan's start and then plays it from now. Counted, as a sign that the lead is too short.
-      if (monotonicUs() >= req.start_us) ++s.late_plans;
+      const std::uint64_t sent = monotonicUs();
+      if (sent >= req.start_us) ++s.late_plans;
+      s.source.beforeSend(plan, sent);
       link.sendPlan(plan);
     }
     while (next_plan <= monotonicUs()) next_plan += cfg.replan_us;
@@ -239,10 +241,16 @@ RunReport runHost(const RunConfig& cfg) {
   r.d_safe = s.source.dSafe();
   s.metrics = std::make_unique<RunMetrics>(s.source.kinematics(), s.source.scenario(),
                                            cfg.sim.hand_radius_m);
+  s.source.setInjectedLatency(static_cast<std::uint64_t>(std::llround(cfg.plan_latency_ms * 1e3)),
+                              cfg.plan_latency_factor);
   if (r.transport == "loopback") {
     runLoopback(cfg, s, r);
   } else {
     runSocketCan(cfg, s, r);
+  }
+  if (!cfg.trace_path.empty() && r.error.empty()) {
+    r.error = s.source.writeTrace(cfg.trace_path);
+    if (!r.error.empty()) r.error_code = 2;
   }
   return r;
 }

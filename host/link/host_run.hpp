@@ -30,6 +30,11 @@ struct RunConfig {
   double wait_executor_s = 5;  // SocketCAN: wait this long for drives enabled + feedback
   double rest_speed = 5e-3;    // rad/s: "at rest"
   std::string log_path;        // candump log of the frames (loopback: both buses)
+  std::string trace_path;      // per-cycle planner trace (CSV), written at the end
+  // Testing (loopback only): each plan is sent this long after its planning deadline, in loop
+  // time: plan_latency_ms + plan_latency_factor × the measured planning time (a slow host).
+  double plan_latency_ms = 0;
+  double plan_latency_factor = 0;
 };
 
 struct RunReport {

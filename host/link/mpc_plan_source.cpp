@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 
 #include "planning/behaviour.hpp"
 #include "prediction/predictor_factory.hpp"
@@ -140,13 +141,20 @@ bool MpcPlanSource::nextPlan(const harness::PlanRequest& req, JointPlan& out) {
   } else if (measured_valid_) {
     task_.update(t_now, measured_);
   }
+  PlanCycleRecord rec;
+  rec.t = t_start;
+  rec.t_now = t_now;
+  rec.base_id = req.base != nullptr ? req.base->plan.id : 0;
+  rec.start_qd_norm = start.qd.norm();
   if (last_made_id_ != 0 && (req.base == nullptr || req.base->plan.id != last_made_id_)) {
     planner_->reset();
     ++resets_;
+    rec.reset = true;
   }
   planning::JointTrajectory traj;
   const auto c0 = std::chrono::steady_clock::now();
-  const planning::PlanCycleStats st = planner_->plan(t_start, start, task_, forecast(), traj);
+  const planning::HandForecast hand = forecast();
+  const planning::PlanCycleStats st = planner_->plan(t_start, start, task_, hand, traj);
   const auto c1 = std::chrono::steady_clock::now();
   const double dev = std::max((traj.q[0] - start.q).cwiseAbs().maxCoeff(),
                               (traj.qd[0] - start.qd).cwiseAbs().maxCoeff());
@@ -155,10 +163,13 @@ bool MpcPlanSource::nextPlan(const harness::PlanRequest& req, JointPlan& out) {
         planning::brakingTrajectory(start, planner_->bounds().qdd_brake,
                                     planner_->settings().mpc.dt, planner_->settings().mpc.horizon);
     ++replaced_;
+    rec.replaced = true;
   }
-  PlanCycleRecord rec;
-  rec.t = t_start;
   rec.source = st.source;
+  rec.stats = st;
+  rec.hand_present = hand.present;
+  rec.hand_radius_first = hand.radius[0];
+  rec.hand_radius_last = hand.radius[planner_->settings().mpc.horizon];
   rec.ms = std::chrono::duration<double, std::milli>(c1 - c0).count();
   rec.from_ack = req.base != nullptr;
   cycles_.push_back(rec);
@@ -169,6 +180,10 @@ bool MpcPlanSource::nextPlan(const harness::PlanRequest& req, JointPlan& out) {
   JointPlan p;
   p.id = next_id_++;
   last_made_id_ = p.id;
+  cycles_.back().plan_id = p.id;
+  last_start_us_ = req.start_us;
+  last_lead_us_ = req.start_us > req.now_us ? req.start_us - req.now_us : 0;
+  last_from_rest_ = req.base == nullptr;
   p.start_time_us = req.start_us;
   p.dt_us = static_cast<std::uint32_t>(std::llround(traj.dt * 1e6));
   p.steps = static_cast<std::uint8_t>(std::clamp(traj.steps, 1, kMaxPlanSteps));
@@ -178,6 +193,51 @@ bool MpcPlanSource::nextPlan(const harness::PlanRequest& req, JointPlan& out) {
   last_end_us_ = p.endTimeUs();
   out = p;
   return true;
+}
+
+std::uint64_t MpcPlanSource::planningLatencyUs() const {
+  if (latency_fixed_us_ == 0 && latency_factor_ == 0) return 0;
+  const double measured_us = cycles_.empty() ? 0.0 : cycles_.back().ms * 1000.0;
+  return latency_fixed_us_ +
+         static_cast<std::uint64_t>(std::llround(latency_factor_ * measured_us));
+}
+
+void MpcPlanSource::beforeSend(JointPlan& plan, std::uint64_t sent_us) {
+  if (cycles_.empty() || plan.id != cycles_.back().plan_id) return;
+  PlanCycleRecord& rec = cycles_.back();
+  rec.sent_late_ms =
+      (static_cast<double>(sent_us) - static_cast<double>(plan.start_time_us)) * 1e-3;
+  // With no plan being played, the executor checks a new plan against the measured arm at the
+  // moment it arrives; a plan from rest that arrives after its start has moved on by then and is
+  // rejected, and so is the next one, planned from rest as slowly (a slow host never starts).
+  // The arm is still at rest where the plan begins, so starting it later is exact.
+  if (last_from_rest_ && sent_us + 1000 >= plan.start_time_us) {
+    plan.start_time_us = sent_us + last_lead_us_;
+    last_end_us_ = plan.endTimeUs();
+    rec.retimed = true;
+  }
+}
+
+std::string MpcPlanSource::writeTrace(const std::string& path) const {
+  std::FILE* f = std::fopen(path.c_str(), "w");
+  if (f == nullptr) return "cannot write trace '" + path + "'";
+  std::fprintf(
+      f,
+      "plan_id,t_plan_s,t_start_s,sent_minus_start_ms,base_id,reset,start_qd_norm,"
+      "source,mpc_status,iterations,qp_iterations,plane_failures,avoidance_active,"
+      "min_plane_margin_m,replaced_by_braking,planning_ms,hand_present,hand_radius_first_m,"
+      "hand_radius_last_m,retimed,plane_reseeds\n");
+  for (const PlanCycleRecord& c : cycles_) {
+    std::fprintf(
+        f, "%u,%.3f,%.3f,%.1f,%u,%d,%.4f,%s,%s,%d,%d,%d,%d,%.4f,%d,%.3f,%d,%.3f,%.3f,%d,%d\n",
+        c.plan_id, c.t_now, c.t, c.sent_late_ms, c.base_id, c.reset ? 1 : 0, c.start_qd_norm,
+        planning::toString(c.source), qp::toString(c.stats.mpc_status), c.stats.iterations,
+        c.stats.qp_iterations, c.stats.plane_failures, c.stats.avoidance_active,
+        c.stats.min_plane_margin, c.replaced ? 1 : 0, c.ms, c.hand_present ? 1 : 0,
+        c.hand_radius_first, c.hand_radius_last, c.retimed ? 1 : 0, c.stats.plane_reseeds);
+  }
+  const bool ok = std::ferror(f) == 0;
+  return std::fclose(f) == 0 && ok ? "" : "cannot write trace '" + path + "'";
 }
 
 }  // namespace hri::link

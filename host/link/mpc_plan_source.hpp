@@ -22,11 +22,23 @@
 
 namespace hri::link {
 
+// One planning cycle, for the report and the per-cycle trace (`hri run --trace FILE`).
 struct PlanCycleRecord {
-  double t = 0;  // scenario time of the plan's start, s
+  double t = 0;             // scenario time of the plan's start, s
+  double t_now = 0;         // scenario time when planning began, s
+  double sent_late_ms = 0;  // when the plan was sent minus its start (> 0: ready after its start)
+  bool retimed = false;     // a late plan from rest, re-timed to start after it is sent
   planning::PlanSource source = planning::PlanSource::kBraking;
   double ms = 0;  // planning time
   bool from_ack = false;
+  std::uint32_t plan_id = 0;
+  std::uint32_t base_id = 0;  // the acknowledged plan it starts from (0: measured state)
+  bool reset = false;         // planner reset: the acknowledged plan was not the last one made
+  bool replaced = false;      // the planner's plan did not continue the base: braking instead
+  double start_qd_norm = 0;   // |q̇| of the state planned from, rad/s
+  bool hand_present = false;  // the forecast the MPC saw: first and last sphere radius, m
+  double hand_radius_first = 0, hand_radius_last = 0;
+  planning::PlanCycleStats stats;
 };
 
 class MpcPlanSource : public harness::PlanSource {
@@ -41,6 +53,18 @@ class MpcPlanSource : public harness::PlanSource {
     measured_valid_ = valid;
   }
   bool nextPlan(const harness::PlanRequest& request, JointPlan& out) override;
+  std::uint64_t planningLatencyUs() const override;
+  // Records when the plan goes out; a plan from rest with nothing acknowledged that would be
+  // sent after its start is re-timed to start a lead after sending (see nextPlan's comment).
+  void beforeSend(JointPlan& plan, std::uint64_t sent_us) override;
+  // Testing: in loopback mode, a plan is sent fixed_us + factor × (measured planning time) after
+  // its request, i.e. the host plans as slowly as an emulated VM (about 100× this machine).
+  void setInjectedLatency(std::uint64_t fixed_us, double factor) {
+    latency_fixed_us_ = fixed_us;
+    latency_factor_ = factor;
+  }
+  // The per-cycle trace as CSV (one header line, one line per cycle); "" or an error.
+  std::string writeTrace(const std::string& path) const;
 
   bool started() const { return started_; }
   // Scenario time (s) of an executor-clock instant; the scenario starts with the first plan.
@@ -95,6 +119,11 @@ class MpcPlanSource : public harness::PlanSource {
   std::uint32_t last_made_id_ = 0;
   int resets_ = 0, replaced_ = 0;
   int from_ack_ = 0, not_at_rest_ = 0, infeasible_ = 0;
+  std::uint64_t latency_fixed_us_ = 0;
+  double latency_factor_ = 0;
+  std::uint64_t last_start_us_ = 0;
+  std::uint64_t last_lead_us_ = 0;
+  bool last_from_rest_ = false;  // the plan just made starts from the measured pose at rest
 };
 
 }  // namespace hri::link

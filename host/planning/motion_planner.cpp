@@ -71,9 +71,26 @@ void MotionPlanner::solvePlanes(const HandForecast& hand, PlanCycleStats& stats)
     }
     // Start from this step's plane of the previous iteration, or of the previous cycle (shifted).
     const SeparatingPlane guess = planes_[k].valid ? planes_[k] : previous_planes_[k];
-    const qp::QpStatus st =
+    qp::QpStatus st =
         plane_solvers_[k]->solve(hand_pts.data(), h, robot_pts.data(), n, guess, planes_[k]);
     stats.plane_iterations += plane_solvers_[k]->lastIterations();
+    // The norm band (aᵀaᵖ ≥ 1 − ε) lets a warm-started plane turn only so far per solve: after the
+    // hand passed around the arm, or when the planes stopped being re-solved because the MPC was
+    // infeasible from its first iteration, the warm plane can face the wrong way for good (the
+    // MPC then stays infeasible with a resting arm and a hand far away: the HIL finding of
+    // docs/hil.md). A plane that does not separate is re-solved from the centroid direction and
+    // the better of the two is kept.
+    if (guess.valid && !(planes_[k].valid && planes_[k].margin > 0.0)) {
+      SeparatingPlane fresh;
+      const qp::QpStatus st_fresh = plane_solvers_[k]->solve(hand_pts.data(), h, robot_pts.data(),
+                                                             n, SeparatingPlane{}, fresh);
+      stats.plane_iterations += plane_solvers_[k]->lastIterations();
+      ++stats.plane_reseeds;
+      if (fresh.valid && (!planes_[k].valid || fresh.margin > planes_[k].margin)) {
+        planes_[k] = fresh;
+        st = st_fresh;
+      }
+    }
     if (st != qp::QpStatus::kOptimal) ++stats.plane_failures;
     if (planes_[k].valid)
       stats.min_plane_margin = std::min(stats.min_plane_margin, planes_[k].margin);

@@ -44,6 +44,7 @@ struct PlanCycleStats {
   int qp_iterations = 0;     // MPC active-set iterations, summed
   int plane_iterations = 0;  // plane QP iterations, summed
   int plane_failures = 0;
+  int plane_reseeds = 0;          // warm planes that did not separate, re-solved from the centroids
   int avoidance_active = 0;       // avoidance rows active in the final MPC solution
   double min_plane_margin = 0.0;  // over the horizon, of the final planes (m)
   qp::QpStatus mpc_status = qp::QpStatus::kInvalidInput;

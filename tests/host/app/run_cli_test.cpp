@@ -29,6 +29,16 @@ TEST(HriRun, BadFlagsAreBadInput) {
   EXPECT_EQ(run("run --bus hri-none0 --fast").code, 2);
   EXPECT_EQ(run("run --bus loopback --behaviour B9").code, 2);
   EXPECT_EQ(run("run --bus loopback --lead-ms 500").code, 2);
+  const auto slow = run("run --bus hri-none0 --plan-latency-ms 50");
+  EXPECT_EQ(slow.code, 2);
+  EXPECT_NE(slow.out.find("--plan-latency-ms/--plan-latency-factor need --bus loopback"),
+            std::string::npos)
+      << slow.out;
+  EXPECT_EQ(run("run --bus loopback --plan-latency-ms -1").code, 2);
+  const auto trace = run("run --bus loopback --fast --duration 1 --trace /nonexistent-dir/t.csv");
+  EXPECT_EQ(trace.code, 2);
+  EXPECT_NE(trace.out.find("cannot write trace '/nonexistent-dir/t.csv'"), std::string::npos)
+      << trace.out;
 }
 
 TEST(HriRun, LoopbackInTestTimePassesAndWritesItsReport) {

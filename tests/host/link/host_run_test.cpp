@@ -4,6 +4,7 @@
 #include "link/host_run.hpp"
 
 #include <cmath>
+#include <cstdio>
 #include <string>
 
 #include <gtest/gtest.h>
@@ -53,6 +54,49 @@ TEST(HostRun, LoopbackIntrusionNoCollisionWhileMoving) {
   EXPECT_GE(r.plans_from_ack, r.plans_sent - 2);
   EXPECT_TRUE(r.at_rest_after_stop) << r.metrics.max_speed_after_plan_end;
   EXPECT_TRUE(r.passed());
+}
+
+// A slow host (the emulated VM of the HIL stage): every plan is sent 100 ms after its planning
+// deadline, i.e. 80 ms after its own start with the default 20 ms lead, and every other deadline
+// is missed. Before the fix no first plan was ever accepted (from rest and late: rejected, and
+// the next one too), so the arm never moved; now late first plans are re-timed and later late
+// plans continue the acknowledged plan: the task progresses, with no collision.
+TEST(HostRun, LoopbackSlowHostLatePlansStillProgressWithoutCollision) {
+  RunConfig c = loopbackConfig("intrusion", 12.0);
+  c.plan_latency_ms = 100;
+  c.trace_path = std::string(HRI_BINARY_DIR) + "/host_run_slow_trace.csv";
+  const RunReport r = runHost(c);
+  ASSERT_TRUE(r.error.empty()) << r.error;
+  EXPECT_GE(r.moves_completed, 2);
+  EXPECT_EQ(r.metrics.collisions_while_moving, 0);
+  EXPECT_GT(r.metrics.samples_with_hand, 100);
+  EXPECT_EQ(r.executor_plans_rejected, 0);
+  EXPECT_GE(r.plans_sent, 50);  // one plan per 200 ms: each cycle overran its 100 ms period
+  EXPECT_LE(r.plans_sent, 65);
+  EXPECT_LE(r.infeasible_cycles, r.plans_sent / 4);
+  EXPECT_TRUE(r.passed());
+  // The trace: a header and one line per plan made; every plan sent was sent after its start.
+  std::FILE* f = std::fopen(c.trace_path.c_str(), "r");
+  ASSERT_NE(f, nullptr);
+  char line[512];
+  ASSERT_NE(std::fgets(line, sizeof line, f), nullptr);
+  EXPECT_EQ(std::string(line).rfind("plan_id,t_plan_s,t_start_s,sent_minus_start_ms,base_id,", 0),
+            0u)
+      << line;
+  int rows = 0, late = 0;
+  while (std::fgets(line, sizeof line, f) != nullptr) {
+    ++rows;
+    unsigned id = 0;
+    double t_plan = 0, t_start = 0, late_ms = 0;
+    ASSERT_EQ(std::sscanf(line, "%u,%lf,%lf,%lf", &id, &t_plan, &t_start, &late_ms), 4) << line;
+    EXPECT_EQ(id, static_cast<unsigned>(rows));
+    late += late_ms > 0;
+  }
+  std::fclose(f);
+  // Every plan made: the sent ones and at most one still "being computed" when the host stopped.
+  EXPECT_GE(rows, r.plans_sent);
+  EXPECT_LE(rows, r.plans_sent + 1);
+  EXPECT_GE(late, r.plans_sent);
 }
 
 TEST(HostRun, MissingInterfaceIsBadInputNamingIt) {

@@ -4,6 +4,8 @@
 
 #include <random>
 
+#include <Eigen/Geometry>
+
 #include "planning/behaviour.hpp"
 #include "robot/panda.hpp"
 #include "support/allocation_counter.hpp"
@@ -144,6 +146,47 @@ TEST_F(MotionPlannerTest, PlansKeepRobotVerticesBeyondThePlanesByDsafe) {
     s = plan.sample(0.1);
   }
   EXPECT_GT(checked, 1000);
+}
+
+// The hand moves from one side of the resting arm to the other. A warm-started separating plane
+// can turn only ~37° per solve (its norm band), so the previous planes face the wrong way; before
+// the fix they were kept, the MPC was infeasible from its first iteration (so the planes were not
+// re-solved either) and stayed infeasible with the hand far away: the HIL stall of docs/hil.md.
+// Non-separating warm planes are now re-solved from the centroid direction.
+TEST_F(MotionPlannerTest, PlanesRecoverWhenTheHandMovesToTheOtherSide) {
+  MotionPlanner planner(kin_, PlannerSettings{});
+  planner.setBounds(bounds_);
+  JointState s;
+  TaskReference task;
+  startAtPick(s, task);
+  const Eigen::Vector3d ee = kin_.endEffector(s.q);
+  const Eigen::Vector3d side = ee.cross(Eigen::Vector3d::UnitZ()).normalized();
+  auto handAt = [&](const Eigen::Vector3d& c) {
+    HandForecast f;
+    f.present = true;
+    for (int k = 0; k <= 10; ++k) {
+      f.center[k] = c;
+      f.radius[k] = 0.06;
+    }
+    return f;
+  };
+  JointTrajectory plan;
+  for (int c = 0; c < 5; ++c) {  // the arm held at rest; the hand on one side
+    const PlanCycleStats st = planner.plan(0.0, s, task, handAt(ee + 0.3 * side), plan);
+    ASSERT_EQ(st.source, PlanSource::kOptimal) << "cycle " << c;
+  }
+  int optimal = 0;
+  double margin = -1;
+  for (int c = 0; c < 2; ++c) {  // now on the other side
+    const PlanCycleStats st = planner.plan(0.0, s, task, handAt(ee - 0.3 * side), plan);
+    optimal += st.source == PlanSource::kOptimal;
+    margin = st.min_plane_margin;
+    if (c == 0) {
+      EXPECT_GT(st.plane_reseeds, 0);
+    }
+  }
+  EXPECT_EQ(optimal, 2);
+  EXPECT_GT(margin, bounds_.d_safe);
 }
 
 TEST_F(MotionPlannerTest, InfeasibleMpcKeepsThePreviousPlanShifted) {
