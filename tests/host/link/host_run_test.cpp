@@ -56,14 +56,15 @@ TEST(HostRun, LoopbackIntrusionNoCollisionWhileMoving) {
   EXPECT_TRUE(r.passed());
 }
 
-// A slow host (the emulated VM of the HIL stage): every plan is sent 100 ms after its planning
-// deadline, i.e. 80 ms after its own start with the default 20 ms lead, and every other deadline
-// is missed. Before the fix no first plan was ever accepted (from rest and late: rejected, and
-// the next one too), so the arm never moved; now late first plans are re-timed and later late
-// plans continue the acknowledged plan: the task progresses, with no collision.
+// A slow host (the emulated VM of the HIL stage, where cold MPC cycles take 0.4-1 s): every plan
+// is sent 300 ms after its planning deadline, i.e. 280 ms after its own start with the default
+// 20 ms lead, and three of four deadlines are missed. Before the fix the first plan (from rest,
+// nothing being played) had moved on by the time it arrived and was rejected, and so was every
+// next one from rest: the arm never moved. Late first plans are now re-timed; later late plans
+// continue the acknowledged plan and are accepted: the task progresses, with no collision.
 TEST(HostRun, LoopbackSlowHostLatePlansStillProgressWithoutCollision) {
   RunConfig c = loopbackConfig("intrusion", 12.0);
-  c.plan_latency_ms = 100;
+  c.plan_latency_ms = 300;
   c.trace_path = std::string(HRI_BINARY_DIR) + "/host_run_slow_trace.csv";
   const RunReport r = runHost(c);
   ASSERT_TRUE(r.error.empty()) << r.error;
@@ -71,8 +72,8 @@ TEST(HostRun, LoopbackSlowHostLatePlansStillProgressWithoutCollision) {
   EXPECT_EQ(r.metrics.collisions_while_moving, 0);
   EXPECT_GT(r.metrics.samples_with_hand, 100);
   EXPECT_EQ(r.executor_plans_rejected, 0);
-  EXPECT_GE(r.plans_sent, 50);  // one plan per 200 ms: each cycle overran its 100 ms period
-  EXPECT_LE(r.plans_sent, 65);
+  EXPECT_GE(r.plans_sent, 25);  // one plan per 400 ms: each cycle overran its 100 ms period
+  EXPECT_LE(r.plans_sent, 35);
   EXPECT_LE(r.infeasible_cycles, r.plans_sent / 4);
   EXPECT_TRUE(r.passed());
   // The trace: a header and one line per plan made; every plan sent was sent after its start.
