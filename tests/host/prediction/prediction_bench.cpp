@@ -38,6 +38,19 @@ void BM_LstmPredict(benchmark::State& state) {
   LstmPredictor p(m);
   run(state, p);
 }
+// The closed loop's default: the LSTM covered by constant velocity (both predict every cycle).
+void BM_LstmCoveredByCvPredict(benchmark::State& state) {
+  lstm::ModelFile m;
+  const auto r =
+      lstm::loadModelFile(std::string(HRI_SOURCE_DIR) + "/" + kShippedWeightsRelativePath, &m);
+  std::string error;
+  auto p = r.ok ? makePredictor("lstm+cv", &m, &error) : nullptr;
+  if (!p) {
+    state.SkipWithError(r.ok ? error.c_str() : r.error.c_str());
+    return;
+  }
+  run(state, *p);
+}
 void BM_ConstantVelocityPredict(benchmark::State& state) {
   ConstantVelocityPredictor p;
   run(state, p);
@@ -47,6 +60,7 @@ void BM_KalmanPredict(benchmark::State& state) {
   run(state, p);
 }
 BENCHMARK(BM_LstmPredict)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_LstmCoveredByCvPredict)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_ConstantVelocityPredict)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_KalmanPredict)->Unit(benchmark::kMicrosecond);
 }  // namespace
