@@ -84,9 +84,8 @@ std::unique_ptr<HandPredictor> makePredictor(const std::string& name, const lstm
     return std::make_unique<ReachBoundPredictor>(kHumanReachSpeed, 0.05, cap);
   }
   if (error) {
-    *error =
-        "unknown predictor '" + name +
-        "' (expected lstm, cv, ca, zero, reach, reach:<cap m> or <primary>+<secondary>)";
+    *error = "unknown predictor '" + name +
+             "' (expected lstm, cv, ca, zero, reach, reach:<cap m> or <primary>+<secondary>)";
   }
   return nullptr;
 }

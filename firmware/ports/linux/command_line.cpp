@@ -156,6 +156,22 @@ ParseStatus parseFlags(int argc, char** argv, FlagSpec* specs, std::size_t n, ch
   return ParseStatus::kOk;
 }
 
+int parseFlagsOrExitCode(const char* program, const char* synopsis, int argc, char** argv,
+                         FlagSpec* specs, std::size_t n) {
+  char error[512];
+  switch (parseFlags(argc, argv, specs, n, error, sizeof error)) {
+    case ParseStatus::kHelp:
+      printFlagHelp(stdout, synopsis, specs, n);
+      return 0;
+    case ParseStatus::kBadInput:
+      std::fprintf(stderr, "%s: %s (see --help)\n", program, error);
+      return 2;
+    case ParseStatus::kOk:
+      break;
+  }
+  return -1;
+}
+
 void printFlagHelp(std::FILE* out, const char* synopsis, const FlagSpec* specs, std::size_t n) {
   std::fprintf(out, "usage: %s\n", synopsis);
   for (std::size_t k = 0; k < n; ++k) {

@@ -56,4 +56,9 @@ ParseStatus parseFlags(int argc, char** argv, FlagSpec* specs, std::size_t n, ch
 // "usage: <synopsis>" and one line per flag.
 void printFlagHelp(std::FILE* out, const char* synopsis, const FlagSpec* specs, std::size_t n);
 
+// What a program's main does with parseFlags: prints the help (returns 0) or
+// "<program>: <error> (see --help)" (returns 2); returns -1 when the program goes on.
+int parseFlagsOrExitCode(const char* program, const char* synopsis, int argc, char** argv,
+                         FlagSpec* specs, std::size_t n);
+
 }  // namespace hri::firmware::linux_port

@@ -104,17 +104,9 @@ int runExecutorMain(int argc, char** argv) {
                         "SocketCAN use candump -L"),
   };
   constexpr std::size_t kFlags = sizeof flags / sizeof flags[0];
+  const int code = parseFlagsOrExitCode("hri-executor", kSynopsis, argc, argv, flags, kFlags);
+  if (code >= 0) return code;
   char error[512];
-  switch (parseFlags(argc, argv, flags, kFlags, error, sizeof error)) {
-    case ParseStatus::kHelp:
-      printFlagHelp(stdout, kSynopsis, flags, kFlags);
-      return 0;
-    case ParseStatus::kBadInput:
-      std::fprintf(stderr, "hri-executor: %s (see --help)\n", error);
-      return 2;
-    case ParseStatus::kOk:
-      break;
-  }
   if (o.host_bus[0] == '\0' || o.arm_bus[0] == '\0') {
     std::fprintf(stderr,
                  "hri-executor: give --host-bus IF and --arm-bus IF (the in-process loopback "

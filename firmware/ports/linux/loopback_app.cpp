@@ -85,17 +85,10 @@ int runLoopbackMain(int argc, char** argv) {
       FlagSpec::toggle("--no-mlock", &o.no_mlock, "do not lock memory"),
   };
   constexpr std::size_t kFlags = sizeof flags / sizeof flags[0];
+  const int code =
+      parseFlagsOrExitCode("hri-executor-loopback", kSynopsis, argc, argv, flags, kFlags);
+  if (code >= 0) return code;
   char error[512];
-  switch (parseFlags(argc, argv, flags, kFlags, error, sizeof error)) {
-    case ParseStatus::kHelp:
-      printFlagHelp(stdout, kSynopsis, flags, kFlags);
-      return 0;
-    case ParseStatus::kBadInput:
-      std::fprintf(stderr, "hri-executor-loopback: %s (see --help)\n", error);
-      return 2;
-    case ParseStatus::kOk:
-      break;
-  }
   ExecutorFileConfig fc;
   if (o.config[0] != '\0' && !loadExecutorConfig(o.config, fc, error, sizeof error)) {
     std::fprintf(stderr, "hri-executor-loopback: %s\n", error);
