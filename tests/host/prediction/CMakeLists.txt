@@ -29,3 +29,15 @@ if(TARGET hri)
   set_tests_properties(hri_predict_eval_bad_weights PROPERTIES LABELS unit
                        PASS_REGULAR_EXPRESSION "not an hri LSTM weights file")
 endif()
+
+# hri-predictability-bound end to end (a sparse kNN to stay fast) and an unknown person.
+if(TARGET hri-predictability-bound)
+  add_test(NAME hri_predictability_bound_runs
+           COMMAND hri-predictability-bound --knn-stride 50)
+  set_tests_properties(hri_predictability_bound_runs PROPERTIES LABELS unit
+                       PASS_REGULAR_EXPRESSION "linear, fitted on Human1 +[0-9.]+ +[0-9.]+ +-?[0-9.]+%.*kNN k=30, from Human2 \\(other recordings\\) +[0-9.]+")
+  add_test(NAME hri_predictability_bound_unknown_person
+           COMMAND hri-predictability-bound --test-person Human9)
+  set_tests_properties(hri_predictability_bound_unknown_person PROPERTIES LABELS unit
+                       PASS_REGULAR_EXPRESSION "too few instants \\(.*0 Human9\\)")
+endif()
