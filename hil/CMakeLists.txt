@@ -26,6 +26,17 @@ target_include_directories(hri_loopback_harness PUBLIC ${CMAKE_CURRENT_SOURCE_DI
 target_link_libraries(hri_loopback_harness PUBLIC hri_armsim hri_can_bus hri_executor_core
                       PRIVATE hri_warnings)
 
+# hri-executor-loopback: the executor's Linux port in real time against the in-process harness.
+# ClosedLoop (LoopbackBus, scripted planner, simulated drives) allocates at start-up, so it is a
+# program of hil/, not part of the heap-free hri-executor of firmware/.
+if(TARGET hri_executor_linux)
+  add_library(hri_executor_loopback_app STATIC loopback/loopback_app.cpp)
+  target_link_libraries(hri_executor_loopback_app PUBLIC hri_executor_linux hri_loopback_harness
+                        PRIVATE hri_warnings)
+  add_executable(hri-executor-loopback loopback/main.cpp)
+  target_link_libraries(hri-executor-loopback PRIVATE hri_executor_loopback_app hri_warnings)
+endif()
+
 # hri-armsim: the simulated drives on a SocketCAN interface.
 if(CMAKE_SYSTEM_NAME STREQUAL "Linux")
   find_package(CLI11 REQUIRED)

@@ -6,7 +6,7 @@
 // 1 failure (e.g. no such interface), 2 bad input (flags, config file). The program uses no heap
 // in our code, at start-up included (own flag parser, fixed buffers; the link check
 // hri_executor_no_heap_symbols reads the executable). The in-process loopback mode, which needs
-// the heap-using harness, is the separate program hri-executor-loopback (loopback_app.hpp).
+// the heap-using harness, is the separate program hri-executor-loopback (hil/loopback/).
 namespace hri::firmware::linux_port {
 
 int runExecutorMain(int argc, char** argv);

@@ -5,7 +5,7 @@
 
 #include <gtest/gtest.h>
 
-#include "ports/linux/loopback_app.hpp"
+#include "loopback/loopback_app.hpp"
 
 namespace hri::firmware::linux_port {
 namespace {
@@ -29,7 +29,7 @@ Result executor(std::vector<std::string> args) {
   return run(runExecutorMain, std::move(args));
 }
 Result loopback(std::vector<std::string> args) {
-  return run(runLoopbackMain, std::move(args));
+  return run(hil::runLoopbackMain, std::move(args));
 }
 
 // Exit 2 and a message on stderr that contains `what`.

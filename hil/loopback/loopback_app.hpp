@@ -5,9 +5,10 @@
 // Runs the ExecutorNode in real time on the in-process loopback buses against the simulated
 // drives and the scripted planner (harness::ClosedLoop), and prints the loop's jitter and the
 // tracking error. A test and demonstration program: the harness allocates at start-up, which is
-// why it is not part of hri-executor (heap-free). Returns 0 ok, 1 failure, 2 bad input.
-namespace hri::firmware::linux_port {
+// why it lives in hil/ and is not part of hri-executor (firmware/, heap-free). It reuses the
+// executor's Linux port (flags, config file, real-time loop). Returns 0 ok, 1 failure, 2 bad input.
+namespace hri::hil {
 
 int runLoopbackMain(int argc, char** argv);
 
-}  // namespace hri::firmware::linux_port
+}  // namespace hri::hil

@@ -1,4 +1,4 @@
-#include "ports/linux/loopback_app.hpp"
+#include "loopback/loopback_app.hpp"
 
 #include <cmath>
 #include <cstdio>
@@ -10,8 +10,20 @@
 #include "ports/linux/executor_config.hpp"
 #include "ports/linux/periodic_loop.hpp"
 
-namespace hri::firmware::linux_port {
+namespace hri::hil {
 namespace {
+
+// The executor's Linux port, which this program runs against the in-process harness.
+using firmware::ExecutorMode;
+using firmware::ExecutorOutput;
+using firmware::linux_port::configureRealtime;
+using firmware::linux_port::ExecutorFileConfig;
+using firmware::linux_port::FlagSpec;
+using firmware::linux_port::JitterStats;
+using firmware::linux_port::loadExecutorConfig;
+using firmware::linux_port::parseFlagsOrExitCode;
+using firmware::linux_port::RealtimeSetup;
+using firmware::linux_port::runPeriodic;
 
 struct Options {
   char config[1024] = {};
@@ -99,4 +111,4 @@ int runLoopbackMain(int argc, char** argv) {
   return runLoopback(o, fc, period_us);
 }
 
-}  // namespace hri::firmware::linux_port
+}  // namespace hri::hil

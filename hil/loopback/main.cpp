@@ -1,0 +1,5 @@
+#include "loopback/loopback_app.hpp"
+
+int main(int argc, char** argv) {
+  return hri::hil::runLoopbackMain(argc, argv);
+}
