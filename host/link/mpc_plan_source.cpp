@@ -86,26 +86,11 @@ void MpcPlanSource::observeUntil(double t) {
 }
 
 planning::HandForecast MpcPlanSource::forecast() {
-  // As in hri sim (closed_loop_sim.cpp): inflate by the hand's travel during one camera frame and
-  // one planning period; without history, a bounded 2 m/s reach.
-  planning::HandForecast f;
-  if (!last_valid_) return f;
-  const int N = planner_->settings().mpc.horizon;
-  const double dt = planner_->settings().mpc.dt;
-  const double obs_period = 1.0 / cfg_.camera_rate_hz;
-  f.present = true;
-  f.center[0] = last_obs_;
-  f.radius[0] = cfg_.hand_radius_m;
-  const bool ok = predictor_->predict(dt, N, pred_.data());
-  const double hand_speed = ok ? predictor_->firstStepSpeed(last_obs_, dt, pred_.data()) : 0.0;
-  const double reaction_margin = hand_speed * (obs_period + dt);
-  f.radius[0] += reaction_margin;
-  for (int k = 0; k < N; ++k) {
-    f.center[k + 1] = ok ? pred_[k] : last_obs_;
-    f.radius[k + 1] = cfg_.hand_radius_m + (ok ? predictor_->uncertaintyRadius(k) + reaction_margin
-                                               : std::min(2.0 * (k + 1) * dt, 0.4));
-  }
-  return f;
+  // The same inflation as hri sim.
+  if (!last_valid_) return {};
+  return sim::inflatedHandForecast(*predictor_, last_obs_, cfg_.hand_radius_m,
+                                   1.0 / cfg_.camera_rate_hz, planner_->settings().mpc.dt,
+                                   planner_->settings().mpc.horizon, pred_.data());
 }
 
 bool MpcPlanSource::nextPlan(const harness::PlanRequest& req, JointPlan& out) {

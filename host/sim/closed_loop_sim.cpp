@@ -63,6 +63,27 @@ double percentile(std::vector<double> v, double q) {
 
 }  // namespace
 
+planning::HandForecast inflatedHandForecast(prediction::HandPredictor& predictor,
+                                            const Eigen::Vector3d& last_obs, double hand_radius_m,
+                                            double camera_period_s, double dt, int horizon,
+                                            Eigen::Vector3d* scratch) {
+  planning::HandForecast f;
+  f.present = true;
+  f.center[0] = last_obs;
+  const bool ok = predictor.predict(dt, horizon, scratch);
+  // The plan made now takes effect until the next one: the hand may move on for one camera
+  // frame and one planning period before the robot reacts. Inflate by that at its speed.
+  const double hand_speed = ok ? predictor.firstStepSpeed(last_obs, dt, scratch) : 0.0;
+  const double reaction_margin = hand_speed * (camera_period_s + dt);
+  f.radius[0] = hand_radius_m + reaction_margin;
+  for (int k = 0; k < horizon; ++k) {
+    f.center[k + 1] = ok ? scratch[k] : last_obs;
+    f.radius[k + 1] = hand_radius_m + (ok ? predictor.uncertaintyRadius(k) + reaction_margin
+                                          : std::min(2.0 * (k + 1) * dt, 0.4));
+  }
+  return f;
+}
+
 planning::MpcBounds mpcBoundsFor(const SimConfig& cfg, const robot::JointLimitVectors& lim) {
   const planning::BehaviourBounds bb =
       planning::boundsFor(cfg.behaviour, cfg.mapping, lim.velocity);
@@ -236,26 +257,10 @@ SimReport runSimulation(const SimConfig& cfg, const std::string& scenario_name,
       if (present) last_obs = p;
       next_obs += obs_period;
     }
-    planning::HandForecast forecast;
-    if (last_valid) {
-      forecast.present = true;
-      forecast.center[0] = last_obs;
-      forecast.radius[0] = cfg.hand_radius_m;
-      const bool ok = predictor->predict(dt, N, pred.data());
-      // The plan made now takes effect until the next one: the hand may move on for one camera
-      // frame and one planning period before the robot reacts. Inflate by that at its speed.
-      const double hand_speed = ok ? predictor->firstStepSpeed(last_obs, dt, pred.data()) : 0.0;
-      const double reaction_margin = hand_speed * (obs_period + dt);
-      forecast.radius[0] += reaction_margin;
-      for (int k = 0; k < N; ++k) {
-        // Without enough history, assume nothing about the motion: the hand may be anywhere a
-        // 2 m/s reach takes it (bounded, so that the robot is not frozen forever).
-        forecast.center[k + 1] = ok ? pred[k] : last_obs;
-        forecast.radius[k + 1] =
-            cfg.hand_radius_m + (ok ? predictor->uncertaintyRadius(k) + reaction_margin
-                                    : std::min(2.0 * (k + 1) * dt, 0.4));
-      }
-    }
+    const planning::HandForecast forecast =
+        last_valid ? inflatedHandForecast(*predictor, last_obs, cfg.hand_radius_m, obs_period, dt,
+                                          N, pred.data())
+                   : planning::HandForecast{};
     task.update(t, state);
     planning::JointTrajectory plan;
     const auto t0 = std::chrono::steady_clock::now();

@@ -70,6 +70,17 @@ SimConfig defaultSimConfig();
 // arm's full limits for braking.
 planning::MpcBounds mpcBoundsFor(const SimConfig& config, const robot::JointLimitVectors& limits);
 
+// The hand the planner avoids, from the latest observation and the predictor (allocation-free;
+// `scratch` holds kMaxPredictionSteps positions). Step 0 is the observation; every step is inflated
+// by the hand radius and by the hand's travel during one reaction (one camera frame and one
+// planning period) at the predictor's first-step speed, and steps 1..N by the predictor's
+// validated error radius. Without enough history the hand may be anywhere a 2 m/s reach takes
+// it, bounded at 0.4 m so that the robot is not frozen forever.
+planning::HandForecast inflatedHandForecast(prediction::HandPredictor& predictor,
+                                            const Eigen::Vector3d& last_obs, double hand_radius_m,
+                                            double camera_period_s, double dt, int horizon,
+                                            Eigen::Vector3d* scratch);
+
 // Peak end-effector speed of the task reference (its first segment), m/s.
 double referenceEeSpeed(const robot::RobotKinematics& kin, const planning::TaskConfig& task);
 
