@@ -9,7 +9,7 @@ add_library(hri_prediction
   covering_predictor.cpp
   predictor_evaluation.cpp
   predictor_factory.cpp)
-target_link_libraries(hri_prediction PUBLIC hri_host_includes Eigen3::Eigen PRIVATE hri_warnings)
+target_link_libraries(hri_prediction PUBLIC hri_host_includes Eigen3::Eigen PRIVATE hri_common hri_warnings)
 
 # The trainer (own backpropagation through time) and its program.
 add_library(hri_prediction_training training/lstm_trainer.cpp training/synthetic_reaches.cpp)
@@ -17,7 +17,8 @@ target_link_libraries(hri_prediction_training PUBLIC hri_prediction PRIVATE hri_
 
 find_package(CLI11 REQUIRED)
 add_executable(hri-train-predictor training/train_predictor_main.cpp)
-target_link_libraries(hri-train-predictor PRIVATE hri_prediction_training CLI11::CLI11 hri_warnings)
+target_link_libraries(hri-train-predictor PRIVATE hri_prediction_training hri_common CLI11::CLI11
+                                          hri_warnings)
 target_compile_definitions(hri-train-predictor PRIVATE HRI_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 # GCC 12 with -march=native (AVX-512) reports false '(maybe-)uninitialized' inside
 # avx512fintrin.h (GCC bug 105593: the _mm512_undefined_* intrinsics) for Eigen's vectorised exp
@@ -30,5 +31,6 @@ endif()
 
 # Diagnostic: how much of the recorded motion is predictable at all (docs/prediction.md).
 add_executable(hri-predictability-bound analysis/predictability_bound_main.cpp)
-target_link_libraries(hri-predictability-bound PRIVATE hri_prediction CLI11::CLI11 hri_warnings)
+target_link_libraries(hri-predictability-bound PRIVATE hri_prediction hri_common CLI11::CLI11
+                                               hri_warnings)
 target_compile_definitions(hri-predictability-bound PRIVATE HRI_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -5,6 +5,8 @@
 #include <fstream>
 #include <sstream>
 
+#include "hri/common/range_check.hpp"
+
 namespace hri::prediction::lstm {
 
 namespace {
@@ -41,6 +43,12 @@ std::string dimsString() {
   s << "input=" << kInput << " hidden=" << kHidden << " layers=" << kLayers << " window=" << kWindow
     << " steps=" << kSteps << " grid_s=" << kGridS;
   return s.str();
+}
+
+std::string shortFmt(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g", v);
+  return buf;
 }
 
 std::string fmt(double v) {
@@ -123,8 +131,10 @@ LoadResult loadModelFile(const std::string& path, ModelFile* out) {
         return fail(lineno, "tensor 'out.baseline' appears twice");
       }
     } else if (name.rfind("uncertainty.", 0) == 0) {
-      if (rows != 1) {
-        return fail(lineno, "tensor '" + name + "' has shape " + shape + ", expected 1xN");
+      // Checked before allocating: a huge N in a short file must not allocate gigabytes.
+      if (rows != 1 || cols > kMaxUncertaintySteps) {
+        return fail(lineno, "tensor '" + name + "' has shape " + shape +
+                                ", expected 1xN with N <= " + std::to_string(kMaxUncertaintySteps));
       }
     } else if (slot == nullptr) {
       return fail(lineno, "unknown tensor '" + name + "'");
@@ -167,6 +177,14 @@ LoadResult loadModelFile(const std::string& path, ModelFile* out) {
       model.weights.baseline_gain = values[0];
       have_baseline = true;
     } else if (slot == nullptr) {
+      // The radii inflate the forecast hand: a negative one shrinks the safety margin.
+      for (int j = 0; j < cols; ++j) {
+        if (!hri::inRange(values[j], 0.0, kMaxUncertaintyRadiusM)) {
+          return fail(lineno, "tensor '" + name + "' step " + std::to_string(j) + ": radius " +
+                                  shortFmt(values[j]) + " m is outside [0, " +
+                                  shortFmt(kMaxUncertaintyRadiusM) + "] m");
+        }
+      }
       model.uncertainty_p95[name.substr(12)] = values;
     } else {
       for (int i = 0; i < rows; ++i)

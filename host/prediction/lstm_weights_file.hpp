@@ -7,11 +7,16 @@
 #include <string>
 #include <vector>
 
+#include "prediction/hand_predictor.hpp"
 #include "prediction/lstm_network.hpp"
 
 namespace hri::prediction::lstm {
 
 inline constexpr int kWeightsFormatVersion = 1;
+// Validation limits of "tensor uncertainty.<name> 1 N" (docs/prediction.md): N is checked before
+// any value is read, every radius must lie in [0, kMaxUncertaintyRadiusM] (NaN cannot pass).
+inline constexpr int kMaxUncertaintySteps = kMaxPredictionSteps;
+inline constexpr double kMaxUncertaintyRadiusM = 10.0;
 
 struct ModelFile {
   NetworkWeights weights;

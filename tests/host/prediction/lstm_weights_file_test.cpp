@@ -106,6 +106,22 @@ TEST(LstmWeightsFile, ErrorsNameTheTensorAndShape) {
   EXPECT_NE(errorAfter("-1.5", "nan").find("'dec1.wh'"), std::string::npos);
 }
 
+// The radii inflate the forecast hand: a negative one would shrink the planner's safety margin.
+TEST(LstmWeightsFile, UncertaintyRadiiMustBeNonNegativeAndFewEnough) {
+  const std::string radii = "tensor uncertainty.lstm 1 3\n0.01 0.02 0.03";
+  EXPECT_NE(errorAfter(radii, "tensor uncertainty.lstm 1 3\n0.01 -0.44 0.03")
+                .find("'uncertainty.lstm' step 1: radius -0.44"),
+            std::string::npos);
+  EXPECT_NE(errorAfter(radii, "tensor uncertainty.lstm 1 3\n0.01 0.02 inf").find("non-finite"),
+            std::string::npos);
+  EXPECT_NE(errorAfter(radii, "tensor uncertainty.lstm 1 3\n0.01 0.02 1e6").find("radius 1e+06"),
+            std::string::npos);
+  // Size checked before allocating: a huge N in a short file is refused at its header.
+  EXPECT_NE(errorAfter(radii, "tensor uncertainty.lstm 1 2000000000\n0.01 0.02 0.03")
+                .find("expected 1xN with N <= " + std::to_string(kMaxUncertaintySteps)),
+            std::string::npos);
+}
+
 TEST(LstmWeightsFile, MissingTensorAndFileAreReported) {
   const std::string p = tempPath("hri_lstm_missing.txt");
   std::ofstream(p) << "hri-lstm-predictor 1\nend\n";
