@@ -12,6 +12,8 @@
 
 #include "armsim/simulated_arm.hpp"
 #include "bus/socketcan_bus.hpp"
+#include "hri/cli/parse_flags.hpp"
+#include "hri/cli/range_validator.hpp"
 
 namespace hri::armsim {
 namespace {
@@ -31,32 +33,34 @@ std::uint64_t nowUs() {
 }  // namespace
 
 int runArmsimMain(int argc, char** argv) {
-  CLI::App app{"hri-armsim: simulated CiA 402 joint drives on a SocketCAN interface"};
+  CLI::App app{"hri-armsim: simulated CiA 402 joint drives on a SocketCAN interface", "hri-armsim"};
   std::string ifname;
   int joints = kNumJoints;
   double rate_hz = 2000, duration_s = 0, fault_at_s = -1;
   int fault_joint = -1, silent_joint = -1, rt_priority = 0;
   double silent_at_s = -1;
   app.add_option("--bus", ifname, "SocketCAN interface (e.g. vcan0)")->required();
-  app.add_option("--joints", joints, "number of drives (nodes 1..joints)")->check(CLI::Range(1, 7));
+  app.add_option("--joints", joints, "number of drives (nodes 1..joints)")
+      ->check(hri::cli::inRange(1, 7));
   app.add_option("--rate", rate_hz, "simulation / polling rate in Hz")
-      ->check(CLI::Range(10.0, 20000.0));
+      ->check(hri::cli::inRange(10.0, 20000.0));
   app.add_option("--duration", duration_s, "stop after this many seconds (0: forever)")
-      ->check(CLI::Range(0.0, 1e7));
-  app.add_option("--fault-joint", fault_joint, "joint (0-based) to fault")->check(CLI::Range(0, 6));
-  app.add_option("--fault-at", fault_at_s, "seconds after start to inject the fault");
+      ->check(hri::cli::inRange(0.0, 1e7));
+  app.add_option("--fault-joint", fault_joint, "joint (0-based) to fault")
+      ->check(hri::cli::inRange(0, 6));
+  app.add_option("--fault-at", fault_at_s, "seconds after start to inject the fault")
+      ->check(hri::cli::inRange(0.0, 1e7));
   app.add_option("--silent-joint", silent_joint, "joint (0-based) that stops answering")
-      ->check(CLI::Range(0, 6));
-  app.add_option("--silent-at", silent_at_s, "seconds after start when it stops answering");
+      ->check(hri::cli::inRange(0, 6));
+  app.add_option("--silent-at", silent_at_s, "seconds after start when it stops answering")
+      ->check(hri::cli::inRange(0.0, 1e7));
   std::vector<double> q0{0.0, -0.3, 0.0, -2.0, 0.0, 1.8, 0.8};
-  app.add_option("--q0", q0, "initial joint positions, rad (7 values)")->expected(kNumJoints);
+  app.add_option("--q0", q0, "initial joint positions, rad (7 values)")
+      ->expected(kNumJoints)
+      ->check(hri::cli::inRange(-10.0, 10.0));
   app.add_option("--rt-priority", rt_priority, "SCHED_FIFO priority (0: normal scheduling)")
-      ->check(CLI::Range(0, 99));
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    return app.exit(e) == 0 ? 0 : 2;
-  }
+      ->check(hri::cli::inRange(0, 99));
+  if (auto code = hri::cli::parseOrExit(app, argc, argv)) return *code;
   bus::SocketCanBus bus;
   std::string error;
   if (!bus.open(ifname, false, &error)) {

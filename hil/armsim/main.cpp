@@ -1,5 +1,7 @@
 #include "armsim/armsim_app.hpp"
+#include "hri/cli/guarded_main.hpp"
 
 int main(int argc, char** argv) {
-  return hri::armsim::runArmsimMain(argc, argv);
+  return hri::cli::guardedMain("hri-armsim",
+                               [&] { return hri::armsim::runArmsimMain(argc, argv); });
 }

@@ -106,6 +106,14 @@ int runLoopbackMain(int argc, char** argv) {
     std::fprintf(stderr, "hri-executor-loopback: %s\n", error);
     return 2;
   }
+  if (o.log[0] != '\0') {  // before the run: the harness would run on without a log
+    std::FILE* f = std::fopen(o.log, "w");
+    if (f == nullptr) {
+      std::fprintf(stderr, "hri-executor-loopback: --log %s: cannot create the file\n", o.log);
+      return 2;
+    }
+    std::fclose(f);
+  }
   if (o.rate_hz > 0) fc.rate_hz = o.rate_hz;
   const auto period_us = static_cast<std::uint64_t>(std::llround(1e6 / fc.rate_hz));
   return runLoopback(o, fc, period_us);

@@ -1,5 +1,7 @@
+#include "hri/cli/guarded_main.hpp"
 #include "loopback/loopback_app.hpp"
 
 int main(int argc, char** argv) {
-  return hri::hil::runLoopbackMain(argc, argv);
+  return hri::cli::guardedMain("hri-executor-loopback",
+                               [&] { return hri::hil::runLoopbackMain(argc, argv); });
 }

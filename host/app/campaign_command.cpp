@@ -5,6 +5,7 @@
 #include <atomic>
 #include <cmath>
 #include <cstdio>
+#include <exception>
 #include <fstream>
 #include <mutex>
 #include <string>
@@ -15,6 +16,7 @@
 #include <nlohmann/json.hpp>
 
 #include "app/cli_parse.hpp"
+#include "hri/cli/output_paths.hpp"
 #include "planning/behaviour.hpp"
 #include "sim/closed_loop_sim.hpp"
 
@@ -28,13 +30,13 @@ int runCampaign(int argc, char** argv) {
   std::string predictor = sim::kDefaultPredictor, report, weights;
   std::vector<std::string> scenarios = {"reach-across", "pass-by", "hover", "intrusion", "replay"};
   cli.add_option("--runs", runs, "runs per behaviour")
-      ->check(CLI::Range(1, 1000000))
+      ->check(hri::cli::inRange(1, 1000000))
       ->capture_default_str();
   cli.add_option("--duration", duration, "simulated seconds per run")
-      ->check(CLI::Range(1.0, 600.0))
+      ->check(hri::cli::inRange(1.0, 600.0))
       ->capture_default_str();
   cli.add_option("--threads", threads, "worker threads")
-      ->check(CLI::Range(1, 64))
+      ->check(hri::cli::inRange(1, 64))
       ->capture_default_str();
   cli.add_option("--predictor", predictor, "lstm+cv|lstm|cv|ca|zero|reach|reach:<cap m>|<a>+<b>")
       ->capture_default_str();
@@ -45,6 +47,7 @@ int runCampaign(int argc, char** argv) {
   std::vector<std::string> only;
   cli.add_option("--behaviours", only, "run only these presets (default: all)");
   if (auto code = parseOrExit(cli, argc, argv)) return *code;
+  if (badOutputPath("hri campaign", {checkOutputFile("--report", report)})) return kExitBadInput;
 
   nlohmann::json out = nlohmann::json::object();
   bool all_safe = true;
@@ -76,7 +79,12 @@ int runCampaign(int argc, char** argv) {
         cfg.predictor = predictor;
         cfg.weights_path = weights;
         const std::string& scenario = scenarios[static_cast<std::size_t>(i) % scenarios.size()];
-        const sim::SimReport r = sim::runSimulation(cfg, scenario);
+        sim::SimReport r;
+        try {  // an exception in a worker thread would terminate: report it as the run's error
+          r = sim::runSimulation(cfg, scenario);
+        } catch (const std::exception& e) {
+          r.error = std::string("unexpected exception: ") + e.what();
+        }
         std::lock_guard<std::mutex> lock(mu);
         if (!r.error.empty()) {
           error = r.error;

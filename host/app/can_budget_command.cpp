@@ -16,33 +16,33 @@ int runCanBudget(int argc, char** argv) {
   protocol::BusBudgetConfig c;
   double limit = 0.60;
   cli.add_option("--rate", c.cycle_hz, "bus cycle (SYNC) rate in Hz")
-      ->check(CLI::Range(1.0, 100000.0))
+      ->check(hri::cli::inRange(1.0, 100000.0))
       ->capture_default_str();
   cli.add_flag("--fd", c.fd, "CAN FD with bit-rate switch (feedback in one 12-byte TPDO)");
   cli.add_option("--buses", c.buses, "arm buses, drives split evenly")
-      ->check(CLI::Range(1, 7))
+      ->check(hri::cli::inRange(1, 7))
       ->capture_default_str();
   cli.add_option("--drives", c.drives, "number of drives")
-      ->check(CLI::Range(1, 127))
+      ->check(hri::cli::inRange(1, 127))
       ->capture_default_str();
   cli.add_option("--bitrate", c.nominal_bps, "nominal bit rate, bit/s")
-      ->check(CLI::Range(10e3, 1e6))
+      ->check(hri::cli::inRange(10e3, 1e6))
       ->capture_default_str();
   cli.add_option("--data-bitrate", c.data_bps, "FD data-phase bit rate, bit/s")
-      ->check(CLI::Range(1e6, 8e6))
+      ->check(hri::cli::inRange(1e6, 8e6))
       ->capture_default_str();
   cli.add_option("--plan-rate", c.plan_hz,
                  "plans per second sharing the busiest bus (0: plans on a separate host bus)")
-      ->check(CLI::Range(0.0, 1000.0))
+      ->check(hri::cli::inRange(0.0, 1000.0))
       ->capture_default_str();
   cli.add_option("--plan-steps", c.plan_steps, "steps per plan")
-      ->check(CLI::Range(1, 20))
+      ->check(hri::cli::inRange(1, 20))
       ->capture_default_str();
   cli.add_option("--plan-copies", c.plan_copies, "times each plan is sent")
-      ->check(CLI::Range(1, 5))
+      ->check(hri::cli::inRange(1, 5))
       ->capture_default_str();
   cli.add_option("--limit", limit, "highest acceptable worst-case load (fraction)")
-      ->check(CLI::Range(0.01, 1.0))
+      ->check(hri::cli::inRange(0.01, 1.0))
       ->capture_default_str();
   if (auto code = parseOrExit(cli, argc, argv)) return *code;
 

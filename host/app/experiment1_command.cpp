@@ -8,6 +8,7 @@
 
 #include "app/cli_parse.hpp"
 #include "app/sim_options.hpp"
+#include "hri/cli/output_paths.hpp"
 #include "planning/behaviour.hpp"
 #include "sim/sim_output.hpp"
 
@@ -24,11 +25,12 @@ int runExperiment1(int argc, char** argv) {
   cli.add_option("--scenario", o.scenario, "scenario (default: the standard one, pass-by)")
       ->capture_default_str();
   cli.add_option("--duration", o.duration, "simulated seconds per behaviour")
-      ->check(CLI::Range(1.0, 600.0))
+      ->check(hri::cli::inRange(1.0, 600.0))
       ->capture_default_str();
   cli.add_option("--predictor", o.predictor, "lstm+cv|lstm|cv|ca|zero|reach|reach:<cap m>|<a>+<b>")
       ->capture_default_str();
   if (auto code = parseOrExit(cli, argc, argv)) return *code;
+  if (badOutputPath("hri experiment1", {checkOutputFolder("--out", out)})) return kExitBadInput;
   std::error_code ec;
   std::filesystem::create_directories(out, ec);
   if (ec) {

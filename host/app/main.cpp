@@ -4,6 +4,7 @@
 #include <string>
 
 #include "app/command.hpp"
+#include "hri/cli/guarded_main.hpp"
 
 namespace hri::app {
 // One line per subcommand, defined in <name>_command.cpp.
@@ -53,7 +54,8 @@ void usage(std::FILE* out) {
 }
 }  // namespace
 
-int main(int argc, char** argv) {
+namespace {
+int dispatch(int argc, char** argv) {
   if (argc < 2 || std::strcmp(argv[1], "--help") == 0 || std::strcmp(argv[1], "-h") == 0) {
     usage(argc < 2 ? stderr : stdout);
     return argc < 2 ? hri::app::kExitBadInput : hri::app::kExitOk;
@@ -68,4 +70,10 @@ int main(int argc, char** argv) {
   std::fprintf(stderr, "hri: error: unknown command '%s'\n", argv[1]);
   usage(stderr);
   return hri::app::kExitBadInput;
+}
+}  // namespace
+
+int main(int argc, char** argv) {
+  const std::string program = argc >= 2 ? std::string("hri ") + argv[1] : "hri";
+  return hri::cli::guardedMain(program.c_str(), [&] { return dispatch(argc, argv); });
 }

@@ -64,13 +64,13 @@ int runPerceive(int argc, char** argv) {
   cli.add_flag("--show", show, "draw the detections (window; PNG frames with --show-dir)");
   cli.add_option("--show-dir", show_dir, "folder for the drawn frames (implies --show)");
   cli.add_option("--frames", max_frames, "stop after this many frames (0: all)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(hri::cli::nonNegative());
   cli.add_option("--max-median-mm", max_median_mm,
                  "with ground truth: exit 1 if the median 3D error exceeds this")
-      ->check(CLI::NonNegativeNumber);
+      ->check(hri::cli::nonNegative());
   cli.add_option("--max-p95-mm", max_p95_mm,
                  "with ground truth: exit 1 if the 95th-percentile 3D error exceeds this")
-      ->check(CLI::NonNegativeNumber);
+      ->check(hri::cli::nonNegative());
   if (auto code = parseOrExit(cli, argc, argv)) return *code;
   if (tum_opt->count() == 0 && live_opt->count() == 0) {
     return badInput("give a sequence (--tum DIR) or a live camera (--openni2 [URI])");

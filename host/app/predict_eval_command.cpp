@@ -35,9 +35,9 @@ int runPredictEval(int argc, char** argv) {
   cli.add_option("--format", format, "human-assembly or csv")
       ->check(CLI::IsMember({"human-assembly", "csv"}));
   cli.add_option("--rate", rate, "sampling rate of human-assembly files in Hz (assumed: 15)")
-      ->check(CLI::PositiveNumber);
+      ->check(hri::cli::positive());
   cli.add_option("--horizon-s", horizon, "prediction horizon in s, a multiple of 0.1 up to 2.0")
-      ->check(CLI::Range(0.1, 2.0));
+      ->check(hri::cli::inRange(0.1, 2.0));
   cli.add_option("--predictor", which, "lstm, cv, ca, zero or all")
       ->check(CLI::IsMember({"lstm", "cv", "ca", "zero", "all"}));
   cli.add_option("--weights", weights, "LSTM weights file (default: the shipped weights)");

@@ -20,7 +20,7 @@ int runQp(int argc, char** argv) {
   double tol = 1e-9;
   solve->add_option("PATH", paths, "QP file or folder of qp-NNNNNN.json files")->required();
   solve->add_flag("--warm", warm, "warm-start each problem from the previous result's active set");
-  solve->add_option("--tol", tol, "primal feasibility tolerance")->check(CLI::PositiveNumber);
+  solve->add_option("--tol", tol, "primal feasibility tolerance")->check(hri::cli::positive());
   if (auto code = parseOrExit(cli, argc, argv)) return *code;
 
   std::vector<std::string> files;

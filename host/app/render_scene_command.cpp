@@ -36,14 +36,14 @@ int runRenderScene(int argc, char** argv) {
   cli.add_option("--noise", noise, "depth noise model")->check(CLI::IsMember({"l515", "none"}));
   cli.add_option("--hand", hand, "what the hand wears")->check(CLI::IsMember({"marker", "glove"}));
   cli.add_option("--frames", frames, "frames of the default path (30 Hz)")
-      ->check(CLI::Range(1, 100000));
-  cli.add_option("--width", width, "image width")->check(CLI::Range(64, 4096));
-  cli.add_option("--height", height, "image height")->check(CLI::Range(48, 4096));
+      ->check(hri::cli::inRange(1, 100000));
+  cli.add_option("--width", width, "image width")->check(hri::cli::inRange(64, 4096));
+  cli.add_option("--height", height, "image height")->check(hri::cli::inRange(48, 4096));
   cli.add_option("--seed", seed, "noise seed");
   cli.add_option("--correlated", correlated,
                  "share of the depth noise variance that is spatially correlated (l515 default "
                  "0.1)")
-      ->check(CLI::Range(0.0, 1.0));
+      ->check(hri::cli::inRange(0.0, 1.0));
   if (auto code = parseOrExit(cli, argc, argv)) return *code;
 
   SyntheticSceneConfig scene;

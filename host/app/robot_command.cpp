@@ -38,12 +38,14 @@ int runRobot(int argc, char** argv) {
   cli.add_option("--q", q_values,
                  "joint positions, one per joint (default: Panda ready pose, "
                  "else mid-range)")
-      ->delimiter(',');
+      ->delimiter(',')
+      ->check(hri::cli::inRange(-100.0, 100.0));
   cli.add_option("--hand", hand_values, "hand centre X,Y,Z in the base frame (m)")
       ->delimiter(',')
-      ->expected(3);
+      ->expected(3)
+      ->check(hri::cli::inRange(-100.0, 100.0));
   cli.add_option("--hand-radius", hand_radius, "hand sphere radius (m)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(hri::cli::nonNegative());
   if (auto code = parseOrExit(cli, argc, argv)) return *code;
 
   robot::RobotDescription d;

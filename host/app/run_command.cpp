@@ -6,6 +6,7 @@
 
 #include "app/cli_parse.hpp"
 #include "app/sim_options.hpp"
+#include "hri/cli/output_paths.hpp"
 #include "link/host_run.hpp"
 
 namespace hri::app {
@@ -30,10 +31,10 @@ int runRun(int argc, char** argv) {
   bool fast = false;
   cli.add_flag("--fast", fast, "loopback: test time, as fast as possible (default: real time)");
   cli.add_option("--lead-ms", lead_ms, "a plan starts this long after its planning deadline")
-      ->check(CLI::Range(1.0, 90.0))
+      ->check(hri::cli::inRange(1.0, 90.0))
       ->capture_default_str();
   cli.add_option("--wait-executor", wait_s, "seconds to wait for the executor and drives")
-      ->check(CLI::Range(0.1, 600.0))
+      ->check(hri::cli::inRange(0.1, 600.0))
       ->capture_default_str();
   cli.add_option("--log", rc.log_path, "candump log of the frames the host sees (loopback: all)");
   cli.add_option("--report", report, "write the JSON report here");
@@ -42,12 +43,17 @@ int runRun(int argc, char** argv) {
                  "plan planned from, q̇ norm, MPC status, iterations, planes, planning time)");
   cli.add_option("--plan-latency-ms", rc.plan_latency_ms,
                  "testing, loopback: send each plan this long after its deadline (a slow host)")
-      ->check(CLI::Range(0.0, 2000.0));
+      ->check(hri::cli::inRange(0.0, 2000.0));
   cli.add_option("--plan-latency-factor", rc.plan_latency_factor,
                  "testing, loopback: add this many times the measured planning time (the "
                  "emulated VM is about 100x slower)")
-      ->check(CLI::Range(0.0, 10000.0));
+      ->check(hri::cli::inRange(0.0, 10000.0));
   if (auto code = parseOrExit(cli, argc, argv)) return *code;
+  if (badOutputPath("hri run",
+                    {checkOutputFile("--log", rc.log_path), checkOutputFile("--report", report),
+                     checkOutputFile("--trace", rc.trace_path)})) {
+    return kExitBadInput;
+  }
   rc.real_time = !fast;
   if (!rc.real_time && rc.bus != "loopback") {
     std::fprintf(stderr, "hri run: error: --fast needs --bus loopback\n");

@@ -5,6 +5,7 @@
 
 #include "app/cli_parse.hpp"
 #include "app/sim_options.hpp"
+#include "hri/cli/output_paths.hpp"
 #include "sim/sim_output.hpp"
 
 namespace hri::app {
@@ -19,6 +20,11 @@ int runSim(int argc, char** argv) {
   cli.add_option("--plot", plot, "write a PNG of EE speed and clearance over time here");
   cli.add_option("--dump-qp", dump_qp, "write every MPC QP (QP file format) into this folder");
   if (auto code = parseOrExit(cli, argc, argv)) return *code;
+  if (badOutputPath("hri sim",
+                    {checkOutputFile("--report", report), checkOutputFile("--log", log),
+                     checkOutputFile("--plot", plot), checkOutputFolder("--dump-qp", dump_qp)})) {
+    return kExitBadInput;
+  }
   sim::SimConfig cfg;
   std::string error;
   if (!makeSimConfig(o, cfg, error)) {

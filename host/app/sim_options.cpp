@@ -9,15 +9,17 @@ namespace hri::app {
 
 void addSimOptions(CLI::App& cli, SimOptions& o) {
   cli.add_option("--behaviour", o.behaviour, "preset B1, B2, B3 or B4 (see hri behaviours)");
-  cli.add_option("--vmax", o.vmax, "custom behaviour: maximum EE speed, m/s");
-  cli.add_option("--dmax", o.dmax, "custom behaviour: interaction distance, m");
+  cli.add_option("--vmax", o.vmax, "custom behaviour: maximum EE speed, m/s")
+      ->check(hri::cli::inRange(0.0, 2.0));
+  cli.add_option("--dmax", o.dmax, "custom behaviour: interaction distance, m")
+      ->check(hri::cli::inRange(0.0, 1.0));
   cli.add_option("--scenario", o.scenario,
                  "none|reach-across|pass-by|hover|intrusion|replay|replay:FILE")
       ->capture_default_str();
   cli.add_option("--seed", o.seed, "0: the nominal script; otherwise randomised")
       ->capture_default_str();
   cli.add_option("--duration", o.duration, "simulated seconds")
-      ->check(CLI::Range(0.5, 3600.0))
+      ->check(hri::cli::inRange(0.5, 3600.0))
       ->capture_default_str();
   cli.add_option("--predictor", o.predictor, "lstm+cv|lstm|cv|ca|zero|reach|reach:<cap m>|<a>+<b>")
       ->capture_default_str();

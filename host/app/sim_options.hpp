@@ -4,6 +4,8 @@
 
 #include <CLI/CLI.hpp>
 
+#include "hri/cli/range_validator.hpp"
+
 #include "sim/closed_loop_sim.hpp"
 
 namespace hri::app {

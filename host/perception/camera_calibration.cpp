@@ -1,6 +1,7 @@
 #include "perception/camera_calibration.hpp"
 
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 
 #include <Eigen/LU>
@@ -9,6 +10,27 @@
 namespace hri::perception {
 
 namespace {
+
+// The project's range check (hri::inRange): NaN fails both comparisons, so it is never in range.
+bool inRange(double x, double lo, double hi) {
+  return x >= lo && x <= hi;
+}
+
+std::string shortNumber(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g", v);
+  return buf;
+}
+
+// OpenCV's parse errors say "buf" or "isMap()"; say what the file must look like, then OpenCV's
+// own words (which carry the line for syntax errors).
+std::string fileStorageError(const std::string& path, const cv::Exception& e) {
+  return "calibration file '" + path +
+         "' is not a valid OpenCV FileStorage file (expected YAML starting with '%YAML:1.0' or "
+         "XML, holding a map with camera_matrix, image_width, image_height, camera_to_base; "
+         "docs/perception.md); OpenCV: " +
+         (e.msg.empty() ? e.err : e.msg);
+}
 
 bool allFinite(const cv::Mat& m) {
   return cv::checkRange(m, true, nullptr, -1e12, 1e12);
@@ -20,9 +42,22 @@ Status validateIntrinsics(const CameraIntrinsics& in, const std::string& prefix)
                            std::to_string(in.width) + "x" + std::to_string(in.height));
   }
   const cv::Mat k(in.camera_matrix);
-  if (!allFinite(k)) return Status::failure(prefix + "camera_matrix has non-finite entries");
-  if (!(in.fx() > 0.0) || !(in.fy() > 0.0)) {
-    return Status::failure(prefix + "camera_matrix must have positive focal lengths fx, fy");
+  if (!allFinite(k)) {
+    return Status::failure(prefix + "camera_matrix has non-finite entries or entries beyond ±1e12");
+  }
+  // A tiny focal length turns a pixel into kilometres (1e-300 gave positions of 1e300 m).
+  if (!inRange(in.fx(), kMinFocalLengthPx, kMaxFocalLengthPx) ||
+      !inRange(in.fy(), kMinFocalLengthPx, kMaxFocalLengthPx)) {
+    return Status::failure(prefix + "camera_matrix focal lengths fx, fy must be in [" +
+                           shortNumber(kMinFocalLengthPx) + ", " + shortNumber(kMaxFocalLengthPx) +
+                           "] pixels, got fx = " + shortNumber(in.fx()) +
+                           ", fy = " + shortNumber(in.fy()));
+  }
+  // Deprojection assumes square-cornered pixels; a skew would be silently ignored.
+  if (in.camera_matrix(0, 1) != 0.0) {
+    return Status::failure(prefix + "camera_matrix skew (row 0, column 1) must be 0, got " +
+                           shortNumber(in.camera_matrix(0, 1)) +
+                           " (skewed pixels are not supported)");
   }
   if (in.camera_matrix(1, 0) != 0.0 || in.camera_matrix(2, 0) != 0.0 ||
       in.camera_matrix(2, 1) != 0.0 || in.camera_matrix(2, 2) != 1.0) {
@@ -125,6 +160,10 @@ Status validateRigidTransform(const Eigen::Matrix4d& transform, const std::strin
     return Status::failure("'" + name + "' rotation part is not a proper rotation (R^T R != I " +
                            "or det(R) != 1)");
   }
+  if (!(transform.topRightCorner<3, 1>().norm() <= kMaxTranslationM)) {
+    return Status::failure("'" + name + "' translation is longer than " +
+                           shortNumber(kMaxTranslationM) + " m");
+  }
   return Status::success();
 }
 
@@ -135,7 +174,7 @@ Status validateCalibration(const CameraCalibration& c) {
   }
   if (Status s = validateRigidTransform(c.camera_to_base, "camera_to_base"); !s.ok()) return s;
   if (Status s = validateRigidTransform(c.depth_to_colour, "depth_to_colour"); !s.ok()) return s;
-  if (!(c.depth_scale > 0.0) || c.depth_scale > 1.0) {
+  if (!(c.depth_scale > 0.0 && c.depth_scale <= 1.0)) {
     return Status::failure("depth_scale must be in (0, 1] metres per unit");
   }
   return Status::success();
@@ -173,8 +212,7 @@ Status loadCalibration(const std::string& path, CameraCalibration& calibration) 
       c.depth_scale = static_cast<double>(scale);
     }
   } catch (const cv::Exception& e) {
-    return Status::failure("calibration file '" + path +
-                           "' is not valid OpenCV FileStorage: " + e.err);
+    return Status::failure(fileStorageError(path, e));
   }
   if (Status s = validateCalibration(c); !s.ok()) return Status::failure(path + ": " + s.message());
   calibration = c;

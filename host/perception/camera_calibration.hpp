@@ -42,7 +42,14 @@ struct CameraCalibration {
 CameraIntrinsics pinholeIntrinsics(int width, int height, double fx, double fy, double cx,
                                    double cy);
 
-// Checks sizes, finiteness, positive focal lengths and that transforms are rigid.
+// Accepted ranges (docs/perception.md): focal lengths in pixels (a 64-pixel-wide image at 120°
+// field of view has fx ≈ 18; a telephoto 16k image ≈ 1e5), zero skew, transforms rigid with a
+// translation of at most kMaxTranslationM.
+inline constexpr double kMinFocalLengthPx = 1.0;
+inline constexpr double kMaxFocalLengthPx = 1e5;
+inline constexpr double kMaxTranslationM = 100.0;
+
+// Checks sizes, finiteness, focal lengths, zero skew and that transforms are rigid.
 Status validateCalibration(const CameraCalibration& calibration);
 Status validateRigidTransform(const Eigen::Matrix4d& transform, const std::string& name);
 

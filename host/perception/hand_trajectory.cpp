@@ -30,6 +30,12 @@ Status loadHandTrajectory(const std::string& file, std::vector<HandTrajectorySam
       return Status::failure(file + ":" + std::to_string(n) +
                              ": expected 't,x,y,z[,visible[,depth_dropout]]' with finite numbers");
     }
+    if (!(s.position.norm() <= kMaxTrajectoryRangeM) || !(std::abs(s.t) <= kMaxTrajectoryTimeS)) {
+      return Status::failure(file + ":" + std::to_string(n) + ": the hand must be within " +
+                             std::to_string(static_cast<int>(kMaxTrajectoryRangeM)) +
+                             " m of the base and |t| within " +
+                             std::to_string(static_cast<int>(kMaxTrajectoryTimeS)) + " s");
+    }
     if (!samples.empty() && s.t <= samples.back().t) {
       return Status::failure(file + ":" + std::to_string(n) + ": times must increase");
     }

@@ -17,7 +17,10 @@ struct HandTrajectorySample {
   bool depth_dropout = false;  // true: the hand is seen but the depth camera returns nothing there
 };
 
-// CSV with a header line; columns t,x,y,z and optionally visible,depth_dropout (0/1).
+// CSV with a header line; columns t,x,y,z and optionally visible,depth_dropout (0/1). Times must
+// increase; positions lie within kMaxTrajectoryRangeM of the base, |t| <= kMaxTrajectoryTimeS.
+inline constexpr double kMaxTrajectoryRangeM = 100.0;
+inline constexpr double kMaxTrajectoryTimeS = 1e6;
 Status loadHandTrajectory(const std::string& file, std::vector<HandTrajectorySample>& samples);
 
 struct DefaultTrajectoryOptions {

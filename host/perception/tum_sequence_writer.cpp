@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <iomanip>
 #include <sstream>
 
 #include <opencv2/imgcodecs.hpp>
@@ -57,10 +58,15 @@ Status TumSequenceWriter::write(const RgbdFrame& frame) {
 }
 
 Status TumSequenceWriter::writeGroundTruth(double t, const Eigen::Vector3d& p, bool visible) {
-  char line[160];
-  std::snprintf(line, sizeof(line), "%.6f,%.6f,%.6f,%.6f,%d\n", t, p.x(), p.y(), p.z(),
-                visible ? 1 : 0);
-  ground_truth_ << line;
+  if (!std::isfinite(t) || !p.allFinite()) {
+    return Status::failure("ground truth at t=" + stamp(t) + " is not finite");
+  }
+  // A stream, not a fixed buffer: %.6f of a large coordinate is longer than any small buffer (a
+  // 160-byte one truncated the line and ran it into the next).
+  std::ostringstream line;
+  line << std::fixed << std::setprecision(6) << t << ',' << p.x() << ',' << p.y() << ',' << p.z()
+       << ',' << (visible ? 1 : 0) << '\n';
+  ground_truth_ << line.str();
   return ground_truth_ ? Status::success() : Status::failure("cannot append to ground truth");
 }
 
@@ -82,9 +88,11 @@ Status readHandGroundTruth(const std::string& file, std::vector<HandGroundTruth>
     if (line.empty() || line[0] == '#' || line[0] == 't') continue;
     HandGroundTruth g;
     int visible = 0;
-    if (std::sscanf(line.c_str(), "%lf,%lf,%lf,%lf,%d", &g.t, &g.position.x(), &g.position.y(),
-                    &g.position.z(), &visible) != 5 ||
-        !std::isfinite(g.t) || !g.position.allFinite()) {
+    int used = 0;
+    if (std::sscanf(line.c_str(), "%lf,%lf,%lf,%lf,%d%n", &g.t, &g.position.x(), &g.position.y(),
+                    &g.position.z(), &visible, &used) != 5 ||
+        line.find_first_not_of(" \t\r", static_cast<std::size_t>(used)) != std::string::npos ||
+        (visible != 0 && visible != 1) || !std::isfinite(g.t) || !g.position.allFinite()) {
       return Status::failure(file + ":" + std::to_string(n) + ": expected 't,x,y,z,visible'");
     }
     g.visible = visible != 0;

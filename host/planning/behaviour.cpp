@@ -2,8 +2,18 @@
 
 #include <toml++/toml.h>
 #include <cmath>
+#include <cstdio>
+#include <tuple>
 
 namespace hri::planning {
+
+namespace {
+std::string shortNumber(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g", v);
+  return buf;
+}
+}  // namespace
 
 extern const char* const kBuiltinBehavioursToml;  // generated from host/config/behaviours.toml
 
@@ -15,12 +25,12 @@ const Behaviour* BehaviourTable::find(const std::string& id) const {
 }
 
 bool validateBehaviour(const Behaviour& b, std::string& error) {
-  if (!std::isfinite(b.v_max) || b.v_max <= 0.0 || b.v_max > 2.0) {
-    error = "v_max must be in (0, 2] m/s, got " + std::to_string(b.v_max);
+  if (!(b.v_max > 0.0 && b.v_max <= 2.0)) {
+    error = "v_max must be in (0, 2] m/s, got " + shortNumber(b.v_max);
     return false;
   }
-  if (!std::isfinite(b.d_max) || b.d_max < 0.0 || b.d_max > 1.0) {
-    error = "d_max must be in [0, 1] m, got " + std::to_string(b.d_max);
+  if (!(b.d_max >= 0.0 && b.d_max <= 1.0)) {  // written so that NaN fails (hri::inRange)
+    error = "d_max must be in [0, 1] m, got " + shortNumber(b.d_max);
     return false;
   }
   return true;
@@ -50,6 +60,17 @@ std::optional<BehaviourTable> parseBehaviours(const std::string& text, const std
       !number(tbl["mapping"]["d_safe_per_d_max"], "mapping.d_safe_per_d_max",
               out.mapping.d_safe_per_d_max)) {
     return std::nullopt;
+  }
+  // Both scale a safety bound (joint speed, d_safe): zero, negative, NaN or inf would remove it.
+  for (const auto& [key, value, hi] :
+       {std::tuple{"mapping.joint_speed_per_ee_speed", out.mapping.joint_speed_per_ee_speed,
+                   kMaxJointSpeedPerEeSpeed},
+        std::tuple{"mapping.d_safe_per_d_max", out.mapping.d_safe_per_d_max, kMaxDSafePerDMax}}) {
+    if (!(value > 0.0 && value <= hi)) {
+      error = source + ": key '" + key + "' must be in (0, " + shortNumber(hi) + "], got " +
+              shortNumber(value);
+      return std::nullopt;
+    }
   }
   const toml::table* presets = tbl["behaviour"].as_table();
   if (presets == nullptr || presets->empty()) {

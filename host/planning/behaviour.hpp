@@ -16,6 +16,10 @@ struct Behaviour {
   double d_max = 0.0;  // m
 };
 
+// Accepted ranges of the [mapping] keys, (0, max]: both scale a safety bound (docs/behaviours.md).
+inline constexpr double kMaxJointSpeedPerEeSpeed = 10.0;  // rad/s per m/s
+inline constexpr double kMaxDSafePerDMax = 10.0;
+
 struct BehaviourMapping {
   double joint_speed_per_ee_speed = 1.5;  // rad/s per m/s
   double d_safe_per_d_max = 1.0;

@@ -9,7 +9,7 @@ add_library(hri_prediction
   covering_predictor.cpp
   predictor_evaluation.cpp
   predictor_factory.cpp)
-target_link_libraries(hri_prediction PUBLIC hri_host_includes Eigen3::Eigen PRIVATE hri_common hri_warnings)
+target_link_libraries(hri_prediction PUBLIC hri_host_includes Eigen3::Eigen PRIVATE hri_warnings)
 
 # The trainer (own backpropagation through time) and its program.
 add_library(hri_prediction_training training/lstm_trainer.cpp training/synthetic_reaches.cpp)

@@ -5,8 +5,6 @@
 #include <fstream>
 #include <sstream>
 
-#include "hri/common/range_check.hpp"
-
 namespace hri::prediction::lstm {
 
 namespace {
@@ -179,7 +177,8 @@ LoadResult loadModelFile(const std::string& path, ModelFile* out) {
     } else if (slot == nullptr) {
       // The radii inflate the forecast hand: a negative one shrinks the safety margin.
       for (int j = 0; j < cols; ++j) {
-        if (!hri::inRange(values[j], 0.0, kMaxUncertaintyRadiusM)) {
+        // Written so that NaN fails (the project's hri::inRange rule).
+        if (!(values[j] >= 0.0 && values[j] <= kMaxUncertaintyRadiusM)) {
           return fail(lineno, "tensor '" + name + "' step " + std::to_string(j) + ": radius " +
                                   shortFmt(values[j]) + " m is outside [0, " +
                                   shortFmt(kMaxUncertaintyRadiusM) + "] m");

@@ -228,7 +228,15 @@ SimReport runSimulation(const SimConfig& cfg, const std::string& scenario_name,
   robot::PositionJacobian Jee;
   std::array<Eigen::Vector3d, prediction::kMaxPredictionSteps> pred{};
   int global_step = 0;
-  if (!cfg.dump_qp_dir.empty()) std::filesystem::create_directories(cfg.dump_qp_dir);
+  if (!cfg.dump_qp_dir.empty()) {
+    std::error_code ec;  // an existing file of that name threw (uncaught) before
+    std::filesystem::create_directories(cfg.dump_qp_dir, ec);
+    if (ec || !std::filesystem::is_directory(cfg.dump_qp_dir)) {
+      rep.error = "cannot create the QP dump folder '" + cfg.dump_qp_dir + "'" +
+                  (ec ? ": " + ec.message() : std::string(" (a file of that name exists)"));
+      return rep;
+    }
+  }
 
   for (int c = 0; c < cycles; ++c) {
     const double t = c * dt;

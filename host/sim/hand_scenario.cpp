@@ -96,6 +96,13 @@ bool loadReplay(const std::string& path, const Workspace& ws, std::vector<double
       error = path + ": line " + std::to_string(lineno) + ": not a finite number";
       return false;
     }
+    if (csv && !t.empty() && !(v[0] > t.back())) {
+      // Decreasing or repeated times made a replay with no human in it (it ran silently).
+      error = path + ": line " + std::to_string(lineno) + ": time " + std::to_string(v[0]) +
+              " s is not after the previous sample's " + std::to_string(t.back()) +
+              " s (times must increase)";
+      return false;
+    }
     if (csv) {
       t.push_back(v[0]);
       p.emplace_back(v[1], v[2], v[3]);

@@ -14,8 +14,9 @@ struct CliRun {
   std::string out;
 };
 
-inline CliRun runCli(const std::string& args) {
-  const std::string cmd = std::string(HRI_CLI) + " " + args + " 2>&1";
+// Any program of the build (its path, e.g. from $<TARGET_FILE:...>) with arguments.
+inline CliRun runProgram(const std::string& program, const std::string& args) {
+  const std::string cmd = program + " " + args + " 2>&1";
   CliRun r{-1, {}};
   FILE* p = popen(cmd.c_str(), "r");
   if (!p) return r;
@@ -26,5 +27,11 @@ inline CliRun runCli(const std::string& args) {
   r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   return r;
 }
+
+#ifdef HRI_CLI
+inline CliRun runCli(const std::string& args) {
+  return runProgram(HRI_CLI, args);
+}
+#endif
 
 }  // namespace hri::test

@@ -5,6 +5,8 @@
 #include <cstdlib>
 #include <cstring>
 
+#include <hri/common/range_check.hpp>
+
 namespace hri::firmware::linux_port {
 namespace {
 
@@ -32,7 +34,7 @@ bool store(FlagSpec& s, const char* value, char* error, std::size_t size) {
         std::snprintf(error, size, "%s: '%s' is not a number", s.name, value);
         return false;
       }
-      if (v < s.min || v > s.max) {
+      if (!hri::inRange(v, s.min, s.max)) {
         std::snprintf(error, size, "%s: %s is out of range [%g, %g]", s.name, value, s.min, s.max);
         return false;
       }
@@ -47,7 +49,7 @@ bool store(FlagSpec& s, const char* value, char* error, std::size_t size) {
         std::snprintf(error, size, "%s: '%s' is not an integer", s.name, value);
         return false;
       }
-      if (static_cast<double>(v) < s.min || static_cast<double>(v) > s.max) {
+      if (!hri::inRange(static_cast<double>(v), s.min, s.max)) {
         std::snprintf(error, size, "%s: %s is out of range [%g, %g]", s.name, value, s.min, s.max);
         return false;
       }

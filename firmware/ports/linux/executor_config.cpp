@@ -5,6 +5,8 @@
 #include <cstdlib>
 #include <cstring>
 
+#include <hri/common/range_check.hpp>
+
 namespace hri::firmware::linux_port {
 namespace {
 
@@ -50,7 +52,7 @@ bool applyLine(const char* b, const char* e, ExecutorFileConfig& c, char* why, s
     std::snprintf(why, size, "value of '%s' is not a finite number: '%s'", key, value);
     return false;
   }
-  auto range = [&](double lo, double hi) { return v >= lo && v <= hi; };
+  auto range = [&](double lo, double hi) { return hri::inRange(v, lo, hi); };
   auto fail = [&](const char* what) {
     std::snprintf(why, size, "%s", what);
     return false;
@@ -69,6 +71,16 @@ bool applyLine(const char* b, const char* e, ExecutorFileConfig& c, char* why, s
     c.node.drives.heartbeat_consumer_us = static_cast<std::uint32_t>(v * 1000);
   } else if (std::strcmp(key, "first_node") == 0) {
     if (!range(1, 121) || v != std::floor(v)) return fail("first_node must be in 1..121");
+    // The drives are nodes first_node..first_node+6; none may be the executor's own node.
+    constexpr int kOwn = protocol::kExecutorNode;
+    if (range(kOwn - kNumJoints + 1, kOwn)) {
+      std::snprintf(why, size,
+                    "first_node = %g: drive nodes %g..%g would include the executor's node 0x%02X "
+                    "(use 1..%d or %d..121)",
+                    v, v, v + kNumJoints - 1, static_cast<unsigned>(kOwn), kOwn - kNumJoints,
+                    kOwn + 1);
+      return false;
+    }
     c.node.drives.first_node = static_cast<std::uint8_t>(v);
   } else if (std::strcmp(key, "status_period_ms") == 0) {
     if (!range(1, 10000)) return fail("status_period_ms must be in 1..10000");

@@ -52,14 +52,14 @@ bool readArray(const json& j, const char* key, std::size_t count, int infinite_s
   return true;
 }
 
-bool readSize(const json& j, const char* key, int& out, std::string& err) {
+bool readSize(const json& j, const char* key, int max, int& out, std::string& err) {
   auto it = j.find(key);
   if (it == j.end()) {
     err = std::string("missing key '") + key + "'";
     return false;
   }
-  if (!it->is_number_integer() || it->get<long long>() < 0 || it->get<long long>() > 100000) {
-    err = std::string("key '") + key + "': expected a non-negative integer";
+  if (!it->is_number_integer() || it->get<long long>() < 0 || it->get<long long>() > max) {
+    err = std::string("key '") + key + "': expected an integer in 0.." + std::to_string(max);
     return false;
   }
   out = static_cast<int>(it->get<long long>());
@@ -73,7 +73,7 @@ QpFileResult parseQpJson(const std::string& text, const std::string& source) {
   json j;
   try {
     j = json::parse(text);
-  } catch (const json::parse_error& e) {
+  } catch (const json::exception& e) {  // parse_error, and out_of_range for 1e400
     r.error = source + ": not valid JSON: " + e.what();
     return r;
   }
@@ -84,13 +84,30 @@ QpFileResult parseQpJson(const std::string& text, const std::string& source) {
   std::string err;
   int n = 0;
   int m = 0;
-  if (!readSize(j, "n", n, err) || !readSize(j, "m", m, err)) {
+  if (!readSize(j, "n", kMaxQpFileVariables, n, err) ||
+      !readSize(j, "m", kMaxQpFileConstraints, m, err)) {
     r.error = source + ": " + err;
     return r;
   }
   if (n == 0) {
     r.error = source + ": key 'n': a problem needs at least one variable";
     return r;
+  }
+  // Array lengths before allocating: a short file claiming a large n is refused here.
+  const std::size_t nn = static_cast<std::size_t>(n), mm = static_cast<std::size_t>(m);
+  for (const auto& [key, count] : {std::pair<const char*, std::size_t>{"H", nn * nn},
+                                   {"g", nn},
+                                   {"A", mm * nn},
+                                   {"lbA", mm},
+                                   {"ubA", mm},
+                                   {"lb", nn},
+                                   {"ub", nn}}) {
+    const auto it = j.find(key);
+    if (it != j.end() && it->is_array() && it->size() != count) {
+      r.error = source + ": key '" + key + "': expected " + std::to_string(count) +
+                " numbers, got " + std::to_string(it->size());
+      return r;
+    }
   }
   QpProblem p = QpProblem::unconstrained(n, m);
   Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> Hrow(n, n);

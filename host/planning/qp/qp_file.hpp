@@ -10,6 +10,11 @@
 
 namespace hri::qp {
 
+// Largest sizes a QP file may declare (docs/qp.md); checked, with every array's length, before
+// anything is allocated. The MPC's problems have n = 70 and m < 1000.
+inline constexpr int kMaxQpFileVariables = 2000;
+inline constexpr int kMaxQpFileConstraints = 20000;
+
 struct QpFileResult {
   std::optional<QpProblem> problem;
   std::string error;  // "<file>: key 'H': expected 9 numbers, got 8" and the like

@@ -16,6 +16,9 @@
 #include <string>
 #include <vector>
 
+#include "hri/cli/guarded_main.hpp"
+#include "hri/cli/parse_flags.hpp"
+#include "hri/cli/range_validator.hpp"
 #include "prediction/observation_history.hpp"
 #include "prediction/trajectory.hpp"
 
@@ -127,23 +130,25 @@ void knnPredict(const std::vector<Instant>& train, const Instant& q, int k_nn, b
 }
 }  // namespace
 
-int main(int argc, char** argv) {
-  CLI::App cli{"Predictability bound of recorded hand motion beyond zero velocity"};
+static int runMain(int argc, char** argv) {
+  CLI::App cli{"Predictability bound of recorded hand motion beyond zero velocity",
+               "hri-predictability-bound"};
   std::string data = HRI_SOURCE_DIR "/tests/data/human-assembly", train_person = "Human1",
               test_person = "Human2";
   double rate = 15.0, horizon = 0.5;
   int k_nn = 30;
   size_t stride = 4;
   cli.add_option("--data", data, "human-assembly folder");
-  cli.add_option("--rate", rate, "assumed sampling rate (Hz)")->check(CLI::Range(1.0, 240.0));
+  cli.add_option("--rate", rate, "assumed sampling rate (Hz)")
+      ->check(hri::cli::inRange(1.0, 240.0));
   cli.add_option("--horizon-s", horizon, "horizon (multiple of 0.1 s)")
-      ->check(CLI::Range(0.1, 2.0));
+      ->check(hri::cli::inRange(0.1, 2.0));
   cli.add_option("--train-person", train_person);
   cli.add_option("--test-person", test_person);
-  cli.add_option("--knn", k_nn, "neighbours")->check(CLI::Range(1, 500));
+  cli.add_option("--knn", k_nn, "neighbours")->check(hri::cli::inRange(1, 500));
   cli.add_option("--knn-stride", stride, "score every Nth instant with kNN (brute force)")
-      ->check(CLI::Range(1, 100));
-  CLI11_PARSE(cli, argc, argv);
+      ->check(hri::cli::inRange(1, 100));
+  if (auto code = hri::cli::parseOrExit(cli, argc, argv)) return *code;
   const int steps = static_cast<int>(horizon / kGridS + 0.5);
   const auto loaded = loadHumanAssembly(data, rate);
   if (!loaded.ok) {
@@ -187,4 +192,8 @@ int main(int argc, char** argv) {
         z_knn);
   }
   return 0;
+}
+
+int main(int argc, char** argv) {
+  return hri::cli::guardedMain("hri-predictability-bound", [&] { return runMain(argc, argv); });
 }

@@ -8,6 +8,10 @@
 #include <map>
 #include <sstream>
 
+#include "hri/cli/guarded_main.hpp"
+#include "hri/cli/output_paths.hpp"
+#include "hri/cli/parse_flags.hpp"
+#include "hri/cli/range_validator.hpp"
 #include "prediction/baseline_predictors.hpp"
 #include "prediction/lstm_predictor.hpp"
 #include "prediction/lstm_weights_file.hpp"
@@ -32,8 +36,9 @@ std::vector<HandTrajectory> select(const std::vector<HandTrajectory>& all,
 }
 }  // namespace
 
-int main(int argc, char** argv) {
-  CLI::App app{"Train the encoder-decoder LSTM hand predictor (own BPTT with Eigen)"};
+static int runMain(int argc, char** argv) {
+  CLI::App app{"Train the encoder-decoder LSTM hand predictor (own BPTT with Eigen)",
+               "hri-train-predictor"};
   std::string data = std::string(HRI_SOURCE_DIR) + "/tests/data/human-assembly";
   std::string out_path = "lstm_hand_predictor.txt";
   std::string train_person = "Human1", val_person = "Human2", holdout_task;
@@ -41,7 +46,7 @@ int main(int argc, char** argv) {
   training::TrainerConfig cfg;
   app.add_option("--data", data, "human-assembly root (TaskN/HumanM/trialK.txt)");
   app.add_option("--rate", rate, "assumed sampling rate of the recordings (Hz)")
-      ->check(CLI::PositiveNumber);
+      ->check(hri::cli::positive());
   app.add_option("--train-person", train_person, "person to train on");
   app.add_option("--val-person", val_person, "held-out person to validate on");
   app.add_option("--holdout-task", holdout_task,
@@ -50,42 +55,48 @@ int main(int argc, char** argv) {
   app.add_option(
       "--val-task", val_task,
       "split by task instead: train on the other tasks of both people, validate on this");
-  app.add_option("--epochs", cfg.epochs)->check(CLI::PositiveNumber);
-  app.add_option("--batch", cfg.batch)->check(CLI::PositiveNumber);
-  app.add_option("--lr", cfg.learning_rate)->check(CLI::PositiveNumber);
-  app.add_option("--lr-decay", cfg.lr_decay)->check(CLI::Range(0.0, 1.0));
+  app.add_option("--epochs", cfg.epochs)->check(hri::cli::positive());
+  app.add_option("--batch", cfg.batch)->check(hri::cli::positive());
+  app.add_option("--lr", cfg.learning_rate)->check(hri::cli::inRange(1e-9, 1.0));
+  app.add_option("--lr-decay", cfg.lr_decay)->check(hri::cli::inRange(0.0, 1.0));
   app.add_option("--seed", cfg.seed);
   app.add_option("--huber", cfg.huber_delta, "Huber loss threshold (normalised units)")
-      ->check(CLI::PositiveNumber);
-  app.add_option("--max-batches", cfg.max_batches_per_epoch, "batches per epoch (smoke tests)");
+      ->check(hri::cli::positive());
+  app.add_option("--max-batches", cfg.max_batches_per_epoch, "batches per epoch (smoke tests)")
+      ->check(hri::cli::nonNegative());
   app.add_option("--baseline-gain", cfg.baseline_gain,
                  "output = network + gain x newest input increment (1: residual over constant "
-                 "velocity, 0: plain network)");
+                 "velocity, 0: plain network)")
+      ->check(hri::cli::inRange(0.0, 1.0));
   training::SyntheticReachConfig syn;
   syn.trajectories = 0;
   int synthetic_val = 0;
   std::uint64_t synthetic_val_seed = 2;
   app.add_option("--synthetic", syn.trajectories,
                  "synthetic minimum-jerk reach trajectories added to training (20 s each)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(hri::cli::nonNegative());
   app.add_option("--synthetic-seed", syn.seed, "seed of the synthetic training trajectories");
   app.add_option("--synthetic-val", synthetic_val,
                  "synthetic trajectories for validation (own seed, never trained on)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(hri::cli::nonNegative());
   app.add_option(
       "--synthetic-val-seed", synthetic_val_seed,
       "seed of the synthetic validation trajectories (must differ from --synthetic-seed)");
   app.add_option("--synthetic-max-speed", syn.max_peak_speed, "peak speed bound of the reaches")
-      ->check(CLI::PositiveNumber);
+      ->check(hri::cli::positive());
   app.add_option("--synthetic-noise", syn.noise_sigma_m, "per-axis Gaussian noise (m)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(hri::cli::nonNegative());
   std::string radii = "real";
   app.add_option("--radii", radii,
                  "stored inflation radii: p95 on the held-out person ('real') or the per-step "
                  "maximum of that and the synthetic validation p95 ('max')")
       ->check(CLI::IsMember({"real", "max"}));
   app.add_option("--out", out_path, "weights file to write");
-  CLI11_PARSE(app, argc, argv);
+  if (auto code = hri::cli::parseOrExit(app, argc, argv)) return *code;
+  if (hri::cli::badOutputPath("hri-train-predictor",
+                              {hri::cli::checkOutputFile("--out", out_path)})) {
+    return 2;
+  }
 
   const TrajectoryLoadResult loaded = loadHumanAssembly(data, rate);
   if (!loaded.ok) {
@@ -223,4 +234,8 @@ int main(int argc, char** argv) {
   }
   std::printf("wrote %s\n", out_path.c_str());
   return 0;
+}
+
+int main(int argc, char** argv) {
+  return hri::cli::guardedMain("hri-train-predictor", [&] { return runMain(argc, argv); });
 }

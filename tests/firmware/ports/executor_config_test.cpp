@@ -13,13 +13,26 @@ TEST(ExecutorConfig, ParsesKnownKeysWithComments) {
   char error[512] = {};
   ASSERT_TRUE(
       parseExecutorConfig("# executor\nrate_hz = 500\nvelocity_scale=0.5  # half\n"
-                          "plan_timeout_ms = 250\nfirst_node = 11\n",
+                          "plan_timeout_ms = 250\nfirst_node = 17\n",
                           c, error, sizeof error))
       << error;
   EXPECT_EQ(c.rate_hz, 500);
   EXPECT_EQ(c.node.executor.velocity_scale, 0.5);
   EXPECT_EQ(c.node.executor.plan_timeout_us, 250000u);
-  EXPECT_EQ(c.node.drives.first_node, 11);
+  EXPECT_EQ(c.node.drives.first_node, 17);
+}
+
+// Drives on the executor's own node 0x10 would answer to its frames; the executor sends nothing.
+TEST(ExecutorConfig, DriveNodesMustNotIncludeTheExecutorNode) {
+  ExecutorFileConfig c;
+  char error[512] = {};
+  for (const char* first : {"first_node = 10\n", "first_node = 11\n", "first_node = 16\n"}) {
+    EXPECT_FALSE(parseExecutorConfig(first, c, error, sizeof error)) << first;
+    EXPECT_NE(std::string(error).find("would include the executor's node 0x10"), std::string::npos)
+        << error;
+  }
+  EXPECT_TRUE(parseExecutorConfig("first_node = 9\n", c, error, sizeof error)) << error;
+  EXPECT_TRUE(parseExecutorConfig("first_node = 17\n", c, error, sizeof error)) << error;
 }
 
 TEST(ExecutorConfig, NamesTheBadLine) {

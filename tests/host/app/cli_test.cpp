@@ -43,6 +43,9 @@ TEST(HriCli, UnknownBehaviourScenarioAndBadCustomValues) {
   EXPECT_NE(r.out.find("needs both --vmax and --dmax"), std::string::npos) << r.out;
   r = run("sim --vmax 9 --dmax 0.1 --duration 1");
   EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.out.find("--vmax: value 9 is not in [0, 2]"), std::string::npos) << r.out;
+  r = run("sim --vmax 0 --dmax 0.1 --duration 1");
+  EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.out.find("v_max must be in"), std::string::npos) << r.out;
   r = run("sim --behaviour B1 --vmax 0.5 --dmax 0.1");
   EXPECT_EQ(r.code, 2);

@@ -117,6 +117,19 @@ const std::string kBadDistortion =
     "distortion_coefficients: !!opencv-matrix\n   rows: 1\n   cols: 3\n   dt: d\n"
     "   data: [ 0.1, 0.1, 0.1 ]\n";
 const std::string kGarbage = "this is { not: [ a calibration";
+std::string withK(const std::string& data) {
+  return kHeader + kSize + "camera_matrix: !!opencv-matrix\n   rows: 3\n   cols: 3\n   dt: d\n" +
+         "   data: [ " + data + " ]\n" + kT;
+}
+const std::string kTinyFocal = withK("1e-300, 0., 320., 0., 1e-300, 240., 0., 0., 1.");
+const std::string kHugeFocal = withK("600., 0., 320., 0., 1e9, 240., 0., 0., 1.");
+const std::string kNanFocal = withK(".nan, 0., 320., 0., 600., 240., 0., 0., 1.");
+const std::string kSkew = withK("600., 2.5, 320., 0., 600., 240., 0., 0., 1.");
+const std::string kFarCamera =
+    kHeader + kSize + kK +
+    "camera_to_base: !!opencv-matrix\n   rows: 4\n   cols: 4\n   dt: d\n"
+    "   data: [ 1., 0., 0., 1e6, 0., 1., 0., 0., 0., 0., 1., 0., 0., 0., 0., 1. ]\n";
+const std::string kNotAMap = kHeader + "- 1\n- 2\n";
 
 INSTANTIATE_TEST_SUITE_P(
     Files, BadCalibration,
@@ -127,7 +140,15 @@ INSTANTIATE_TEST_SUITE_P(
                       BadCase{"negative focal", kNegativeFocal.c_str(), "focal"},
                       BadCase{"2x2 K", kWrongShape.c_str(), "3x3"},
                       BadCase{"3 distortion coefficients", kBadDistortion.c_str(), "4, 5, 8"},
-                      BadCase{"garbage", kGarbage.c_str(), "camera.yml"}));
+                      BadCase{"garbage", kGarbage.c_str(), "camera.yml"},
+                      BadCase{"garbage says what is expected", kGarbage.c_str(), "expected YAML"},
+                      BadCase{"not a map", kNotAMap.c_str(), "holding a map with camera_matrix"},
+                      BadCase{"tiny focal", kTinyFocal.c_str(), "fx = 1e-300"},
+                      BadCase{"huge focal", kHugeFocal.c_str(), "fy = 1e+09"},
+                      BadCase{"NaN focal", kNanFocal.c_str(), "non-finite"},
+                      BadCase{"skew", kSkew.c_str(), "skew (row 0, column 1) must be 0, got 2.5"},
+                      BadCase{"camera 1000 km away", kFarCamera.c_str(),
+                              "'camera_to_base' translation is longer than 100 m"}));
 
 TEST(CameraCalibration, MissingFileIsNamed) {
   CameraCalibration c;

@@ -1,3 +1,4 @@
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 
@@ -74,6 +75,35 @@ TEST(TumSequence, AssociatesNearestDepthAndSkipsUnmatchedColour) {
   EXPECT_DOUBLE_EQ(reader.pairs()[0].depth.t, 1.010);
   EXPECT_DOUBLE_EQ(reader.pairs()[1].depth.t, 1.030);
   EXPECT_EQ(reader.skippedColourImages(), 1u);
+}
+
+// A ground-truth line longer than 160 bytes (a fixed buffer once truncated it and ran it into the
+// next line) reads back exactly; broken lines are errors naming the file and line.
+TEST(TumSequence, LongGroundTruthLinesStayIntact) {
+  const std::string dir = test::freshFolder("tum_long_truth");
+  TumSequenceWriter writer;
+  ASSERT_TRUE(writer.open(dir).ok());
+  const Eigen::Vector3d far(1e150, -2e100, 0.5);
+  ASSERT_TRUE(writer.writeGroundTruth(1.0, far, true).ok());
+  ASSERT_TRUE(writer.writeGroundTruth(2.0, Eigen::Vector3d(0.1, 0.2, 0.3), false).ok());
+  EXPECT_FALSE(writer.writeGroundTruth(3.0, Eigen::Vector3d(NAN, 0.0, 0.0), true).ok());
+  writer.close();
+  const std::string file = dir + "/" + kHandGroundTruthFile;
+  std::vector<HandGroundTruth> truth;
+  const Status s = readHandGroundTruth(file, truth);
+  ASSERT_TRUE(s.ok()) << s.message();
+  ASSERT_EQ(truth.size(), 2u);
+  EXPECT_DOUBLE_EQ(truth[0].position.x(), 1e150);
+  EXPECT_DOUBLE_EQ(truth[0].position.y(), -2e100);
+  EXPECT_TRUE(truth[0].visible);
+  EXPECT_DOUBLE_EQ(truth[1].position.z(), 0.3);
+  EXPECT_FALSE(truth[1].visible);
+  for (const char* bad : {"1.0,0.1,0.2,0.3,1garbage\n", "1.0,0.1,0.2,0.3,7\n"}) {
+    std::ofstream(file) << "t,x,y,z,visible\n" << bad;
+    const Status b = readHandGroundTruth(file, truth);
+    EXPECT_FALSE(b.ok()) << bad;
+    EXPECT_NE(b.message().find(file + ":2"), std::string::npos) << b.message();
+  }
 }
 
 TEST(TumSequence, BrokenInputsGiveClearErrors) {

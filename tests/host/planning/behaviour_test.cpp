@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 namespace hri::planning {
 namespace {
 
@@ -54,11 +56,33 @@ TEST(Behaviour, BrokenConfigsNameTheProblem) {
   EXPECT_TRUE(parseBehaviours(head + "[behaviour.X]\nv_max = 0.5\nd_max = 0.1\n", "b.toml", err));
 }
 
+// The mapping scales d_safe and the joint speed bound: no value may remove or invert them.
+TEST(Behaviour, MappingOutOfRangeNamesTheKey) {
+  const std::string preset = "[behaviour.X]\nv_max = 0.5\nd_max = 0.1\n";
+  for (const char* bad : {"-1.0", "0.0", "nan", "inf", "-inf", "11.0"}) {
+    std::string err;
+    EXPECT_FALSE(parseBehaviours(std::string("[mapping]\njoint_speed_per_ee_speed = 1.5\n") +
+                                     "d_safe_per_d_max = " + bad + "\n" + preset,
+                                 "b.toml", err))
+        << bad;
+    EXPECT_NE(err.find("b.toml: key 'mapping.d_safe_per_d_max' must be in (0, 10]"),
+              std::string::npos)
+        << err;
+    EXPECT_FALSE(parseBehaviours(std::string("[mapping]\njoint_speed_per_ee_speed = ") + bad +
+                                     "\nd_safe_per_d_max = 1.0\n" + preset,
+                                 "b.toml", err))
+        << bad;
+    EXPECT_NE(err.find("key 'mapping.joint_speed_per_ee_speed'"), std::string::npos) << err;
+  }
+}
+
 TEST(Behaviour, ValidationRejectsNaNAndNegative) {
   std::string err;
   EXPECT_FALSE(validateBehaviour({"c", "c", std::nan(""), 0.1}, err));
   EXPECT_FALSE(validateBehaviour({"c", "c", 0.5, -0.1}, err));
   EXPECT_FALSE(validateBehaviour({"c", "c", 0.0, 0.1}, err));
+  EXPECT_FALSE(validateBehaviour({"c", "c", 0.5, std::nan("")}, err));
+  EXPECT_FALSE(validateBehaviour({"c", "c", HUGE_VAL, 0.1}, err));
   EXPECT_TRUE(validateBehaviour({"c", "c", 0.5, 0.0}, err));
 }
 
