@@ -1,5 +1,6 @@
 #include "perception/camera_calibration.hpp"
 
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -25,11 +26,15 @@ std::string shortNumber(double v) {
 // OpenCV's parse errors say "buf" or "isMap()"; say what the file must look like, then OpenCV's
 // own words (which carry the line for syntax errors).
 std::string fileStorageError(const std::string& path, const cv::Exception& e) {
+  std::string opencv = e.msg.empty() ? e.err : e.msg;
+  while (!opencv.empty() && std::isspace(static_cast<unsigned char>(opencv.back()))) {
+    opencv.pop_back();
+  }
   return "calibration file '" + path +
          "' is not a valid OpenCV FileStorage file (expected YAML starting with '%YAML:1.0' or "
          "XML, holding a map with camera_matrix, image_width, image_height, camera_to_base; "
          "docs/perception.md); OpenCV: " +
-         (e.msg.empty() ? e.err : e.msg);
+         opencv;
 }
 
 bool allFinite(const cv::Mat& m) {

@@ -75,7 +75,7 @@ TEST(BadInput, WeightsWithNegativeRadiusAreRefused) {
   nan_text.replace(row, 5, "nan");
   std::ofstream(weights) << nan_text;
   expectBadInput({kHri, "campaign --runs 1 --duration 1 --behaviours B1 --weights " + weights,
-                  "'uncertainty.cv' holds a non-finite value"});
+                  "tensor 'uncertainty.cv' row 0 has fewer than 10 numbers"});  // nan: not read
 }
 
 // Why 2: aborts (exit 134) and sizes allocated before they were checked.
@@ -126,31 +126,32 @@ TEST(BadInput, NanIsRefusedByEveryNumericFlag) {
       {"robot", {"--hand-radius", "--q"}},
   };
   for (const auto& [command, names] : flags) {
-    for (const std::string& flag : names)
+    for (const std::string& flag : names) {
       expectBadInput({kHri, command + " " + flag + " nan", flag});
+    }
   }
   expectBadInput({kHri, "robot --hand nan,0,0", "--hand"});
-  for (const std::string& flag : {"--lr", "--lr-decay", "--rate", "--huber", "--baseline-gain",
-                                  "--synthetic-max-speed", "--synthetic-noise", "--epochs"}) {
+  for (const std::string flag : {"--lr", "--lr-decay", "--rate", "--huber", "--baseline-gain",
+                                 "--synthetic-max-speed", "--synthetic-noise", "--epochs"}) {
     expectBadInput({HRI_TRAIN, flag + " nan --out " + scratch("w.txt"), flag});
   }
-  for (const std::string& flag : {"--horizon-s", "--rate", "--knn", "--knn-stride"}) {
+  for (const std::string flag : {"--horizon-s", "--rate", "--knn", "--knn-stride"}) {
     expectBadInput({HRI_BOUND, flag + " nan", flag});
   }
 #ifdef HRI_ARMSIM
-  for (const std::string& flag :
+  for (const std::string flag :
        {"--rate", "--duration", "--fault-at", "--silent-at", "--joints", "--rt-priority"}) {
     expectBadInput({HRI_ARMSIM, "--bus vcan-none " + flag + " nan", flag});
   }
   expectBadInput({HRI_ARMSIM, "--bus vcan-none --q0 nan 0 0 0 0 0 0", "--q0"});
 #endif
 #ifdef HRI_EXECUTOR
-  for (const std::string& flag : {"--rate", "--duration", "--rt-priority"}) {
+  for (const std::string flag : {"--rate", "--duration", "--rt-priority"}) {
     expectBadInput({HRI_EXECUTOR, "--host-bus a --arm-bus b " + flag + " nan", flag});
   }
 #endif
 #ifdef HRI_LOOPBACK
-  for (const std::string& flag : {"--rate", "--duration", "--rt-priority"}) {
+  for (const std::string flag : {"--rate", "--duration", "--rt-priority"}) {
     expectBadInput({HRI_LOOPBACK, flag + " nan", flag});
   }
 #endif

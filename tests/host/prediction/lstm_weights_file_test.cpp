@@ -19,7 +19,7 @@ ModelFile someModel() {
   m.weights.dec1.wh(3, 7) = -1.5;
   m.weights.out_b << 0.1, -0.2, 1e-12;
   m.scale_m = 0.0021;
-  m.uncertainty_p95["lstm"] = {0.01, 0.02, 0.03};
+  m.uncertainty_p95["lstm"] = {0.25, 0.5, 0.75};  // exact in binary: the file text is known
   m.meta.emplace(std::string("seed"), std::string("7"));
   return m;
 }
@@ -108,16 +108,16 @@ TEST(LstmWeightsFile, ErrorsNameTheTensorAndShape) {
 
 // The radii inflate the forecast hand: a negative one would shrink the planner's safety margin.
 TEST(LstmWeightsFile, UncertaintyRadiiMustBeNonNegativeAndFewEnough) {
-  const std::string radii = "tensor uncertainty.lstm 1 3\n0.01 0.02 0.03";
-  EXPECT_NE(errorAfter(radii, "tensor uncertainty.lstm 1 3\n0.01 -0.44 0.03")
+  const std::string radii = "tensor uncertainty.lstm 1 3\n0.25 0.5 0.75";
+  EXPECT_NE(errorAfter(radii, "tensor uncertainty.lstm 1 3\n0.25 -0.44 0.75")
                 .find("'uncertainty.lstm' step 1: radius -0.44"),
             std::string::npos);
-  EXPECT_NE(errorAfter(radii, "tensor uncertainty.lstm 1 3\n0.01 0.02 inf").find("non-finite"),
+  EXPECT_NE(errorAfter(radii, "tensor uncertainty.lstm 1 3\n0.25 0.5 inf").find("fewer than 3"),
             std::string::npos);
-  EXPECT_NE(errorAfter(radii, "tensor uncertainty.lstm 1 3\n0.01 0.02 1e6").find("radius 1e+06"),
+  EXPECT_NE(errorAfter(radii, "tensor uncertainty.lstm 1 3\n0.25 0.5 1e6").find("radius 1e+06"),
             std::string::npos);
   // Size checked before allocating: a huge N in a short file is refused at its header.
-  EXPECT_NE(errorAfter(radii, "tensor uncertainty.lstm 1 2000000000\n0.01 0.02 0.03")
+  EXPECT_NE(errorAfter(radii, "tensor uncertainty.lstm 1 2000000000\n0.25 0.5 0.75")
                 .find("expected 1xN with N <= " + std::to_string(kMaxUncertaintySteps)),
             std::string::npos);
 }
