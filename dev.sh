@@ -19,6 +19,7 @@ PACKAGES=(
   g++-aarch64-linux-gnu g++-arm-linux-gnueabihf gcc-arm-none-eabi libstdc++-arm-none-eabi-newlib
   qemu-user qemu-system-arm
   qemu-system-x86 linux-image-amd64 busybox-static can-utils cpio
+  libsqlite3-dev libcpp-httplib-dev python3-statsmodels python3-matplotlib chromium chromium-driver
 )
 
 as_root() { if [ "$(id -u)" -eq 0 ]; then "$@"; else sudo "$@"; fi; }

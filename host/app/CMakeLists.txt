@@ -15,9 +15,10 @@ add_executable(hri
   perceive_command.cpp
   render_scene_command.cpp
   predict_eval_command.cpp
-  run_command.cpp)
+  run_command.cpp
+  study_command.cpp)
 target_link_libraries(hri PRIVATE hri_host_includes hri_qp hri_sim hri_robot hri_protocol
-                                  hri_perception hri_prediction hri_link CLI11::CLI11
+                                  hri_perception hri_prediction hri_link hri_study CLI11::CLI11
                                   nlohmann_json::nlohmann_json Threads::Threads hri_warnings)
 # predict-eval and sim default to the weights shipped in the source tree.
 target_compile_definitions(hri PRIVATE HRI_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -18,6 +18,7 @@ int runRun(int argc, char** argv);
 int runPerceive(int argc, char** argv);
 int runRenderScene(int argc, char** argv);
 int runPredictEval(int argc, char** argv);
+int runStudy(int argc, char** argv);
 }  // namespace hri::app
 
 namespace {
@@ -45,6 +46,8 @@ constexpr Command kCommands[] = {
      hri::app::runCanBudget},
     {"run", "the real loop over CAN: planner -> hri-executor -> drives (hri run --bus IF|loopback)",
      hri::app::runRun},
+    {"study", "Experiment 2 user study: plan, serve the questionnaires, analyse, simulate",
+     hri::app::runStudy},
 };
 
 void usage(std::FILE* out) {
