@@ -29,7 +29,9 @@ int badInput(const std::string& what) {
   return kExitBadInput;
 }
 
-std::string defaultScript() { return std::string(HRI_SOURCE_DIR) + "/host/study/study_analysis.py"; }
+std::string defaultScript() {
+  return std::string(HRI_SOURCE_DIR) + "/host/study/study_analysis.py";
+}
 
 // A database for a new study: must not hold participants yet.
 std::unique_ptr<StudyDb> openNewStudy(const std::string& path, std::string& error) {
@@ -148,9 +150,12 @@ int analyse(const std::string& path, const std::string& out, const std::string& 
 nlohmann::json effectsJson(const Effects& e) {
   nlohmann::json j = nlohmann::json::object();
   for (const auto& [name, m] : e.measures) {
-    j[name] = {{"Intercept", m.intercept},         {"velocity", m.velocity},
-               {"distance", m.distance},           {"velocity:distance", m.interaction},
-               {"participant_sd", m.participant_sd}, {"residual_sd", m.residual_sd}};
+    j[name] = {{"Intercept", m.intercept},
+               {"velocity", m.velocity},
+               {"distance", m.distance},
+               {"velocity:distance", m.interaction},
+               {"participant_sd", m.participant_sd},
+               {"residual_sd", m.residual_sd}};
   }
   return j;
 }
@@ -192,9 +197,9 @@ int simulate(const std::string& path, int n, unsigned seed, const std::string& e
     csv += measureCsvLines(measureRows(ps, simulateAnswers(ps, effects, s)), k);
   }
   const std::string data = out + "/studies.csv", truth = out + "/truth.json";
-  nlohmann::json t = {{"participants", n},  {"studies", studies}, {"seed", seed},
-                      {"round", effects.round}, {"effects_file", effects_path},
-                      {"measures", effectsJson(effects)}};
+  nlohmann::json t = {
+      {"participants", n},      {"studies", studies},           {"seed", seed},
+      {"round", effects.round}, {"effects_file", effects_path}, {"measures", effectsJson(effects)}};
   if (!writeFile(data, csv, error) || !writeFile(truth, t.dump(2) + "\n", error)) {
     return badInput(error);
   }
@@ -222,28 +227,34 @@ int runStudy(int argc, char** argv) {
   plan_cmd->add_option("--seed", seed, "seed of the codes and of the row order")->required();
   plan_cmd->add_option("--db", db, "new SQLite database")->required();
 
-  CLI::App* serve_cmd = cli.add_subcommand("serve", "the web pages of the experimenter and participants");
+  CLI::App* serve_cmd =
+      cli.add_subcommand("serve", "the web pages of the experimenter and participants");
   serve_cmd->add_option("--db", db, "study database (hri study plan)")->required();
   serve_cmd->add_option("--port", serve_settings.port, "TCP port, 0: any free one")
       ->check(CLI::Range(0, 65535))
       ->capture_default_str();
-  serve_cmd->add_option("--bind", serve_settings.bind, "address to listen on")->capture_default_str();
+  serve_cmd->add_option("--bind", serve_settings.bind, "address to listen on")
+      ->capture_default_str();
   serve_cmd->add_option("--bus", serve_settings.trial.bus,
                         "run trials on the arm: hri run --bus IF (default: simulation, hri sim)");
-  serve_cmd->add_option("--scenario", serve_settings.trial.scenario, "the hand of a simulated trial")
+  serve_cmd
+      ->add_option("--scenario", serve_settings.trial.scenario, "the hand of a simulated trial")
       ->capture_default_str();
   serve_cmd->add_option("--trial-duration", serve_settings.trial.duration_s, "seconds per trial")
       ->check(CLI::Range(0.5, 3600.0))
       ->capture_default_str();
   serve_cmd->add_option("--trial-seed", serve_settings.trial_seed, "seed of simulated trials")
       ->capture_default_str();
-  serve_cmd->add_option("--work-dir", serve_settings.trial.work_dir,
-                        "trial reports and logs before they go to the database (default DB.trials)");
+  serve_cmd->add_option(
+      "--work-dir", serve_settings.trial.work_dir,
+      "trial reports and logs before they go to the database (default DB.trials)");
 
   CLI::App* analyse_cmd = cli.add_subcommand("analyse", "descriptives and linear mixed models");
   analyse_cmd->add_option("--db", db, "study database")->required();
-  analyse_cmd->add_option("--out", out, "output folder (analysis.json, tables, figures)")->required();
-  analyse_cmd->add_option("--csv", csv, "also write the data here, long format (default OUT/data.csv)");
+  analyse_cmd->add_option("--out", out, "output folder (analysis.json, tables, figures)")
+      ->required();
+  analyse_cmd->add_option("--csv", csv,
+                          "also write the data here, long format (default OUT/data.csv)");
 
   CLI::App* sim_cmd = cli.add_subcommand("simulate", "synthetic participants with known effects");
   sim_cmd->add_option("--participants", participants, "participants per study")
@@ -252,9 +263,9 @@ int runStudy(int argc, char** argv) {
   sim_cmd->add_option("--seed", seed, "seed (study k uses seed + k)")->required();
   sim_cmd->add_option("--effects", effects, "effects file (JSON, docs/study.md)")->required();
   CLI::Option* db_opt = sim_cmd->add_option("--db", db, "one study into this new database");
-  CLI::Option* studies_opt = sim_cmd->add_option("--studies", studies,
-                                                 "this many studies, analysed: coverage and power")
-                                 ->check(CLI::Range(1, 100000));
+  CLI::Option* studies_opt =
+      sim_cmd->add_option("--studies", studies, "this many studies, analysed: coverage and power")
+          ->check(CLI::Range(1, 100000));
   CLI::Option* out_opt = sim_cmd->add_option("--out", out, "output folder for --studies");
   db_opt->excludes(studies_opt);
   studies_opt->needs(out_opt);
@@ -268,7 +279,8 @@ int runStudy(int argc, char** argv) {
   if (plan_cmd->parsed()) return plan(db, participants, seed);
   if (serve_cmd->parsed()) return serve(db, serve_settings);
   if (analyse_cmd->parsed()) return analyse(db, out, csv, python, script);
-  if (db.empty() && studies == 0) return badInput("simulate needs --db FILE or --studies K --out DIR");
+  if (db.empty() && studies == 0)
+    return badInput("simulate needs --db FILE or --studies K --out DIR");
   return simulate(db, participants, seed, effects, studies, out, python, script);
 }
 

@@ -1,8 +1,8 @@
 #pragma once
 // Start a program (no shell) with the default signal mask, optionally with stdout+stderr in a
 // file, and wait for it. Used for trials (hri sim / hri run) and the analysis script (python3).
-#include <string>
 #include <sys/types.h>
+#include <string>
 #include <vector>
 
 namespace hri::study {

@@ -82,8 +82,8 @@ class Transaction {
 };
 
 std::vector<Participant> readParticipants(sqlite3* db, const char* where, const std::string& arg) {
-  std::string sql = std::string("SELECT code, token, latin_row FROM participants ") + where +
-                    " ORDER BY rowid";
+  std::string sql =
+      std::string("SELECT code, token, latin_row FROM participants ") + where + " ORDER BY rowid";
   Statement s(db, sql.c_str());
   if (!arg.empty()) s.bind(1, arg);
   std::vector<Participant> out;
@@ -125,8 +125,8 @@ std::string utcNow() {
 
 std::unique_ptr<StudyDb> StudyDb::open(const std::string& path, std::string& error) {
   sqlite3* raw = nullptr;
-  if (sqlite3_open_v2(path.c_str(), &raw, SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE,
-                      nullptr) != SQLITE_OK) {
+  if (sqlite3_open_v2(path.c_str(), &raw, SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE, nullptr) !=
+      SQLITE_OK) {
     error = path + ": cannot open database: " + (raw ? sqlite3_errmsg(raw) : "out of memory");
     sqlite3_close(raw);
     return nullptr;
@@ -144,14 +144,16 @@ std::unique_ptr<StudyDb> StudyDb::open(const std::string& path, std::string& err
   if (!version) {
     if (!db->setMeta("schema_version", kSchemaVersion, error)) return nullptr;
   } else if (*version != kSchemaVersion) {
-    error = path + ": study database schema version " + *version + ", this hri reads " +
-            kSchemaVersion;
+    error =
+        path + ": study database schema version " + *version + ", this hri reads " + kSchemaVersion;
     return nullptr;
   }
   return db;
 }
 
-StudyDb::~StudyDb() { sqlite3_close(db_); }
+StudyDb::~StudyDb() {
+  sqlite3_close(db_);
+}
 
 bool StudyDb::exec(const char* sql, std::string& error) {
   char* msg = nullptr;
@@ -169,8 +171,9 @@ std::optional<std::string> StudyDb::meta(const std::string& key) {
 }
 
 bool StudyDb::setMeta(const std::string& key, const std::string& value, std::string& error) {
-  Statement s(db_, "INSERT INTO meta(key, value) VALUES(?1, ?2) "
-                   "ON CONFLICT(key) DO UPDATE SET value = excluded.value");
+  Statement s(db_,
+              "INSERT INTO meta(key, value) VALUES(?1, ?2) "
+              "ON CONFLICT(key) DO UPDATE SET value = excluded.value");
   s.bind(1, key).bind(2, value);
   if (s.step() != SQLITE_DONE) {
     error = sqlite3_errmsg(db_);
@@ -208,7 +211,9 @@ bool StudyDb::addParticipants(const std::vector<Participant>& ps, std::string& e
   return true;
 }
 
-std::vector<Participant> StudyDb::participants() { return readParticipants(db_, "", ""); }
+std::vector<Participant> StudyDb::participants() {
+  return readParticipants(db_, "", "");
+}
 
 std::optional<Participant> StudyDb::participantByToken(const std::string& token) {
   if (token.empty()) return std::nullopt;
@@ -236,9 +241,10 @@ bool StudyDb::setAnswers(const std::vector<Answer>& answers, std::string& error)
     return false;
   }
   for (const Answer& a : answers) {
-    Statement s(db_, "INSERT INTO answers(code, form, item, value, answered_at) "
-                     "VALUES(?1, ?2, ?3, ?4, ?5) ON CONFLICT(code, form, item) DO UPDATE SET "
-                     "value = excluded.value, answered_at = excluded.answered_at");
+    Statement s(db_,
+                "INSERT INTO answers(code, form, item, value, answered_at) "
+                "VALUES(?1, ?2, ?3, ?4, ?5) ON CONFLICT(code, form, item) DO UPDATE SET "
+                "value = excluded.value, answered_at = excluded.answered_at");
     s.bind(1, a.code).bind(2, a.form).bind(3, a.item).bind(4, a.value);
     s.bind(5, a.answered_at.empty() ? utcNow() : a.answered_at);
     if (s.step() != SQLITE_DONE) {
@@ -258,7 +264,9 @@ std::vector<Answer> StudyDb::answers(const std::string& code) {
   return readAnswers(db_, code);
 }
 
-std::vector<Answer> StudyDb::allAnswers() { return readAnswers(db_, ""); }
+std::vector<Answer> StudyDb::allAnswers() {
+  return readAnswers(db_, "");
+}
 
 bool StudyDb::startTrial(const std::string& code, const std::string& condition,
                          const std::string& mode, std::string& error) {
@@ -280,10 +288,11 @@ bool StudyDb::startTrial(const std::string& code, const std::string& condition,
       return false;
     }
   }
-  Statement s(db_, "INSERT INTO trials(code, condition, status, mode, started_at) "
-                   "VALUES(?1, ?2, 'running', ?3, ?4) ON CONFLICT(code, condition) DO UPDATE SET "
-                   "status = 'running', mode = excluded.mode, started_at = excluded.started_at, "
-                   "finished_at = '', exit_code = -1, report_json = '', log_csv = '', output = ''");
+  Statement s(db_,
+              "INSERT INTO trials(code, condition, status, mode, started_at) "
+              "VALUES(?1, ?2, 'running', ?3, ?4) ON CONFLICT(code, condition) DO UPDATE SET "
+              "status = 'running', mode = excluded.mode, started_at = excluded.started_at, "
+              "finished_at = '', exit_code = -1, report_json = '', log_csv = '', output = ''");
   s.bind(1, code).bind(2, condition).bind(3, mode).bind(4, utcNow());
   if (s.step() != SQLITE_DONE) {
     error = sqlite3_errmsg(db_);
@@ -298,13 +307,14 @@ bool StudyDb::startTrial(const std::string& code, const std::string& condition,
 
 bool StudyDb::finishTrial(const Trial& t, std::string& error) {
   Transaction tx(db_);
-  Statement s(db_, "INSERT INTO trials(code, condition, status, mode, exit_code, started_at, "
-                   "finished_at, report_json, log_csv, output) "
-                   "VALUES(?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10) "
-                   "ON CONFLICT(code, condition) DO UPDATE SET status = excluded.status, "
-                   "mode = excluded.mode, exit_code = excluded.exit_code, "
-                   "finished_at = excluded.finished_at, report_json = excluded.report_json, "
-                   "log_csv = excluded.log_csv, output = excluded.output");
+  Statement s(db_,
+              "INSERT INTO trials(code, condition, status, mode, exit_code, started_at, "
+              "finished_at, report_json, log_csv, output) "
+              "VALUES(?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10) "
+              "ON CONFLICT(code, condition) DO UPDATE SET status = excluded.status, "
+              "mode = excluded.mode, exit_code = excluded.exit_code, "
+              "finished_at = excluded.finished_at, report_json = excluded.report_json, "
+              "log_csv = excluded.log_csv, output = excluded.output");
   s.bind(1, t.code).bind(2, t.condition).bind(3, t.status).bind(4, t.mode).bind(5, t.exit_code);
   s.bind(6, t.started_at.empty() ? utcNow() : t.started_at);
   s.bind(7, t.finished_at.empty() ? utcNow() : t.finished_at);
@@ -317,11 +327,12 @@ bool StudyDb::finishTrial(const Trial& t, std::string& error) {
 }
 
 std::vector<Trial> StudyDb::trials(const std::string& code, bool with_payload) {
-  Statement s(db_, with_payload
-                       ? "SELECT code, condition, status, mode, exit_code, started_at, finished_at, "
-                         "report_json, log_csv, output FROM trials WHERE code = ?1"
-                       : "SELECT code, condition, status, mode, exit_code, started_at, finished_at, "
-                         "'', '', output FROM trials WHERE code = ?1");
+  Statement s(db_,
+              with_payload
+                  ? "SELECT code, condition, status, mode, exit_code, started_at, finished_at, "
+                    "report_json, log_csv, output FROM trials WHERE code = ?1"
+                  : "SELECT code, condition, status, mode, exit_code, started_at, finished_at, "
+                    "'', '', output FROM trials WHERE code = ?1");
   s.bind(1, code);
   std::vector<Trial> out;
   while (s.step() == SQLITE_ROW) {
@@ -332,9 +343,10 @@ std::vector<Trial> StudyDb::trials(const std::string& code, bool with_payload) {
 }
 
 int StudyDb::failStaleTrials() {
-  Statement s(db_, "UPDATE trials SET status = 'failed', finished_at = ?1, "
-                   "output = output || '\n(server stopped while the trial ran)' "
-                   "WHERE status = 'running'");
+  Statement s(db_,
+              "UPDATE trials SET status = 'failed', finished_at = ?1, "
+              "output = output || '\n(server stopped while the trial ran)' "
+              "WHERE status = 'running'");
   s.bind(1, utcNow());
   s.step();
   return sqlite3_changes(db_);

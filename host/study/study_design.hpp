@@ -41,7 +41,7 @@ struct TlxPair {
   int a, b;  // subscale indices, a < b
 };
 std::array<TlxPair, 15> tlxPairs();
-std::string tlxRatingItem(int subscale);  // "tlx_<subscale>"
+std::string tlxRatingItem(int subscale);    // "tlx_<subscale>"
 std::string tlxPairItem(const TlxPair& p);  // "pair_<a>__<b>"; value: the chosen subscale index
 
 // The paper's 10 bipolar adjective scales on a four-point scale: 1 = the first-named pole,

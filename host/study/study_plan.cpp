@@ -41,7 +41,8 @@ std::vector<Participant> makePlan(int participants, unsigned seed) {
     } while (!used.insert(p.code).second);
     p.token = randomToken();
     p.latin_row = rows[i % 4];
-    for (int slot = 0; slot < 4; ++slot) p.order[slot] = kConditions[square[p.latin_row][slot]].code;
+    for (int slot = 0; slot < 4; ++slot)
+      p.order[slot] = kConditions[square[p.latin_row][slot]].code;
     out.push_back(p);
   }
   return out;

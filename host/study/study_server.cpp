@@ -110,8 +110,8 @@ struct StudyServer::Impl {
         tj[t.condition] = {{"status", t.status}, {"exit_code", t.exit_code}};
         if (t.status == "running") running = {{"code", p.code}, {"condition", t.condition}};
       }
-      for (const std::string& f : {p.order[0], p.order[1], p.order[2], p.order[3],
-                                   std::string(kWeightsForm)}) {
+      for (const std::string& f :
+           {p.order[0], p.order[1], p.order[2], p.order[3], std::string(kWeightsForm)}) {
         missing[f] = missingItems(answers, p.code, f).size();
       }
       json order = json::array();
@@ -200,7 +200,8 @@ struct StudyServer::Impl {
     if (!db->setAnswer(p->code, *f, item, value, error)) {
       return fail(res, 503, "not saved: " + error);
     }
-    reply(res, 200, {{"saved", true}, {"missing", missingItems(db->answers(p->code), p->code, *f)}});
+    reply(res, 200,
+          {{"saved", true}, {"missing", missingItems(db->answers(p->code), p->code, *f)}});
   }
 
   void startTrial(const httplib::Request& req, httplib::Response& res) {
@@ -232,7 +233,8 @@ struct StudyServer::Impl {
     auto done = [this](const Trial& t) {
       std::lock_guard<std::mutex> l(db_mutex);
       std::string e;
-      if (!db->finishTrial(t, e)) std::fprintf(stderr, "hri study serve: trial not stored: %s\n", e.c_str());
+      if (!db->finishTrial(t, e))
+        std::fprintf(stderr, "hri study serve: trial not stored: %s\n", e.c_str());
     };
     if (!runner.start(p->code, condition, settings.trial_seed, done, error)) {
       Trial t{p->code, condition, "failed", runner.mode(), -1, "", "", "", "", error};
@@ -272,7 +274,11 @@ int StudyServer::bind(std::string& error) {
   return port;
 }
 
-void StudyServer::serve() { impl_->http.listen_after_bind(); }
-void StudyServer::stop() { impl_->http.stop(); }
+void StudyServer::serve() {
+  impl_->http.listen_after_bind();
+}
+void StudyServer::stop() {
+  impl_->http.stop();
+}
 
 }  // namespace hri::study

@@ -151,7 +151,9 @@ std::vector<Answer> simulateAnswers(const std::vector<Participant>& participants
   const std::string stamp = utcNow();
   std::vector<Answer> out;
   auto emit = [&](const std::string& code, const std::string& form, const std::string& item,
-                  double v) { out.push_back({code, form, item, v, stamp}); };
+                  double v) {
+    out.push_back({code, form, item, v, stamp});
+  };
   auto roundTo = [&](double v, double step, double lo, double hi) {
     if (!effects.round) return v;
     return std::clamp(std::round(v / step) * step, lo, hi);
@@ -164,7 +166,8 @@ std::vector<Answer> simulateAnswers(const std::vector<Participant>& participants
     // same six ratings, so they are nearly the same number for one person and condition.
     std::map<std::string, double> z_participant;
     for (const auto& [name, m] : effects.measures) z_participant[name] = normal(rng);
-    if (z_participant.count("tlx_weighted")) z_participant["tlx_weighted"] = z_participant["tlx_global"];
+    if (z_participant.count("tlx_weighted"))
+      z_participant["tlx_weighted"] = z_participant["tlx_global"];
     std::array<int, 6> weights{};
     if (tlx_g != effects.measures.end()) {
       for (const TlxPair& pair : tlxPairs()) {

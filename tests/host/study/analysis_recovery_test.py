@@ -15,9 +15,21 @@ import os
 import subprocess
 import sys
 
-# The paper's Table "Main inferential results" (Experiment 2): significant at .05.
-PAPER_SIGNIFICANT = {("confident_hesitant", "velocity"), ("solid_fragile", "velocity"),
-                     ("strong_weak", "velocity"), ("smooth_rough", "velocity")}
+# What the paper states, and what this check asserts of data simulated from its means (docs/study.md,
+# "Reproducing the paper", says why the rest is reported, not asserted):
+# directions stated in its text: (measure, term) -> sign of the +-0.5-coded effect.
+PAPER_DIRECTIONS = {("confident_hesitant", "velocity"): -1, ("solid_fragile", "velocity"): -1,
+                    ("strong_weak", "velocity"): -1, ("smooth_rough", "velocity"): -1,
+                    ("tlx_global", "velocity"): -1, ("tlx_global", "distance"): -1,
+                    ("tlx_weighted", "velocity"): -1, ("tlx_weighted", "distance"): -1,
+                    ("authoritarian_polite", "distance"): +1}
+# Significant in the paper at p <= .001: significant in most simulated studies.
+PAPER_STRONG = {("confident_hesitant", "velocity"), ("strong_weak", "velocity")}
+# Significant in the paper at .01 < p < .05: detected far more often than a null effect (5 %).
+PAPER_WEAK = {("solid_fragile", "velocity"), ("smooth_rough", "velocity")}
+# Not significant in the paper and near zero in its means: not significant in most studies.
+PAPER_NULL = {("tlx_global", "velocity"), ("tlx_global", "velocity:distance"),
+              ("tlx_weighted", "velocity"), ("tlx_weighted", "velocity:distance")}
 # Reported p-values, for the report only.
 PAPER_P = {("tlx_global", "velocity"): .353, ("tlx_global", "distance"): .491,
            ("tlx_global", "velocity:distance"): .340, ("tlx_weighted", "velocity"): .457,
@@ -66,20 +78,24 @@ def main():
                     check(e["ks_uniform_p"] > 0.001,
                           f"{measure} {term}: null effect, p-values uniform "
                           f"(KS p = {e['ks_uniform_p']:.3f})")
-            else:
-                if term == "Intercept":
-                    continue
-                true = e["true"]
-                if abs(true) > 1e-9:
-                    check(math.copysign(1, e["mean_estimate"]) == math.copysign(1, true),
-                          f"{measure} {term}: direction of the paper's means ({true:+.3f}), "
-                          f"mean estimate {e['mean_estimate']:+.3f}")
-                if (measure, term) in PAPER_SIGNIFICANT:
-                    check(e["power"] > 0.5,
-                          f"{measure} {term}: significant in the paper (p = "
-                          f"{PAPER_P[(measure, term)]}), here in {e['power']:.2f} of studies")
+            elif term != "Intercept":
+                key = (measure, term)
+                paper = PAPER_P.get(key)
+                if key in PAPER_DIRECTIONS:
+                    check(math.copysign(1, e["mean_estimate"]) == PAPER_DIRECTIONS[key],
+                          f"{measure} {term}: the paper's direction "
+                          f"({'+' if PAPER_DIRECTIONS[key] > 0 else '-'}), mean estimate "
+                          f"{e['mean_estimate']:+.3f} (true {e['true']:+.3f})")
+                if key in PAPER_STRONG:
+                    check(e["power"] > 0.5, f"{measure} {term}: paper p = {paper}, here "
+                                            f"p < .05 in {e['power']:.2f} of studies")
+                elif key in PAPER_WEAK:
+                    check(e["power"] > 0.2, f"{measure} {term}: paper p = {paper}, here "
+                                            f"p < .05 in {e['power']:.2f} of studies")
+                elif key in PAPER_NULL:
+                    check(e["power"] < 0.5, f"{measure} {term}: paper p = {paper}, here "
+                                            f"p < .05 in {e['power']:.2f} of studies")
                 else:
-                    paper = PAPER_P.get((measure, term))
                     print(f"   {measure} {term}: paper p = {paper}, here p < .05 in "
                           f"{e['power']:.2f} of studies (median p {e['median_p']:.3f})")
     if failures:

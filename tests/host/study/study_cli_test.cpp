@@ -67,7 +67,8 @@ TEST(StudyCli, SimulatedStudyAnalysedByTheMixedModel) {
   for (const char* term : {"Intercept", "velocity", "distance", "velocity:distance"}) {
     for (const char* k : {"estimate", "se", "p"}) EXPECT_TRUE(fe[term][k].is_number()) << term << k;
   }
-  EXPECT_NEAR(fe["velocity"]["estimate"].get<double>(), -0.6, 4 * fe["velocity"]["se"].get<double>());
+  EXPECT_NEAR(fe["velocity"]["estimate"].get<double>(), -0.6,
+              4 * fe["velocity"]["se"].get<double>());
   EXPECT_LT(fe["velocity"]["p"].get<double>(), 1e-6);
   EXPECT_EQ(j["measures"]["confident_hesitant"]["n_participants"], 60);
   EXPECT_EQ(j["measures"]["confident_hesitant"]["n_obs"], 240);

@@ -50,7 +50,7 @@ TEST(StudyDesign, FifteenDistinctPairsCoverEverySubscaleFiveTimes) {
 TEST(StudyDesign, AnswersOffTheScaleAreRejectedWithTheReason) {
   EXPECT_FALSE(checkAnswer("DN", "tlx_effort", 35));
   EXPECT_FALSE(checkAnswer("AF", "tlx_frustration", 100));
-  EXPECT_TRUE(checkAnswer("DN", "tlx_effort", 37));   // not a step of 5
+  EXPECT_TRUE(checkAnswer("DN", "tlx_effort", 37));  // not a step of 5
   EXPECT_TRUE(checkAnswer("DN", "tlx_effort", 105));
   EXPECT_TRUE(checkAnswer("DN", "tlx_effort", -5));
   EXPECT_TRUE(checkAnswer("DN", "tlx_effort", NAN));
