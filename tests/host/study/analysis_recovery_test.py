@@ -67,6 +67,8 @@ def main():
         for term, e in terms.items():
             if not isinstance(e, dict):
                 continue
+            if e["true"] is None:
+                continue  # a measure the effects file does not set (tlx_weighted from tlx_global)
             check(e["fits"] == k, f"{measure} {term}: {e['fits']} of {k} fits")
             if args.check == "known":
                 # 99.9 % band of Binomial(k, 0.95) coverage counts.
