@@ -39,7 +39,8 @@ endif()
 if(HRI_STUDY_LONG_TESTS AND NOT HRI_SANITIZE)
   add_test(NAME study_recovery_known_200
            COMMAND ${HRI_STUDY_PYTHON} ${study_dir}/analysis_recovery_test.py --hri $<TARGET_FILE:hri>
-                   --check known --effects ${effects}/known.json --studies 200 --seed 1000
+                   --check known --effects ${effects}/known-one-measure.json --studies 200
+                   --seed 1000
                    --out ${CMAKE_CURRENT_BINARY_DIR}/recovery_known_200)
   add_test(NAME study_paper_pattern_200
            COMMAND ${HRI_STUDY_PYTHON} ${study_dir}/analysis_recovery_test.py --hri $<TARGET_FILE:hri>
