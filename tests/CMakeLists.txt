@@ -105,6 +105,7 @@ endfunction()
 
 if(HRI_BUILD_HOST)
   add_subdirectory(host)
+  add_subdirectory(dev)
 endif()
 add_subdirectory(common)
 add_subdirectory(firmware)

@@ -1,0 +1,7 @@
+# dev.sh: installs can never prompt, and its package list agrees with docs/dependencies.md.
+add_test(NAME dev_sh_apt_never_prompts
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/apt_never_prompts_test.sh ${PROJECT_SOURCE_DIR}
+                 ${CMAKE_CURRENT_BINARY_DIR}/apt-never-prompts)
+add_test(NAME dev_sh_packages_documented
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/packages_documented_test.sh ${PROJECT_SOURCE_DIR})
+set_tests_properties(dev_sh_apt_never_prompts dev_sh_packages_documented PROPERTIES LABELS unit)
