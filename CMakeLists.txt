@@ -19,6 +19,9 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+# Installed layout: bin/, share/hri-motion/ (cmake/packaging.cmake). The build tree mirrors it
+# (bin/ and share/hri-motion/), so the programs find their data the same way in both.
+include(GNUInstallDirs)
 
 # Every target of ours links hri_warnings; third-party code is not built with -Werror.
 add_library(hri_warnings INTERFACE)
@@ -59,3 +62,4 @@ endif()
 if(HRI_BUILD_TESTS)
   add_subdirectory(tests)
 endif()
+include(cmake/packaging.cmake)

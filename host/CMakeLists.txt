@@ -2,6 +2,7 @@
 # Libraries first (in data-flow order), the hri CLI last.
 add_library(hri_host_includes INTERFACE)
 target_include_directories(hri_host_includes INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
+add_subdirectory(config)
 add_subdirectory(perception)
 add_subdirectory(robot)
 add_subdirectory(prediction)

@@ -107,8 +107,8 @@ int runArmsimMain(int argc, char** argv) {
   std::printf("hri-armsim: done, send errors %llu, max |qd| %.3e rad/s, states",
               static_cast<unsigned long long>(arm.sendErrors()),
               arm.velocities().cwiseAbs().maxCoeff());
-  for (int j = 0; j < arm.joints(); ++j) {
-    std::printf(" %s", canopen::toString(arm.drive(j).state()));
+  for (int j = 0; j < arm.joints(); ++j) {  // "j1 switch on disabled, j2 ...": states have spaces
+    std::printf("%s j%d %s", j == 0 ? "" : ",", j + 1, canopen::toString(arm.drive(j).state()));
   }
   std::printf("\nhri-armsim: last moving (|qd| > 1e-3 rad/s) at monotonic %.3f s, now %.3f s\n",
               last_moving_us * 1e-6, nowUs() * 1e-6);

@@ -6,7 +6,9 @@ add_executable(hri
   main.cpp
   qp_command.cpp
   behaviours_command.cpp
+  behaviours_option.cpp
   sim_options.cpp
+  text_table.cpp
   sim_command.cpp
   experiment1_command.cpp
   campaign_command.cpp
@@ -19,5 +21,5 @@ add_executable(hri
 target_link_libraries(hri PRIVATE hri_host_includes hri_qp hri_sim hri_robot hri_protocol
                                   hri_perception hri_prediction hri_link CLI11::CLI11
                                   nlohmann_json::nlohmann_json Threads::Threads hri_warnings)
-# predict-eval and sim default to the weights shipped in the source tree.
-target_compile_definitions(hri PRIVATE HRI_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# predict-eval and sim default to the shipped weights in <exe dir>/../share/hri-motion.
+target_link_libraries(hri PRIVATE hri_data_dir)

@@ -1,4 +1,5 @@
-// hri behaviours: the presets B1-B4 (host/config/behaviours.toml) and what they set in the MPC.
+// hri behaviours: the presets B1-B4 (host/config/behaviours.toml, or hri --behaviours FILE) and
+// what they set in the MPC.
 #include <cstdio>
 
 #include "app/cli_parse.hpp"
@@ -11,11 +12,12 @@ int runBehaviours(int argc, char** argv) {
   CLI::App cli{"List the behaviour presets (paper, Table 'Behavioral conditions')",
                "hri behaviours"};
   if (auto code = parseOrExit(cli, argc, argv)) return *code;
-  const planning::BehaviourTable& t = planning::builtinBehaviours();
+  const planning::BehaviourTable& t = planning::activeBehaviours();
   if (t.presets.empty()) {
     std::fprintf(stderr, "hri behaviours: error: built-in behaviours.toml did not parse\n");
     return kExitFailed;
   }
+  std::printf("presets: %s\n", t.source.c_str());
   planning::JointVector vel;
   for (int j = 0; j < 7; ++j) vel[j] = robot::panda::kVelocity[j];
   std::printf("%-4s %-32s %8s %8s %10s %14s\n", "id", "name", "v_max", "d_max", "d_safe",

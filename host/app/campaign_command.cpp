@@ -52,12 +52,12 @@ int runCampaign(int argc, char** argv) {
               "runs_coll", "limit_viol", "not_rest", "min_dist_m", "infeas_%", "moves",
               "med_min_m");
   for (const std::string& id : only) {
-    if (planning::builtinBehaviours().find(id) == nullptr) {
+    if (planning::activeBehaviours().find(id) == nullptr) {
       std::fprintf(stderr, "hri campaign: error: --behaviours: unknown preset '%s'\n", id.c_str());
       return kExitBadInput;
     }
   }
-  for (const planning::Behaviour& b : planning::builtinBehaviours().presets) {
+  for (const planning::Behaviour& b : planning::activeBehaviours().presets) {
     if (!only.empty() && std::find(only.begin(), only.end(), b.id) == only.end()) continue;
     std::atomic<int> next{0};
     // Every unsafe run, so that it can be replayed with `hri sim --seed S --scenario X`.

@@ -8,6 +8,7 @@
 
 #include "app/cli_parse.hpp"
 #include "app/sim_options.hpp"
+#include "app/text_table.hpp"
 #include "planning/behaviour.hpp"
 #include "sim/sim_output.hpp"
 
@@ -36,15 +37,24 @@ int runExperiment1(int argc, char** argv) {
     return kExitBadInput;
   }
   nlohmann::json all = nlohmann::json::array();
-  std::string md =
-      "# Experiment 1 (simulation)\n\nScenario `" + o.scenario + "`, predictor `" + o.predictor +
-      "`, " + std::to_string(static_cast<int>(o.duration)) +
-      " s per behaviour, same task reference for all.\n\n"
-      "| behaviour | v_max (m/s) | d_max (m) | first deviation at (m) | nominal (task) EE speed "
-      "(m/s) | free-run EE speed (m/s) | peak EE speed avoiding (m/s) | peak/nominal | "
-      "peak/free run | min distance (m) | collisions while moving | moves | infeasible steps | "
-      "MPC median / p99 (ms) |\n"
-      "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+  std::string md = "# Experiment 1 (simulation)\n\nScenario `" + o.scenario + "`, predictor `" +
+                   o.predictor + "`, " + fixed(o.duration, 0) +
+                   " s per behaviour, same task reference for all.\n\n";
+  // Each number is rounded once, here; the summary above each row uses the same decimals.
+  TextTable table({{"behaviour", "", ""},
+                   {"v_max", "m/s", ""},
+                   {"d_max", "m", ""},
+                   {"first deviation at", "m", "1st dev."},
+                   {"nominal (task) EE speed", "m/s", "EE task"},
+                   {"free-run EE speed", "m/s", "EE free"},
+                   {"peak EE speed avoiding", "m/s", "EE avoid"},
+                   {"peak/nominal", "", "/task"},
+                   {"peak/free run", "", "/free"},
+                   {"min distance", "m", "min dist"},
+                   {"collisions while moving", "", "collisions"},
+                   {"moves", "", ""},
+                   {"infeasible steps", "", "infeasible"},
+                   {"MPC median / p99", "ms", "MPC med/p99"}});
   bool safe = true;
   for (const char* id : {"B1", "B2", "B3", "B4"}) {
     SimOptions bo = o;
@@ -78,34 +88,34 @@ int runExperiment1(int argc, char** argv) {
         return kExitBadInput;
       }
     }
-    char row[512];
     const double ratio = r.nominal_ee_speed_mps > 0
                              ? r.peak_ee_speed_during_avoidance_mps / r.nominal_ee_speed_mps
                              : NAN;
     const double free_ratio = r.free_run_ee_speed_mps > 0
                                   ? r.peak_ee_speed_during_avoidance_mps / r.free_run_ee_speed_mps
                                   : NAN;
-    const std::string dev =
-        r.first_deviation_distance_m && std::isfinite(*r.first_deviation_distance_m)
-            ? std::to_string(*r.first_deviation_distance_m).substr(0, 5)
-            : "-";
-    std::snprintf(
-        row, sizeof(row),
-        "| %s | %.2f | %.2f | %s | %.3f | %.3f | %.3f | %.2f | %.2f | %.3f | %d | %d | %d | %.2f / "
-        "%.2f |\n",
-        id, r.vmax, r.dmax, dev.c_str(), r.nominal_ee_speed_mps, r.free_run_ee_speed_mps,
-        r.peak_ee_speed_during_avoidance_mps, ratio, free_ratio, r.min_distance_m,
-        r.collisions_while_moving, r.tasks_completed, r.infeasible_steps, r.mpc_median_ms,
-        r.mpc_p99_ms);
-    md += row;
+    table.addRow({id, fixed(r.vmax, kDecimalsBehaviour), fixed(r.dmax, kDecimalsBehaviour),
+                  fixed(r.first_deviation_distance_m.value_or(NAN), kDecimalsMetres),
+                  fixed(r.nominal_ee_speed_mps, kDecimalsSpeed),
+                  fixed(r.free_run_ee_speed_mps, kDecimalsSpeed),
+                  fixed(r.peak_ee_speed_during_avoidance_mps, kDecimalsSpeed),
+                  fixed(ratio, kDecimalsRatio), fixed(free_ratio, kDecimalsRatio),
+                  fixed(r.min_distance_m, kDecimalsMetres),
+                  std::to_string(r.collisions_while_moving), std::to_string(r.tasks_completed),
+                  std::to_string(r.infeasible_steps),
+                  fixed(r.mpc_median_ms, kDecimalsMs) + " / " + fixed(r.mpc_p99_ms, kDecimalsMs)});
   }
+  md += table.markdown();
   md +=
       "\nFigures: `B*_speed_vs_distance.png` (EE speed against hand distance while the hand "
       "approaches), `B*_timeline.png` (EE speed and clearance over time, avoidance shaded).\n";
   std::ofstream(out + "/experiment1.md") << md;
   std::ofstream(out + "/experiment1.json") << all.dump(2) << '\n';
-  std::printf("\n%s\nwrote %s/experiment1.md, experiment1.json and 8 figures\n", md.c_str(),
-              out.c_str());
+  std::printf(
+      "\nExperiment 1: scenario %s, predictor %s, %s s per behaviour\n\n%s\nwrote "
+      "%s/experiment1.md, experiment1.json and 8 figures\n",
+      o.scenario.c_str(), o.predictor.c_str(), fixed(o.duration, 0).c_str(),
+      table.aligned().c_str(), out.c_str());
   return safe ? kExitOk : kExitFailed;
 }
 

@@ -3,6 +3,7 @@
 #include <cstring>
 #include <string>
 
+#include "app/behaviours_option.hpp"
 #include "app/command.hpp"
 
 namespace hri::app {
@@ -48,12 +49,16 @@ constexpr Command kCommands[] = {
 };
 
 void usage(std::FILE* out) {
-  std::fprintf(out, "usage: hri <command> [flags]\n\ncommands:\n");
+  std::fprintf(out, "usage: hri <command> [flags] [--behaviours FILE]\n\ncommands:\n");
   for (const Command& c : kCommands) std::fprintf(out, "  %-14s %s\n", c.name, c.summary);
+  std::fprintf(out,
+               "\n--behaviours FILE  behaviour presets from FILE instead of the built-in ones\n"
+               "                   (format: share/hri-motion/behaviours.toml), for any command\n");
 }
 }  // namespace
 
 int main(int argc, char** argv) {
+  if (const int code = hri::app::applyBehavioursOption(argc, argv)) return code;
   if (argc < 2 || std::strcmp(argv[1], "--help") == 0 || std::strcmp(argv[1], "-h") == 0) {
     usage(argc < 2 ? stderr : stdout);
     return argc < 2 ? hri::app::kExitBadInput : hri::app::kExitOk;

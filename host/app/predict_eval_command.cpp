@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "app/cli_parse.hpp"
+#include "config/data_dir.hpp"
 #include "prediction/lstm_weights_file.hpp"
 #include "prediction/predictor_evaluation.hpp"
 #include "prediction/predictor_factory.hpp"
@@ -28,7 +29,7 @@ std::string stepKey(int k, double dt) {
 int runPredictEval(int argc, char** argv) {
   CLI::App cli{"Evaluate hand-motion predictors on recorded trajectories", "hri predict-eval"};
   std::string data, format = "human-assembly", which = "all", report, person, target = "raw";
-  std::string weights = std::string(HRI_SOURCE_DIR) + "/" + prediction::kShippedWeightsRelativePath;
+  std::string weights = config::dataPath(config::kWeightsFile);
   double rate = 15.0, horizon = 0.5;
   cli.add_option("--data", data, "human-assembly root folder, or a csv file (header t,x,y,z)")
       ->required();

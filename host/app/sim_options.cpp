@@ -1,8 +1,13 @@
 #include "app/sim_options.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <string>
+#include <utility>
+#include <vector>
 
+#include "app/text_table.hpp"
 #include "planning/behaviour.hpp"
 
 namespace hri::app {
@@ -42,7 +47,7 @@ bool makeSimConfig(const SimOptions& o, sim::SimConfig& cfg, std::string& error)
     }
     cfg.behaviour = {"custom", "custom", o.vmax, o.dmax};
   } else if (!o.behaviour.empty()) {
-    const planning::Behaviour* b = planning::builtinBehaviours().find(o.behaviour);
+    const planning::Behaviour* b = planning::activeBehaviours().find(o.behaviour);
     if (b == nullptr) {
       error = "unknown behaviour '" + o.behaviour + "' (known: B1, B2, B3, B4; or --vmax/--dmax)";
       return false;
@@ -59,32 +64,40 @@ bool makeSimConfig(const SimOptions& o, sim::SimConfig& cfg, std::string& error)
 }
 
 void printSummary(const sim::SimReport& r) {
-  auto opt = [](const std::optional<double>& v) {
-    char buf[32];
-    if (!v || !std::isfinite(*v)) return std::string("-");
-    std::snprintf(buf, sizeof(buf), "%.3f", *v);
-    return std::string(buf);
-  };
-  std::printf("\n%-38s %s\n", "behaviour", r.behaviour.c_str());
-  std::printf("%-38s %.3f / %.3f / %.3f\n", "v_max (m/s) / d_max (m) / d_safe (m)", r.vmax, r.dmax,
-              r.d_safe);
-  std::printf("%-38s %.3f\n", "min distance (m)", r.min_distance_m);
-  std::printf("%-38s %d (contacts at rest: %d)\n", "collisions while moving",
-              r.collisions_while_moving, r.contacts_at_rest);
-  std::printf("%-38s %d\n", "joint limit violations", r.joint_limit_violations);
-  std::printf("%-38s %d of %d\n", "plans not ending at rest", r.plans_not_at_rest, r.plans);
-  std::printf("%-38s %d (mean %.2f s per move)\n", "moves completed", r.tasks_completed,
-              r.task_time_s);
-  std::printf("%-38s %.3f / %.3f / %.3f\n", "EE speed task / free run / avoiding (m/s)",
-              r.nominal_ee_speed_mps, r.free_run_ee_speed_mps,
-              r.peak_ee_speed_during_avoidance_mps);
-  std::printf("%-38s %s\n", "first deviation at distance (m)",
-              opt(r.first_deviation_distance_m).c_str());
-  std::printf("%-38s %d (avoidance cycles %d)\n", "infeasible steps", r.infeasible_steps,
-              r.avoidance_cycles);
-  std::printf("%-38s %d of %d\n", "camera frames: hand detected", r.frames_detected, r.frames);
-  std::printf("%-38s %.3f / %.3f / %.3f ms, %.2f iterations\n", "MPC cycle median / p99 / max",
-              r.mpc_median_ms, r.mpc_p99_ms, r.mpc_max_ms, r.mpc_iterations_mean);
+  auto n = [](int v) { return std::to_string(v); };
+  const std::string ms = " / ";
+  // Label and value; the label column is as wide as the longest label.
+  const std::vector<std::pair<std::string, std::string>> rows{
+      {"behaviour", r.behaviour},
+      {"v_max (m/s) / d_max (m) / d_safe (m)", fixed(r.vmax, kDecimalsBehaviour) + ms +
+                                                   fixed(r.dmax, kDecimalsBehaviour) + ms +
+                                                   fixed(r.d_safe, kDecimalsMetres)},
+      {"min distance (m)", fixed(r.min_distance_m, kDecimalsMetres)},
+      {"collisions while moving",
+       n(r.collisions_while_moving) + " (contacts at rest: " + n(r.contacts_at_rest) + ")"},
+      {"joint limit violations", n(r.joint_limit_violations)},
+      {"plans not ending at rest", n(r.plans_not_at_rest) + " of " + n(r.plans)},
+      {"moves completed",
+       n(r.tasks_completed) + " (mean " + fixed(r.task_time_s, 2) + " s per move)"},
+      {"EE speed task / free run / avoiding (m/s)",
+       fixed(r.nominal_ee_speed_mps, kDecimalsSpeed) + ms +
+           fixed(r.free_run_ee_speed_mps, kDecimalsSpeed) + ms +
+           fixed(r.peak_ee_speed_during_avoidance_mps, kDecimalsSpeed)},
+      {"first deviation at distance (m)",
+       fixed(r.first_deviation_distance_m.value_or(NAN), kDecimalsMetres)},
+      {"infeasible steps",
+       n(r.infeasible_steps) + " (avoidance cycles " + n(r.avoidance_cycles) + ")"},
+      {"camera frames: hand detected", n(r.frames_detected) + " of " + n(r.frames)},
+      {"MPC cycle median / p99 / max (ms)", fixed(r.mpc_median_ms, kDecimalsMs) + ms +
+                                                fixed(r.mpc_p99_ms, kDecimalsMs) + ms +
+                                                fixed(r.mpc_max_ms, kDecimalsMs) + ", " +
+                                                fixed(r.mpc_iterations_mean, 2) + " iterations"}};
+  std::size_t width = 0;
+  for (const auto& row : rows) width = std::max(width, row.first.size());
+  std::printf("\n");
+  for (const auto& [label, value] : rows) {
+    std::printf("%-*s  %s\n", static_cast<int>(width), label.c_str(), value.c_str());
+  }
 }
 
 }  // namespace hri::app

@@ -19,6 +19,13 @@ struct SimOptions {
   std::string perception = "ideal";
 };
 
+// Decimals of each kind of number, the same in the summary and in the Experiment 1 table.
+inline constexpr int kDecimalsBehaviour = 2;  // v_max (m/s), d_max (m)
+inline constexpr int kDecimalsMetres = 3;     // distances, d_safe
+inline constexpr int kDecimalsSpeed = 3;      // m/s
+inline constexpr int kDecimalsRatio = 2;
+inline constexpr int kDecimalsMs = 2;
+
 void addSimOptions(CLI::App& cli, SimOptions& o);
 // Resolves behaviour / custom (v_max, d_max) and the rest into a config; false + error if invalid.
 bool makeSimConfig(const SimOptions& o, sim::SimConfig& cfg, std::string& error);

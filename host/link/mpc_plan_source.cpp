@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "config/data_dir.hpp"
 #include "planning/behaviour.hpp"
 #include "prediction/predictor_factory.hpp"
 #include "robot/panda.hpp"
@@ -40,9 +41,8 @@ bool MpcPlanSource::init(const sim::SimConfig& config, const std::string& scenar
   scenario_ = sim::makeScenario(scenario, ws, so, error);
   if (!scenario_) return false;
   // The model file carries every predictor's validated error bound, so it is always loaded.
-  const std::string path = cfg_.weights_path.empty() ? std::string(HRI_SOURCE_DIR) + "/" +
-                                                           prediction::kShippedWeightsRelativePath
-                                                     : cfg_.weights_path;
+  const std::string path =
+      cfg_.weights_path.empty() ? config::dataPath(config::kWeightsFile) : cfg_.weights_path;
   const prediction::lstm::LoadResult lr = prediction::lstm::loadModelFile(path, &model_);
   if (!lr.ok) {
     error = lr.error;

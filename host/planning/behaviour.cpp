@@ -2,6 +2,11 @@
 
 #include <toml++/toml.h>
 #include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <system_error>
+#include <utility>
 
 namespace hri::planning {
 
@@ -81,9 +86,50 @@ const BehaviourTable& builtinBehaviours() {
     std::string error;
     auto t = parseBehaviours(kBuiltinBehavioursToml, "host/config/behaviours.toml", error);
     // The file is compiled in and covered by tests: a parse failure is a build defect.
+    if (t) t->source = "built-in";
     return t ? *t : BehaviourTable{};
   }();
   return table;
+}
+
+std::optional<BehaviourTable> loadBehavioursFile(const std::string& path, std::string& error) {
+  constexpr std::uintmax_t kMaxBytes = 1 << 20;
+  std::error_code ec;
+  const std::uintmax_t size = std::filesystem::file_size(path, ec);
+  if (ec) {
+    error = path + ": cannot read: " + ec.message();
+    return std::nullopt;
+  }
+  if (size > kMaxBytes) {
+    error = path + ": " + std::to_string(size) + " bytes, a behaviours file has at most " +
+            std::to_string(kMaxBytes);
+    return std::nullopt;
+  }
+  std::ifstream in(path, std::ios::binary);
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  if (!in.good() && !in.eof()) {
+    error = path + ": read failed";
+    return std::nullopt;
+  }
+  auto t = parseBehaviours(text, path, error);
+  if (t) t->source = path;
+  return t;
+}
+
+namespace {
+std::optional<BehaviourTable>& activeOverride() {
+  static std::optional<BehaviourTable> table;
+  return table;
+}
+}  // namespace
+
+const BehaviourTable& activeBehaviours() {
+  const auto& o = activeOverride();
+  return o ? *o : builtinBehaviours();
+}
+
+void setActiveBehaviours(BehaviourTable table) {
+  activeOverride() = std::move(table);
 }
 
 BehaviourBounds boundsFor(const Behaviour& b, const BehaviourMapping& m,

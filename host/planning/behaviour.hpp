@@ -24,6 +24,7 @@ struct BehaviourMapping {
 struct BehaviourTable {
   BehaviourMapping mapping;
   std::vector<Behaviour> presets;
+  std::string source;  // where the table came from (file name, or the built-in one)
   const Behaviour* find(const std::string& id) const;
 };
 
@@ -32,6 +33,13 @@ std::optional<BehaviourTable> parseBehaviours(const std::string& toml_text,
                                               const std::string& source, std::string& error);
 // The table compiled into the binary from host/config/behaviours.toml.
 const BehaviourTable& builtinBehaviours();
+// Reads a behaviours file (the format of host/config/behaviours.toml, at most 1 MiB) and parses
+// it with the same checks; error names the file and the key.
+std::optional<BehaviourTable> loadBehavioursFile(const std::string& path, std::string& error);
+// The presets the programs use: those given to setActiveBehaviours (hri --behaviours FILE),
+// otherwise the built-in ones. Set once at start-up, before any use.
+const BehaviourTable& activeBehaviours();
+void setActiveBehaviours(BehaviourTable table);
 // Checks v_max, d_max: finite, positive, below sane caps (v_max ≤ 2 m/s: ISO/TS 15066's
 // collaborative range; d_max ≤ 1 m).
 bool validateBehaviour(const Behaviour& b, std::string& error);

@@ -17,8 +17,9 @@ target_link_libraries(hri_prediction_training PUBLIC hri_prediction PRIVATE hri_
 
 find_package(CLI11 REQUIRED)
 add_executable(hri-train-predictor training/train_predictor_main.cpp)
-target_link_libraries(hri-train-predictor PRIVATE hri_prediction_training CLI11::CLI11 hri_warnings)
-target_compile_definitions(hri-train-predictor PRIVATE HRI_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_link_libraries(hri-train-predictor PRIVATE hri_prediction_training hri_data_dir CLI11::CLI11
+                                          hri_warnings)
+
 # GCC 12 with -march=native (AVX-512) reports false '(maybe-)uninitialized' inside
 # avx512fintrin.h (GCC bug 105593: the _mm512_undefined_* intrinsics) for Eigen's vectorised exp
 # and dynamic-size products. Silenced only where those are used.
@@ -30,5 +31,6 @@ endif()
 
 # Diagnostic: how much of the recorded motion is predictable at all (docs/prediction.md).
 add_executable(hri-predictability-bound analysis/predictability_bound_main.cpp)
-target_link_libraries(hri-predictability-bound PRIVATE hri_prediction CLI11::CLI11 hri_warnings)
-target_compile_definitions(hri-predictability-bound PRIVATE HRI_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_link_libraries(hri-predictability-bound PRIVATE hri_prediction hri_data_dir CLI11::CLI11
+                                               hri_warnings)
+

@@ -1,6 +1,6 @@
 #include "robot/panda.hpp"
 
-#include "robot/panda_urdf_text.hpp"  // generated: kPandaUrdfText, kPandaUrdfPath
+#include "robot/panda_urdf_text.hpp"  // generated: kPandaUrdfText
 #include "robot/urdf_loader.hpp"
 
 namespace hri::robot::panda {
@@ -8,10 +8,6 @@ namespace hri::robot::panda {
 const std::string& urdfText() {
   static const std::string text(generated::kPandaUrdfText);
   return text;
-}
-
-const char* urdfSourcePath() {
-  return generated::kPandaUrdfPath;
 }
 
 bool loadDescription(RobotDescription& out, std::string* error) {

@@ -52,9 +52,9 @@ inline JointVector readyPose() {
   return q;
 }
 
-// The shipped URDF text (embedded at build time) and its path in the source tree.
+// The shipped URDF text (embedded at build time; the file itself is installed as
+// share/hri-motion/urdf/panda.urdf).
 const std::string& urdfText();
-const char* urdfSourcePath();
 
 // Loads the embedded URDF (base panda_link0, tip panda_hand_tcp). False + message on failure.
 bool loadDescription(RobotDescription& out, std::string* error = nullptr);

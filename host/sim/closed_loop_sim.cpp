@@ -9,6 +9,7 @@
 #include <limits>
 #include <random>
 
+#include "config/data_dir.hpp"
 #include "perception/aruco_hand_detector.hpp"
 #include "perception/synthetic_perception.hpp"
 #include "planning/qp/qp_file.hpp"
@@ -115,7 +116,7 @@ double referenceEeSpeed(const robot::RobotKinematics& kin, const planning::TaskC
 
 SimConfig defaultSimConfig() {
   SimConfig c;
-  const auto& table = planning::builtinBehaviours();
+  const auto& table = planning::activeBehaviours();
   if (const planning::Behaviour* b = table.find("B4")) c.behaviour = *b;
   c.mapping = table.mapping;
   // Pick on the robot's right, place on its left, both low over the table (docs/simulation.md).
@@ -163,9 +164,8 @@ SimReport runSimulation(const SimConfig& cfg, const std::string& scenario_name,
   // bound (used to inflate the hand), so it is loaded whichever predictor runs.
   prediction::lstm::ModelFile model;
   {
-    const std::string path = cfg.weights_path.empty() ? std::string(HRI_SOURCE_DIR) + "/" +
-                                                            prediction::kShippedWeightsRelativePath
-                                                      : cfg.weights_path;
+    const std::string path =
+        cfg.weights_path.empty() ? config::dataPath(config::kWeightsFile) : cfg.weights_path;
     const prediction::lstm::LoadResult lr = prediction::lstm::loadModelFile(path, &model);
     if (!lr.ok) {
       rep.error = lr.error;

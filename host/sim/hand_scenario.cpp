@@ -7,6 +7,8 @@
 #include <random>
 #include <sstream>
 
+#include "config/data_dir.hpp"
+
 namespace hri::sim {
 
 bool ScriptedHand::position(double t, Eigen::Vector3d& p) const {
@@ -204,7 +206,7 @@ std::unique_ptr<HandScenario> makeScenario(const std::string& name, const Worksp
   }
   std::string path;
   if (name == "replay") {
-    path = std::string(HRI_SOURCE_DIR) + "/tests/data/human-assembly/Task1/Human2/trial1.txt";
+    path = config::dataPath(config::kDefaultReplayFile);
   } else if (name.rfind("replay:", 0) == 0) {
     path = name.substr(7);
   } else {

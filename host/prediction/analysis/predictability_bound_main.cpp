@@ -16,6 +16,7 @@
 #include <string>
 #include <vector>
 
+#include "config/data_dir.hpp"
 #include "prediction/observation_history.hpp"
 #include "prediction/trajectory.hpp"
 
@@ -129,7 +130,7 @@ void knnPredict(const std::vector<Instant>& train, const Instant& q, int k_nn, b
 
 int main(int argc, char** argv) {
   CLI::App cli{"Predictability bound of recorded hand motion beyond zero velocity"};
-  std::string data = HRI_SOURCE_DIR "/tests/data/human-assembly", train_person = "Human1",
+  std::string data = config::dataPath(config::kHumanAssemblyDir), train_person = "Human1",
               test_person = "Human2";
   double rate = 15.0, horizon = 0.5;
   int k_nn = 30;

@@ -8,6 +8,7 @@
 #include <map>
 #include <sstream>
 
+#include "config/data_dir.hpp"
 #include "prediction/baseline_predictors.hpp"
 #include "prediction/lstm_predictor.hpp"
 #include "prediction/lstm_weights_file.hpp"
@@ -34,7 +35,7 @@ std::vector<HandTrajectory> select(const std::vector<HandTrajectory>& all,
 
 int main(int argc, char** argv) {
   CLI::App app{"Train the encoder-decoder LSTM hand predictor (own BPTT with Eigen)"};
-  std::string data = std::string(HRI_SOURCE_DIR) + "/tests/data/human-assembly";
+  std::string data = config::dataPath(config::kHumanAssemblyDir);
   std::string out_path = "lstm_hand_predictor.txt";
   std::string train_person = "Human1", val_person = "Human2", holdout_task;
   double rate = 15.0;

@@ -1,6 +1,7 @@
 #include "perception/camera_calibration.hpp"
 
 #include <fstream>
+#include <ostream>
 
 #include <gtest/gtest.h>
 
@@ -75,6 +76,10 @@ struct BadCase {
   const char* yaml;
   const char* expected;  // substring of the error
 };
+// The case's name, not its bytes: gtest and ctest name each test after it ("Test/missing_K").
+void PrintTo(const BadCase& c, std::ostream* os) {
+  for (const char* p = c.what; *p != '\0'; ++p) *os << (*p == ' ' ? '_' : *p);
+}
 
 class BadCalibration : public ::testing::TestWithParam<BadCase> {};
 

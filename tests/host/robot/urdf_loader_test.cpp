@@ -78,7 +78,7 @@ TEST(UrdfLoader, ShippedPandaFileLoadsWithAllJointsLimitsAndShapes) {
 TEST(UrdfLoader, EmbeddedPandaEqualsTheFileInTheTree) {
   RobotDescription from_text, from_file;
   ASSERT_TRUE(panda::loadDescription(from_text));
-  ASSERT_TRUE(loadUrdfFile(panda::urdfSourcePath(), from_file, nullptr));
+  ASSERT_TRUE(loadUrdfFile(HRI_SOURCE_DIR "/host/robot/urdf/panda.urdf", from_file, nullptr));
   RobotKinematics a, b;
   ASSERT_TRUE(a.init(from_text));
   ASSERT_TRUE(b.init(from_file));
