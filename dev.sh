@@ -179,9 +179,11 @@ hil() {
   local t0=$SECONDS
   configure release -DHRI_BUILD_HIL=ON
   build build/release hri hri-executor hri-armsim
-  ctest --test-dir build/release -L hil --output-on-failure
-  # One line per scenario (moves, clearance, wake-up latency, rejected frames).
-  sed 's/^/[hil] /' build/release/hil-artifacts/results.txt
+  local rc=0 results=build/release/hil-artifacts/results.txt
+  ctest --test-dir build/release -L hil --output-on-failure || rc=$?
+  # One line per scenario (moves, clearance, wake-up latency, rejected frames), pass or fail.
+  if [ -f "$results" ]; then sed 's/^/[hil] /' "$results"; fi
+  [ $rc -eq 0 ] || { echo "[hil] FAILED; artefacts in build/release/hil-artifacts" >&2; return $rc; }
   echo "[hil] passed in $((SECONDS - t0)) s; artefacts in build/release/hil-artifacts"
 }
 

@@ -66,14 +66,17 @@ int runExperiment1(int argc, char** argv) {
       return kExitBadInput;
     }
     cfg.collect_log = true;
-    std::printf("running %s ...\n", id);
+    std::printf("running %s ... ", id);
     std::fflush(stdout);
     const sim::SimReport r = sim::runWithNominal(cfg, o.scenario);
     if (!r.error.empty()) {
       std::fprintf(stderr, "hri experiment1: error: %s\n", r.error.c_str());
       return kExitBadInput;
     }
-    printSummary(r);
+    // One line per behaviour (hri sim prints the full summary); the rest is in the table below.
+    std::printf(
+        "joint limit violations %d, plans not ending at rest %d of %d, contacts at rest %d\n",
+        r.joint_limit_violations, r.plans_not_at_rest, r.plans, r.contacts_at_rest);
     safe = safe && r.collisions_while_moving == 0 && r.joint_limit_violations == 0 &&
            r.plans_not_at_rest == 0;
     all.push_back(sim::reportJson(r));

@@ -49,11 +49,12 @@ constexpr Command kCommands[] = {
 };
 
 void usage(std::FILE* out) {
-  std::fprintf(out, "usage: hri <command> [flags] [--behaviours FILE]\n\ncommands:\n");
+  std::fprintf(out, "usage: hri [--behaviours FILE] <command> [flags]\n\ncommands:\n");
   for (const Command& c : kCommands) std::fprintf(out, "  %-14s %s\n", c.name, c.summary);
   std::fprintf(out,
                "\n--behaviours FILE  behaviour presets from FILE instead of the built-in ones\n"
-               "                   (format: share/hri-motion/behaviours.toml), for any command\n");
+               "                   (format: share/hri-motion/behaviours.toml), for any command;\n"
+               "                   given before the command\n");
 }
 }  // namespace
 

@@ -5,3 +5,8 @@ add_dependencies(cli_test hri)
 hri_add_test(run_cli_test SOURCES run_cli_test.cpp LIBS nlohmann_json::nlohmann_json)
 target_compile_definitions(run_cli_test PRIVATE HRI_CLI="$<TARGET_FILE:hri>")
 add_dependencies(run_cli_test hri)
+hri_add_test(behaviours_file_test SOURCES behaviours_file_test.cpp)
+target_compile_definitions(behaviours_file_test PRIVATE HRI_CLI="$<TARGET_FILE:hri>")
+add_dependencies(behaviours_file_test hri)
+hri_add_test(text_table_test SOURCES text_table_test.cpp ${PROJECT_SOURCE_DIR}/host/app/text_table.cpp
+             LIBS hri_host_includes)
