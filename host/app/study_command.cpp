@@ -11,6 +11,7 @@
 #include <thread>
 
 #include "app/cli_parse.hpp"
+#include "config/data_dir.hpp"
 #include "study/child_process.hpp"
 #include "study/study_db.hpp"
 #include "study/study_design.hpp"
@@ -30,7 +31,7 @@ int badInput(const std::string& what) {
 }
 
 std::string defaultScript() {
-  return std::string(HRI_SOURCE_DIR) + "/host/study/study_analysis.py";
+  return config::dataPath(config::kStudyAnalysisScript);
 }
 
 // A database for a new study: must not hold participants yet.

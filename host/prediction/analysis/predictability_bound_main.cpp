@@ -19,6 +19,7 @@
 #include "hri/cli/guarded_main.hpp"
 #include "hri/cli/parse_flags.hpp"
 #include "hri/cli/range_validator.hpp"
+#include "config/data_dir.hpp"
 #include "prediction/observation_history.hpp"
 #include "prediction/trajectory.hpp"
 
@@ -133,7 +134,7 @@ void knnPredict(const std::vector<Instant>& train, const Instant& q, int k_nn, b
 static int runMain(int argc, char** argv) {
   CLI::App cli{"Predictability bound of recorded hand motion beyond zero velocity",
                "hri-predictability-bound"};
-  std::string data = HRI_SOURCE_DIR "/tests/data/human-assembly", train_person = "Human1",
+  std::string data = config::dataPath(config::kHumanAssemblyDir), train_person = "Human1",
               test_person = "Human2";
   double rate = 15.0, horizon = 0.5;
   int k_nn = 30;

@@ -12,6 +12,7 @@
 #include "hri/cli/output_paths.hpp"
 #include "hri/cli/parse_flags.hpp"
 #include "hri/cli/range_validator.hpp"
+#include "config/data_dir.hpp"
 #include "prediction/baseline_predictors.hpp"
 #include "prediction/lstm_predictor.hpp"
 #include "prediction/lstm_weights_file.hpp"
@@ -39,7 +40,7 @@ std::vector<HandTrajectory> select(const std::vector<HandTrajectory>& all,
 static int runMain(int argc, char** argv) {
   CLI::App app{"Train the encoder-decoder LSTM hand predictor (own BPTT with Eigen)",
                "hri-train-predictor"};
-  std::string data = std::string(HRI_SOURCE_DIR) + "/tests/data/human-assembly";
+  std::string data = config::dataPath(config::kHumanAssemblyDir);
   std::string out_path = "lstm_hand_predictor.txt";
   std::string train_person = "Human1", val_person = "Human2", holdout_task;
   double rate = 15.0;

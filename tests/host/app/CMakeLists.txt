@@ -22,3 +22,8 @@ foreach(program_and_macro hri-armsim:HRI_ARMSIM hri-executor:HRI_EXECUTOR
     add_dependencies(bad_input_test ${program})
   endif()
 endforeach()
+hri_add_test(behaviours_file_test SOURCES behaviours_file_test.cpp)
+target_compile_definitions(behaviours_file_test PRIVATE HRI_CLI="$<TARGET_FILE:hri>")
+add_dependencies(behaviours_file_test hri)
+hri_add_test(text_table_test SOURCES text_table_test.cpp ${PROJECT_SOURCE_DIR}/host/app/text_table.cpp
+             LIBS hri_host_includes)
