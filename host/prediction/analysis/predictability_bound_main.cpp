@@ -134,7 +134,7 @@ void knnPredict(const std::vector<Instant>& train, const Instant& q, int k_nn, b
 static int runMain(int argc, char** argv) {
   CLI::App cli{"Predictability bound of recorded hand motion beyond zero velocity",
                "hri-predictability-bound"};
-  std::string data = config::dataPath(config::kHumanAssemblyDir), train_person = "Human1",
+  std::string data = hri::config::dataPath(hri::config::kHumanAssemblyDir), train_person = "Human1",
               test_person = "Human2";
   double rate = 15.0, horizon = 0.5;
   int k_nn = 30;

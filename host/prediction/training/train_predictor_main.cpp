@@ -40,7 +40,7 @@ std::vector<HandTrajectory> select(const std::vector<HandTrajectory>& all,
 static int runMain(int argc, char** argv) {
   CLI::App app{"Train the encoder-decoder LSTM hand predictor (own BPTT with Eigen)",
                "hri-train-predictor"};
-  std::string data = config::dataPath(config::kHumanAssemblyDir);
+  std::string data = hri::config::dataPath(hri::config::kHumanAssemblyDir);
   std::string out_path = "lstm_hand_predictor.txt";
   std::string train_person = "Human1", val_person = "Human2", holdout_task;
   double rate = 15.0;
