@@ -2,6 +2,8 @@
 add_library(hri_prediction
   observation_history.cpp
   baseline_predictors.cpp
+  kalman_predictors.cpp
+  measurement_noise.cpp
   lstm_network.cpp
   lstm_predictor.cpp
   lstm_weights_file.cpp
@@ -9,7 +11,10 @@ add_library(hri_prediction
   covering_predictor.cpp
   predictor_evaluation.cpp
   predictor_factory.cpp)
-target_link_libraries(hri_prediction PUBLIC hri_host_includes Eigen3::Eigen PRIVATE hri_warnings)
+# zlib: the VR pick-and-place recordings are gzip-compressed csv (read in place, no unpacking).
+find_package(ZLIB REQUIRED)
+target_link_libraries(hri_prediction PUBLIC hri_host_includes Eigen3::Eigen
+                      PRIVATE hri_warnings ZLIB::ZLIB)
 
 # The trainer (own backpropagation through time) and its program.
 add_library(hri_prediction_training training/lstm_trainer.cpp training/synthetic_reaches.cpp)

@@ -2,6 +2,7 @@
 // The baselines the LSTM is measured against. All of them see the same raw observations and
 // filter them (ObservationHistory::fit or a Kalman filter with outlier gating) before predicting.
 #include "prediction/hand_predictor.hpp"
+#include "prediction/kalman_predictors.hpp"  // the Kalman baselines (ca, kcv, imm)
 #include "prediction/observation_history.hpp"
 #include "prediction/uncertainty_table.hpp"
 
@@ -81,41 +82,6 @@ class ReachBoundPredictor final : public FilteredPredictorBase {
   double base_;
   double cap_;
   double dt_ = kDefaultStepS;  // the dt of the latest predict(), for uncertaintyRadius()
-};
-
-// Constant-acceleration Kalman filter per axis (white-jerk process noise), with innovation
-// gating against the camera's jumps; re-initialised after kMaxRejections gated samples in a row.
-class ConstantAccelerationKalmanPredictor final : public HandPredictor {
- public:
-  struct Params {
-    // Tuned on the training person (Human1) over jerk_psd 0.001..20, sigma 0.005..0.08.
-    double jerk_psd = 0.02;           // m^2/s^5, white-jerk spectral density
-    double measurement_sigma = 0.02;  // m
-    double gate_sigma = 4.0;          // innovation gate
-    int max_rejections = 3;
-  };
-  ConstantAccelerationKalmanPredictor() : ConstantAccelerationKalmanPredictor(Params{}) {}
-  explicit ConstantAccelerationKalmanPredictor(const Params& params) : params_(params) {}
-  const char* name() const override { return "ca"; }
-  void reset() override;
-  void observe(double t, const Eigen::Vector3d& p, bool valid) override;
-  bool predict(double dt, int steps, Eigen::Vector3d* out) override;
-  double uncertaintyRadius(int k) const override { return uncertainty_.at(k); }
-  void setUncertainty(const UncertaintyTable& table) { uncertainty_ = table; }
-
- private:
-  void initialise(double t, const Eigen::Vector3d& p);
-
-  Params params_;
-  UncertaintyTable uncertainty_;
-  Eigen::Matrix3d x_ = Eigen::Matrix3d::Zero();  // columns: axes; rows: p, v, a
-  Eigen::Matrix3d P_ = Eigen::Matrix3d::Zero();  // shared covariance (same model on every axis)
-  double t_state_ = 0.0;                         // time of x_
-  double t_last_ = 0.0;                          // latest observe() time
-  double t_valid_ = 0.0;                         // latest valid observation
-  int updates_ = 0;
-  int rejections_ = 0;
-  bool initialised_ = false;
 };
 
 }  // namespace hri::prediction

@@ -6,6 +6,10 @@ namespace hri::prediction {
 
 namespace lstm {
 
+// The ring must hold the whole input window plus its fits at any input rate (no silent fallback).
+static_assert(ObservationHistory::kMinSpanS >= kWindow * kGridS + kGridFitHalfwidthS,
+              "the observation ring is shorter than the LSTM's input window");
+
 bool encodeHistory(const ObservationHistory& history, double scale_m, EncodedInput* out) {
   if (history.empty()) return false;
   const double t_ref = history.lastValidTime();
@@ -37,8 +41,8 @@ void decodeIncrements(const EncodedInput& in, const OutputSequence& y, double sc
 
 }  // namespace lstm
 
-LstmPredictor::LstmPredictor(const lstm::ModelFile& model)
-    : weights_(model.weights), scale_m_(model.scale_m) {
+LstmPredictor::LstmPredictor(const lstm::ModelFile& model, double cv_halfwidth_s)
+    : short_history_(cv_halfwidth_s), weights_(model.weights), scale_m_(model.scale_m) {
   const auto it = model.uncertainty_p95.find("lstm");
   if (it != model.uncertainty_p95.end()) {
     UncertaintyTable t;

@@ -34,7 +34,9 @@ void decodeIncrements(const EncodedInput& in, const OutputSequence& y, double sc
 class LstmPredictor final : public FilteredPredictorBase {
  public:
   // The model must outlive nothing: it is copied in (about 100 kB).
-  explicit LstmPredictor(const lstm::ModelFile& model);
+  // cv_halfwidth_s: the window of the short-history constant-velocity forecast.
+  explicit LstmPredictor(const lstm::ModelFile& model,
+                         double cv_halfwidth_s = ConstantVelocityPredictor::kFitHalfwidthS);
   const char* name() const override { return "lstm"; }
   void reset() override;
   void observe(double t, const Eigen::Vector3d& p, bool valid) override;

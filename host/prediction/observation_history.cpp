@@ -9,15 +9,30 @@ void ObservationHistory::reset() {
   count_ = 0;
   last_time_ = 0.0;
   has_time_ = false;
+  bin_count_ = 0;
 }
 
 bool ObservationHistory::observe(double t, const Eigen::Vector3d& p, bool valid) {
   if (!std::isfinite(t) || (has_time_ && t <= last_time_)) return false;
   last_time_ = t;
   has_time_ = true;
-  if (!valid) return true;
+  if (!valid) {
+    bin_count_ = 0;  // a lost detection closes the entry: samples either side stay apart
+    return true;
+  }
   if (!p.allFinite()) return false;
-  if (count_ > 0 && t - lastValidTime() > kMaxGapS) count_ = 0, head_ = 0;
+  if (count_ > 0 && t - lastValidTime() > kMaxGapS) count_ = 0, head_ = 0, bin_count_ = 0;
+  if (count_ > 0 && bin_count_ > 0 && t - bin_start_ < kBinS) {
+    // Running mean of the samples of this entry.
+    Sample& s = buffer_[(head_ + count_ - 1) % kCapacity];
+    ++bin_count_;
+    const double w = 1.0 / bin_count_;
+    s.t += w * (t - s.t);
+    s.p += w * (p - s.p);
+    return true;
+  }
+  bin_start_ = t;
+  bin_count_ = 1;
   if (count_ == kCapacity) {
     head_ = (head_ + 1) % kCapacity;
     --count_;

@@ -14,9 +14,19 @@ struct LineFit {
   int samples = 0;
 };
 
+// Front end for any sensor rate: samples closer than kBinS to the first sample of the latest
+// entry are averaged into that entry (position and time), so the ring holds at most
+// kInternalRateHz entries per second and always spans at least kCapacity / kInternalRateHz
+// (2.1 s), whatever the input rate (15 Hz cameras pass unchanged; 90-240 Hz tracking is
+// averaged down, which also lowers its noise). Before, 128 raw samples at more than ~134 Hz no
+// longer covered the LSTM's 1.2 s and it silently fell back to constant velocity.
 class ObservationHistory {
  public:
   static constexpr int kCapacity = 128;
+  static constexpr double kInternalRateHz = 60.0;
+  static constexpr double kBinS = 1.0 / kInternalRateHz;
+  // The span the ring is guaranteed to cover at any input rate.
+  static constexpr double kMinSpanS = (kCapacity - 1) * kBinS;
   // A gap longer than this without a valid sample breaks the history (old motion is unrelated).
   static constexpr double kMaxGapS = 0.5;
   // Samples farther than this from the line are dropped, worst first, at most kMaxDropped.
@@ -53,6 +63,8 @@ class ObservationHistory {
   int count_ = 0;
   double last_time_ = 0.0;
   bool has_time_ = false;
+  double bin_start_ = 0.0;  // time of the first raw sample averaged into the latest entry
+  int bin_count_ = 0;       // raw samples in the latest entry (0: no open entry)
 };
 
 }  // namespace hri::prediction

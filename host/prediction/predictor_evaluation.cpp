@@ -56,10 +56,12 @@ PredictorScores oracleScores(const std::vector<HandTrajectory>& data,
   for (const HandTrajectory& traj : data) {
     if (traj.t.empty()) continue;
     const double t0 = traj.t.front(), t_end = traj.t.back();
+    double last_scored = -1e300;
     for (size_t n = 0; n < traj.t.size(); ++n) {
       const double t = traj.t[n];
       // The instants evaluatePredictor scores (where the predictors answer).
       if (t - t0 < config.warmup_s || t + steps * config.dt > t_end + 1e-9) continue;
+      if (t - last_scored < config.score_spacing_s) continue;
       bool known = true;
       for (int k = 0; k < steps && known; ++k) {
         const double tk = t + (k + 1) * config.dt;
@@ -67,6 +69,7 @@ PredictorScores oracleScores(const std::vector<HandTrajectory>& data,
                 targetAt(traj, tk, oracle_halfwidth_s, &oracle[k]);
       }
       if (!known) continue;
+      last_scored = t;
       ++s.instants;
       double cum = 0.0;
       for (int k = 0; k < steps; ++k) {
@@ -93,10 +96,12 @@ PredictorScores evaluatePredictor(HandPredictor& predictor, const std::vector<Ha
     predictor.reset();
     if (traj.t.empty()) continue;
     const double t0 = traj.t.front(), t_end = traj.t.back();
+    double last_scored = -1e300;
     for (size_t n = 0; n < traj.t.size(); ++n) {
       const double t = traj.t[n];
       predictor.observe(t, traj.p[n], traj.valid[n] != 0);
       if (t - t0 < config.warmup_s || t + steps * config.dt > t_end + 1e-9) continue;
+      if (t - last_scored < config.score_spacing_s) continue;
       // Score only instants whose whole raw future is known.
       bool known = true;
       for (int k = 0; k < steps && known; ++k) {
@@ -104,6 +109,7 @@ PredictorScores evaluatePredictor(HandPredictor& predictor, const std::vector<Ha
             targetAt(traj, t + (k + 1) * config.dt, config.target_median_halfwidth_s, &truth[k]);
       }
       if (!known) continue;
+      last_scored = t;
       const auto start = std::chrono::steady_clock::now();
       const bool ok = predictor.predict(config.dt, steps, pred);
       time_us += std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - start)

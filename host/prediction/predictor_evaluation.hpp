@@ -17,6 +17,9 @@ struct EvaluationConfig {
   // per-axis median of the raw samples within this half-width (a diagnostic that separates
   // motion-prediction skill from unpredictable camera noise).
   double target_median_halfwidth_s = 0.0;
+  // Scored instants at least this far apart (0: every raw sample); predictors still observe
+  // every sample. Keeps 90 Hz recordings affordable.
+  double score_spacing_s = 0.0;
 };
 
 struct PredictorScores {

@@ -1,5 +1,6 @@
 #include "prediction/predictor_factory.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <limits>
@@ -11,6 +12,16 @@
 namespace hri::prediction {
 
 namespace {
+// Line-fit windows for a source (never shorter than about three samples).
+double cvHalfwidth(const PredictorOptions& o) {
+  return std::max(ConstantVelocityPredictor::kFitHalfwidthS * fitWindowScale(o.noise),
+                  2.5 * o.noise.median_step_s);
+}
+double zeroHalfwidth(const PredictorOptions& o) {
+  return std::max(ZeroVelocityPredictor::kFitHalfwidthS * fitWindowScale(o.noise),
+                  2.5 * o.noise.median_step_s);
+}
+
 template <class P>
 void applyUncertainty(P* p, const lstm::ModelFile* model) {
   if (model == nullptr) return;
@@ -20,10 +31,24 @@ void applyUncertainty(P* p, const lstm::ModelFile* model) {
   t.set(it->second.data(), static_cast<int>(it->second.size()));
   p->setUncertainty(t);
 }
+
+// The Kalman filters' noise for a source: its measured sigma, or the human-assembly tuning.
+KalmanNoise kalmanNoise(const PredictorOptions& o) {
+  KalmanNoise n;
+  if (o.noise.sigma_m > 0.0) n.measurement_sigma_m = o.noise.sigma_m;
+  return n;
+}
 }  // namespace
 
+double fitWindowScale(const SourceNoise& noise) {
+  if (!(noise.sigma_m > 0.0) || !(noise.median_step_s > 0.0)) return 1.0;
+  const double r = (noise.sigma_m * noise.sigma_m * noise.median_step_s) /
+                   (kReferenceSigmaM * kReferenceSigmaM * kReferenceStepS);
+  return std::clamp(std::pow(r, 0.2), 0.1, 1.0);
+}
+
 std::unique_ptr<HandPredictor> makePredictor(const std::string& name, const lstm::ModelFile* model,
-                                             std::string* error) {
+                                             std::string* error, const PredictorOptions& options) {
   // "<primary>+<secondary>": the primary's forecast, enlarged per step to cover the secondary's.
   const size_t plus = name.find('+');
   if (plus != std::string::npos) {
@@ -33,8 +58,8 @@ std::unique_ptr<HandPredictor> makePredictor(const std::string& name, const lstm
       return nullptr;
     }
     std::string sub_error;
-    auto primary = makePredictor(a, model, &sub_error);
-    auto secondary = primary ? makePredictor(b, model, &sub_error) : nullptr;
+    auto primary = makePredictor(a, model, &sub_error, options);
+    auto secondary = primary ? makePredictor(b, model, &sub_error, options) : nullptr;
     if (!secondary) {
       if (error) *error = "predictor '" + name + "': " + sub_error;
       return nullptr;
@@ -46,20 +71,30 @@ std::unique_ptr<HandPredictor> makePredictor(const std::string& name, const lstm
       if (error) *error = "predictor 'lstm' needs a weights file";
       return nullptr;
     }
-    return std::make_unique<LstmPredictor>(*model);
+    return std::make_unique<LstmPredictor>(*model, cvHalfwidth(options));
   }
   if (name == "zero") {
-    auto p = std::make_unique<ZeroVelocityPredictor>();
+    auto p = std::make_unique<ZeroVelocityPredictor>(zeroHalfwidth(options));
     applyUncertainty(p.get(), model);
     return p;
   }
   if (name == "cv") {
-    auto p = std::make_unique<ConstantVelocityPredictor>();
+    auto p = std::make_unique<ConstantVelocityPredictor>(cvHalfwidth(options));
     applyUncertainty(p.get(), model);
     return p;
   }
   if (name == "ca") {
-    auto p = std::make_unique<ConstantAccelerationKalmanPredictor>();
+    auto p = std::make_unique<ConstantAccelerationKalmanPredictor>(kalmanNoise(options));
+    applyUncertainty(p.get(), model);
+    return p;
+  }
+  if (name == "kcv" || name == "imm") {
+    static constexpr MotionModel kCv[] = {MotionModel::kConstantVelocity};
+    static constexpr MotionModel kImm[] = {MotionModel::kStationary, MotionModel::kConstantVelocity,
+                                           MotionModel::kConstantAcceleration};
+    auto p = name == "kcv"
+                 ? std::make_unique<KinematicKalmanPredictor>("kcv", kCv, 1, kalmanNoise(options))
+                 : std::make_unique<KinematicKalmanPredictor>("imm", kImm, 3, kalmanNoise(options));
     applyUncertainty(p.get(), model);
     return p;
   }
@@ -84,8 +119,9 @@ std::unique_ptr<HandPredictor> makePredictor(const std::string& name, const lstm
     return std::make_unique<ReachBoundPredictor>(kHumanReachSpeed, 0.05, cap);
   }
   if (error) {
-    *error = "unknown predictor '" + name +
-             "' (expected lstm, cv, ca, zero, reach, reach:<cap m> or <primary>+<secondary>)";
+    *error =
+        "unknown predictor '" + name +
+        "' (expected lstm, cv, ca, kcv, imm, zero, reach, reach:<cap m> or <primary>+<secondary>)";
   }
   return nullptr;
 }

@@ -92,8 +92,23 @@ bool loadReplay(const std::string& path, const Workspace& ws, std::vector<double
     }
     const bool finite = std::all_of(v.begin(), v.begin() + (csv ? 4 : 6),
                                     [](double d) { return std::isfinite(d); });
+    // A lost detection (t,nan,nan,nan) is a gap: the replayed hand is interpolated across it.
+    if (csv && std::isfinite(v[0]) && std::isnan(v[1]) && std::isnan(v[2]) && std::isnan(v[3])) {
+      continue;
+    }
     if (csv && !finite) {
       error = path + ": line " + std::to_string(lineno) + ": not a finite number";
+      return false;
+    }
+    if (csv && !t.empty() && v[0] <= t.back()) {
+      error = path + ": line " + std::to_string(lineno) + ": time " +
+              (v[0] == t.back() ? "repeated" : "goes backwards") + "; it must increase";
+      return false;
+    }
+    if (csv && std::max({std::abs(v[1]), std::abs(v[2]), std::abs(v[3])}) > 5.0) {
+      error = path + ": line " + std::to_string(lineno) +
+              ": a position more than 5 m from the origin: this looks like millimetres; "
+              "positions must be in metres";
       return false;
     }
     if (csv) {

@@ -315,17 +315,21 @@ double incrementScale(const std::vector<HandTrajectory>& data) {
   return n ? std::max(std::sqrt(ss / static_cast<double>(n)), 1e-4) : 0.01;
 }
 
-std::vector<TrainingSample> buildSamples(const std::vector<HandTrajectory>& data, double scale_m) {
+std::vector<TrainingSample> buildSamples(const std::vector<HandTrajectory>& data, double scale_m,
+                                         double spacing_s) {
   std::vector<TrainingSample> out;
   ObservationHistory history;
   lstm::EncodedInput in;
   for (const HandTrajectory& traj : data) {
     history.reset();
+    double last = -1e300;
     for (size_t n = 0; n < traj.t.size(); ++n) {
       history.observe(traj.t[n], traj.p[n], traj.valid[n] != 0);
       if (!traj.valid[n]) continue;
       if (traj.t[n] + kSteps * lstm::kGridS > traj.t.back() + 1e-9) break;
+      if (traj.t[n] - last < spacing_s) continue;
       if (!lstm::encodeHistory(history, scale_m, &in)) continue;
+      last = traj.t[n];
       TrainingSample s;
       s.x = in.x;
       bool ok = true;
@@ -336,6 +340,35 @@ std::vector<TrainingSample> buildSamples(const std::vector<HandTrajectory>& data
       }
       if (ok) out.push_back(s);
     }
+  }
+  return out;
+}
+
+std::vector<HandTrajectory> resampleToRate(const std::vector<HandTrajectory>& data, double rate_hz,
+                                           std::uint64_t seed) {
+  std::vector<HandTrajectory> out;
+  const double step = 1.0 / rate_hz;
+  std::uint64_t state = seed;
+  for (const HandTrajectory& traj : data) {
+    if (traj.t.size() < 2) continue;
+    const double native = (traj.t.back() - traj.t.front()) / static_cast<double>(traj.t.size() - 1);
+    const double phase = step * uniform01(&state);
+    if (native > 0.75 * step) continue;  // not faster than the target rate
+    HandTrajectory r{traj.name + "@" + std::to_string(static_cast<int>(rate_hz)) + "Hz",
+                     traj.person,
+                     traj.task,
+                     {},
+                     {},
+                     {}};
+    size_t i = 0;
+    for (double g = traj.t.front() + phase; g <= traj.t.back(); g += step) {
+      while (i + 1 < traj.t.size() && std::abs(traj.t[i + 1] - g) <= std::abs(traj.t[i] - g)) ++i;
+      if (!r.t.empty() && traj.t[i] <= r.t.back()) continue;  // a gap longer than the step
+      r.t.push_back(traj.t[i]);
+      r.p.push_back(traj.p[i]);
+      r.valid.push_back(traj.valid[i]);
+    }
+    if (r.t.size() >= 2) out.push_back(std::move(r));
   }
   return out;
 }

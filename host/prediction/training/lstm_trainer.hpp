@@ -21,7 +21,15 @@ struct TrainingSample {
 // Windows at every raw sample of every trajectory that has a full history and future. The
 // inputs come from lstm::encodeHistory over an ObservationHistory fed sample by sample, exactly
 // as the predictor sees them at run time.
-std::vector<TrainingSample> buildSamples(const std::vector<HandTrajectory>& data, double scale_m);
+// spacing_s > 0: windows at least that far apart in time (90 Hz recordings give near-duplicate
+// windows at every sample).
+std::vector<TrainingSample> buildSamples(const std::vector<HandTrajectory>& data, double scale_m,
+                                         double spacing_s = 0.0);
+// Rate augmentation: a copy of every trajectory recorded faster than rate_hz, resampled to
+// rate_hz by keeping the samples closest to a rate_hz grid with a random phase per trajectory
+// (seeded, so reproducible). Slower trajectories are left out (no made-up samples).
+std::vector<HandTrajectory> resampleToRate(const std::vector<HandTrajectory>& data, double rate_hz,
+                                           std::uint64_t seed);
 // RMS of one component of the filtered 0.1 s increment over the data (the normalisation scale).
 double incrementScale(const std::vector<HandTrajectory>& data);
 

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cstdint>
 #include <cstdio>
+#include <cstdlib>
 #include <map>
 #include <sstream>
 
@@ -84,6 +85,23 @@ int main(int argc, char** argv) {
                  "stored inflation radii: p95 on the held-out person ('real') or the per-step "
                  "maximum of that and the synthetic validation p95 ('max')")
       ->check(CLI::IsMember({"real", "max"}));
+  std::string vr_data, vr_val_persons = "p17,p19,p20,p21", augment_rates;
+  double vr_spacing = 0.2;
+  int ha_repeat = 1;
+  app.add_option("--vr-data", vr_data,
+                 "VR pick-and-place recordings (file or folder, header trial,t,x,y,z) added to "
+                 "training, split by person");
+  app.add_option("--vr-val-persons", vr_val_persons,
+                 "VR persons held out for validation (comma list), all others are trained on");
+  app.add_option("--vr-window-spacing-s", vr_spacing,
+                 "VR training windows at least this far apart (s; the 90 Hz windows overlap)")
+      ->check(CLI::Range(0.0, 10.0));
+  app.add_option("--augment-rates", augment_rates,
+                 "rate augmentation: comma list of Hz; every training trajectory recorded faster "
+                 "is added again resampled to each rate (e.g. 15,30)");
+  app.add_option("--ha-repeat", ha_repeat,
+                 "human-assembly training windows repeated this often (balances the VR windows)")
+      ->check(CLI::Range(1, 100));
   app.add_option("--out", out_path, "weights file to write");
   CLI11_PARSE(app, argc, argv);
 
@@ -112,6 +130,58 @@ int main(int argc, char** argv) {
                  "hri-train-predictor: --synthetic-seed and --synthetic-val-seed are equal\n");
     return 2;
   }
+  // VR pick-and-place: split by person; trained on with its own window spacing.
+  std::vector<HandTrajectory> vr_train, vr_val;
+  std::vector<std::string> vr_val_list;
+  {
+    std::stringstream ss(vr_val_persons);
+    std::string item;
+    while (std::getline(ss, item, ',')) {
+      if (!item.empty()) vr_val_list.push_back(item);
+    }
+  }
+  if (!vr_data.empty()) {
+    const TrajectoryLoadResult vr = loadVrPickPlace(vr_data);
+    if (!vr.ok) {
+      std::fprintf(stderr, "hri-train-predictor: %s\n", vr.error.c_str());
+      return 2;
+    }
+    for (const auto& t : vr.trajectories) {
+      const bool held =
+          std::find(vr_val_list.begin(), vr_val_list.end(), t.person) != vr_val_list.end();
+      (held ? vr_val : vr_train).push_back(t);
+    }
+    if (vr_train.empty() || vr_val.empty()) {
+      std::fprintf(stderr, "hri-train-predictor: the VR split by '%s' leaves no %s persons\n",
+                   vr_val_persons.c_str(), vr_train.empty() ? "training" : "validation");
+      return 2;
+    }
+  }
+  std::vector<double> rates;
+  {
+    std::stringstream ss(augment_rates);
+    std::string item;
+    while (std::getline(ss, item, ',')) {
+      char* end = nullptr;
+      const double r = std::strtod(item.c_str(), &end);
+      if (item.empty() || end != item.c_str() + item.size() || !(r >= 5.0 && r <= 240.0)) {
+        std::fprintf(stderr,
+                     "hri-train-predictor: --augment-rates: '%s' is not a rate in Hz "
+                     "(5-240)\n",
+                     item.c_str());
+        return 2;
+      }
+      rates.push_back(r);
+    }
+  }
+  std::vector<HandTrajectory> vr_augmented;
+  for (std::size_t i = 0; i < rates.size(); ++i) {
+    for (const auto* set : {&train, &vr_train}) {
+      for (auto& t : training::resampleToRate(*set, rates[i], cfg.seed * 1000 + i)) {
+        vr_augmented.push_back(std::move(t));
+      }
+    }
+  }
   const std::size_t real_train_count = train.size();
   if (syn.trajectories > 0) {
     for (auto& t : training::makeSyntheticReaches(syn)) train.push_back(std::move(t));
@@ -120,8 +190,26 @@ int main(int argc, char** argv) {
   syn_val.trajectories = synthetic_val;
   syn_val.seed = synthetic_val_seed;
   const auto synth_val = training::makeSyntheticReaches(syn_val);
-  const double scale = training::incrementScale(train);
-  const auto train_samples = training::buildSamples(train, scale);
+  std::vector<HandTrajectory> scale_set = train;
+  scale_set.insert(scale_set.end(), vr_train.begin(), vr_train.end());
+  const double scale = training::incrementScale(scale_set);
+  auto train_samples = training::buildSamples(train, scale);
+  const std::size_t ha_windows = train_samples.size();
+  for (int r = 1; r < ha_repeat; ++r) {
+    train_samples.insert(train_samples.end(), train_samples.begin(),
+                         train_samples.begin() + static_cast<long>(ha_windows));
+  }
+  {
+    auto vr_samples = training::buildSamples(vr_train, scale, vr_spacing);
+    auto aug_samples = training::buildSamples(vr_augmented, scale, vr_spacing);
+    std::printf(
+        "windows: human-assembly %zu x %d, VR %zu, rate-augmented %zu (%zu trajectories "
+        "at %s Hz)\n",
+        ha_windows, ha_repeat, vr_samples.size(), aug_samples.size(), vr_augmented.size(),
+        augment_rates.empty() ? "no other" : augment_rates.c_str());
+    train_samples.insert(train_samples.end(), vr_samples.begin(), vr_samples.end());
+    train_samples.insert(train_samples.end(), aug_samples.begin(), aug_samples.end());
+  }
   const auto dev_samples = training::buildSamples(dev, scale);
   const auto val_samples = training::buildSamples(val, scale);
   std::printf("scale %.5f m, %zu train / %zu dev / %zu val windows, %d parameters\n", scale,
@@ -143,7 +231,16 @@ int main(int argc, char** argv) {
   model.meta["command"] = cmd.str();
   model.meta["data"] =
       "human-assembly wrists (tests/data/human-assembly), both wrists" +
+      std::string(vr_data.empty() ? "" : " + VR pick-and-place right hand (vr_data)") +
       std::string(syn.trajectories > 0 ? " + synthetic minimum-jerk reaches (see synthetic)" : "");
+  if (!vr_data.empty()) {
+    model.meta["vr_data"] = "data/vr-pick-place (ischtz/jov2023-vr-objects, MIT), " +
+                            std::to_string(vr_train.size()) + " trials trained, " +
+                            std::to_string(vr_val.size()) + " held out (persons " + vr_val_persons +
+                            "), windows every " + std::to_string(vr_spacing) + " s";
+  }
+  model.meta["augment_rates_hz"] = augment_rates.empty() ? "none" : augment_rates;
+  model.meta["ha_repeat"] = std::to_string(ha_repeat);
   if (syn.trajectories > 0) {
     char buf[256];
     std::snprintf(buf, sizeof buf,
@@ -215,6 +312,20 @@ int main(int argc, char** argv) {
   };
   if (!dev.empty()) evalSet(dev, "dev", 0);
   evalSet(val, "val", 1);
+  if (!vr_val.empty()) {  // reported and stored as metadata; the radii stay human-assembly's
+    EvaluationConfig vc = ec;
+    vc.score_spacing_s = 0.05;
+    for (const char* name : {"lstm", "cv", "zero"}) {
+      std::string err;
+      auto p = makePredictor(name, &model, &err);
+      const PredictorScores s = evaluatePredictor(*p, vr_val, vc);
+      std::printf("vr  %-5s ADE@0.5 %.1f mm  FDE@0.5 %.1f mm  p95@0.5 %.1f mm (%zu instants)\n",
+                  name, s.ade[4] * 1e3, s.fde[4] * 1e3, s.p95[4] * 1e3, s.instants);
+      char buf[64];
+      std::snprintf(buf, sizeof buf, "%.2f", s.ade[4] * 1e3);
+      model.meta[std::string("vr_val_ade_0.5s_mm.") + name] = buf;
+    }
+  }
   if (!synth_val.empty()) evalSet(synth_val, "syn", 2);
   std::string err;
   if (!lstm::saveModelFile(out_path, model, &err)) {

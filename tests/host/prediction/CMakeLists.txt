@@ -1,4 +1,5 @@
 hri_add_test(prediction_filters_test SOURCES observation_history_test.cpp baseline_predictors_test.cpp
+             kalman_predictors_test.cpp
              LIBS hri_prediction LABELS unit)
 hri_add_test(prediction_data_test SOURCES trajectory_test.cpp predictor_evaluation_test.cpp
              LIBS hri_prediction LABELS unit)

@@ -62,5 +62,26 @@ TEST(ReplayScenario, MalformedLinesAreNamed) {
   EXPECT_NE(error.find("line 2: expected at least 6 numbers"), std::string::npos) << error;
 }
 
+// csv replays (t,x,y,z): time must increase, nan rows are gaps, millimetres are refused.
+TEST(ReplayScenario, CsvTimeOrderGapsAndUnitsAreChecked) {
+  const std::string dir = std::string(HRI_BINARY_DIR) + "/";
+  std::string error;
+  std::ofstream(dir + "back.csv") << "t,x,y,z\n0.0,0.5,0,0.3\n0.1,0.5,0,0.3\n0.05,0.5,0,0.3\n";
+  EXPECT_EQ(makeScenario("replay:" + dir + "back.csv", Workspace{}, {}, error), nullptr);
+  EXPECT_NE(error.find("line 4: time goes backwards"), std::string::npos) << error;
+  std::ofstream(dir + "repeat.csv") << "t,x,y,z\n0.0,0.5,0,0.3\n0.0,0.5,0,0.3\n";
+  EXPECT_EQ(makeScenario("replay:" + dir + "repeat.csv", Workspace{}, {}, error), nullptr);
+  EXPECT_NE(error.find("line 3: time repeated"), std::string::npos) << error;
+  std::ofstream(dir + "mm.csv") << "t,x,y,z\n0.0,500,0,300\n0.1,510,0,300\n";
+  EXPECT_EQ(makeScenario("replay:" + dir + "mm.csv", Workspace{}, {}, error), nullptr);
+  EXPECT_NE(error.find("millimetres"), std::string::npos) << error;
+  std::ofstream(dir + "gap.csv") << "t,x,y,z\n0.0,0.5,0,0.3\n0.1,nan,nan,nan\n0.2,0.7,0,0.3\n";
+  const auto hand = makeScenario("replay:" + dir + "gap.csv", Workspace{}, {}, error);
+  ASSERT_NE(hand, nullptr) << error;
+  Eigen::Vector3d p;
+  ASSERT_TRUE(hand->position(0.1, p));
+  EXPECT_NEAR(p.x(), 0.6, 1e-12);  // bridged across the lost row
+}
+
 }  // namespace
 }  // namespace hri::sim
