@@ -203,6 +203,7 @@ int runPredictEval(int argc, char** argv) {
     } else if (fixed_sigma_m > 0.0) {
       options.noise = d.noise;
       options.noise.sigma_m = fixed_sigma_m;
+      options.noise.rms_m = 0.0;  // the set sigma for the Kalman filters too
     }
     std::printf(
         "== %s (%s; %zu trajectories, %zu samples, median step %.1f ms, noise %.2f mm %s)\n",
@@ -274,6 +275,7 @@ int runPredictEval(int argc, char** argv) {
                         {"step_s", dt},
                         {"target", target},
                         {"noise_sigma_mm", options.noise.sigma_m * 1e3},
+                        {"noise_rms_mm", options.noise.rms_m * 1e3},
                         {"median_step_ms", d.noise.median_step_s * 1e3},
                         {"weights", have_model ? weights : ""}};
     set_json["rate_hz"] = d.format == "human-assembly" ? nlohmann::ordered_json(rate)

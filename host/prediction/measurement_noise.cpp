@@ -29,6 +29,9 @@ SourceNoise estimateMeasurementNoise(const std::vector<HandTrajectory>& data) {
     }
   }
   SourceNoise n;
+  double ss = 0.0;
+  for (double r : abs_res) ss += r * r;
+  n.rms_m = abs_res.empty() ? 0.0 : std::sqrt(ss / static_cast<double>(abs_res.size()));
   n.residuals = abs_res.size() / 3;
   n.median_step_s = median(&steps);
   n.sigma_m = 1.4826 * median(&abs_res);  // MAD of a zero-mean Gaussian -> sigma

@@ -9,7 +9,10 @@
 namespace hri::prediction {
 
 struct SourceNoise {
-  double sigma_m = 0.0;        // per-axis measurement noise (m); 0 when it could not be estimated
+  double sigma_m = 0.0;  // per-axis measurement noise (m), robust; 0 when it could not be estimated
+  // Per-axis RMS of the same residuals, jumps included: the Gaussian noise a Kalman filter has to
+  // assume to ride through a camera's single-frame jumps (about sigma_m for clean tracking).
+  double rms_m = 0.0;
   double median_step_s = 0.0;  // median sampling step (s)
   std::size_t residuals = 0;   // samples that entered the estimate
 };

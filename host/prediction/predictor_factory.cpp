@@ -32,10 +32,16 @@ void applyUncertainty(P* p, const lstm::ModelFile* model) {
   p->setUncertainty(t);
 }
 
-// The Kalman filters' noise for a source: its measured sigma, or the human-assembly tuning.
+// The Kalman filters' noise for a source: the RMS of its residuals (jumps included: a Gaussian
+// filter set to the robust sigma gates real motion and lets jumps through), or the robust sigma
+// when only that is known (--noise <mm>), or the human-assembly tuning.
 KalmanNoise kalmanNoise(const PredictorOptions& o) {
   KalmanNoise n;
-  if (o.noise.sigma_m > 0.0) n.measurement_sigma_m = o.noise.sigma_m;
+  if (o.noise.rms_m > 0.0) {
+    n.measurement_sigma_m = o.noise.rms_m;
+  } else if (o.noise.sigma_m > 0.0) {
+    n.measurement_sigma_m = o.noise.sigma_m;
+  }
   return n;
 }
 }  // namespace

@@ -25,7 +25,7 @@ struct PredictorOptions {
 // (sigma^2 * step)^(1/5) (noise of the slope ~ sigma^2 / (N T^2), bias ~ T).
 double fitWindowScale(const SourceNoise& noise);
 // The per-axis noise human-assembly (15 Hz assumed) gives estimateMeasurementNoise (m, s).
-inline constexpr double kReferenceSigmaM = 0.0031;
+inline constexpr double kReferenceSigmaM = 0.00163;
 inline constexpr double kReferenceStepS = 1.0 / 15.0;
 
 // Names: zero, cv, ca, kcv (Kalman constant velocity), imm (stationary + cv + ca), lstm, reach,

@@ -32,11 +32,23 @@ struct Instant {
   int recording = 0;                           // Task/Human/trial, for leave-one-out
 };
 
-std::vector<Instant> collect(const std::vector<HandTrajectory>& data, const std::string& person,
-                             int steps) {
+bool inList(const std::string& csv, const std::string& name) {
+  size_t start = 0;
+  while (start <= csv.size()) {
+    const size_t end = std::min(csv.find(',', start), csv.size());
+    if (csv.compare(start, end - start, name) == 0) return true;
+    start = end + 1;
+  }
+  return false;
+}
+
+// persons: comma list. spacing_s: instants at least this far apart (90 Hz data).
+std::vector<Instant> collect(const std::vector<HandTrajectory>& data, const std::string& persons,
+                             int steps, double spacing_s) {
   std::vector<Instant> out;
   for (const HandTrajectory& tr : data) {
-    if (tr.person != person || tr.t.empty()) continue;
+    if (!inList(persons, tr.person) || tr.t.empty()) continue;
+    double last = -1e300;
     const std::string rec = tr.name.substr(0, tr.name.rfind('/'));
     const int rec_id = static_cast<int>(std::hash<std::string>{}(rec)&0x7fffffff);
     ObservationHistory h;
@@ -46,6 +58,7 @@ std::vector<Instant> collect(const std::vector<HandTrajectory>& data, const std:
       h.observe(t, tr.p[n], tr.valid[n] != 0);
       // The instants predict-eval scores: 1.2 s of history, the whole future known.
       if (t - tr.t.front() < 1.2 || t + steps * kGridS > tr.t.back() + 1e-9) continue;
+      if (t - last < spacing_s) continue;
       LineFit now;
       if (!h.fit(h.lastValidTime(), 0.2, &now)) continue;
       Instant in;
@@ -63,6 +76,7 @@ std::vector<Instant> collect(const std::vector<HandTrajectory>& data, const std:
         in.f.col(j - 1) = f.position - now.position;
       }
       if (!ok) continue;
+      last = t;
       in.f.col(kPast) = now.velocity * kGridS;
       in.f.col(kPast + 1) = (tr.valid[n] ? Eigen::Vector3d(tr.p[n]) : now.position) - now.position;
       out.push_back(in);
@@ -134,24 +148,32 @@ int main(int argc, char** argv) {
   double rate = 15.0, horizon = 0.5;
   int k_nn = 30;
   size_t stride = 4;
-  cli.add_option("--data", data, "human-assembly folder");
+  std::string format = "auto";
+  double spacing = 0.0;
+  cli.add_option("--data", data,
+                 "recordings: human-assembly folder, csv, or vr-pick-place file/folder");
+  cli.add_option("--format", format, "auto, human-assembly, csv or vr-pick-place");
+  cli.add_option("--spacing-s", spacing,
+                 "instants at least this far apart (s; 0: every sample; 90 Hz VR data needs "
+                 "e.g. 0.2 for the brute-force kNN)")
+      ->check(CLI::Range(0.0, 10.0));
   cli.add_option("--rate", rate, "assumed sampling rate (Hz)")->check(CLI::Range(1.0, 240.0));
   cli.add_option("--horizon-s", horizon, "horizon (multiple of 0.1 s)")
       ->check(CLI::Range(0.1, 2.0));
-  cli.add_option("--train-person", train_person);
-  cli.add_option("--test-person", test_person);
+  cli.add_option("--train-person", train_person, "person(s) to fit on (comma list)");
+  cli.add_option("--test-person", test_person, "held-out person(s) to score (comma list)");
   cli.add_option("--knn", k_nn, "neighbours")->check(CLI::Range(1, 500));
   cli.add_option("--knn-stride", stride, "score every Nth instant with kNN (brute force)")
       ->check(CLI::Range(1, 100));
   CLI11_PARSE(cli, argc, argv);
   const int steps = static_cast<int>(horizon / kGridS + 0.5);
-  const auto loaded = loadHumanAssembly(data, rate);
+  const auto loaded = loadTrajectories(data, format, rate);
   if (!loaded.ok) {
     std::fprintf(stderr, "hri-predictability-bound: %s\n", loaded.error.c_str());
     return 2;
   }
-  const auto train = collect(loaded.trajectories, train_person, steps);
-  const auto test = collect(loaded.trajectories, test_person, steps);
+  const auto train = collect(loaded.trajectories, train_person, steps, spacing);
+  const auto test = collect(loaded.trajectories, test_person, steps, spacing);
   if (train.size() < static_cast<size_t>(k_nn) || test.size() < static_cast<size_t>(k_nn)) {
     std::fprintf(stderr, "hri-predictability-bound: too few instants (%zu %s, %zu %s)\n",
                  train.size(), train_person.c_str(), test.size(), test_person.c_str());
@@ -159,12 +181,21 @@ int main(int argc, char** argv) {
   }
   auto zero = [&](size_t, Eigen::Matrix<double, 3, Eigen::Dynamic>* p) { p->setZero(); };
   const double z_all = ade(test, steps, 1, zero), z_knn = ade(test, steps, stride, zero);
-  std::printf("ADE at %.1f s on %s (%zu instants, assumed %.0f Hz), mm; gain = 1 - ADE/zero\n",
-              horizon, test_person.c_str(), test.size(), rate);
+  std::printf(
+      "ADE at %.1f s on %s (%zu instants; human-assembly at an assumed %.0f Hz), mm; "
+      "gain = 1 - ADE/zero\n",
+      horizon, test_person.c_str(), test.size(), rate);
   std::printf("%-44s %8s %8s %7s\n", "estimator", "ADE", "zero", "gain");
   auto row = [](const std::string& name, double a, double z) {
     std::printf("%-44s %8.2f %8.2f %6.1f%%\n", name.c_str(), 1e3 * a, 1e3 * z, 100 * (1 - a / z));
   };
+  // Constant velocity from the same filter (the line fit's velocity), a classical reference.
+  row("constant velocity (filtered, 0.2 s fit)",
+      ade(test, steps, 1,
+          [&](size_t i, Eigen::Matrix<double, 3, Eigen::Dynamic>* p) {
+            for (int k = 0; k < steps; ++k) p->col(k) = (k + 1) * test[i].f.col(kPast);
+          }),
+      z_all);
   for (int pass = 0; pass < 2; ++pass) {
     const auto& fit_on = pass == 0 ? train : test;
     const LinearMap w = fitLinear(fit_on, steps);

@@ -3,6 +3,7 @@
 // training metadata and the validated per-step p95 errors (the planner's inflation radii).
 #include <CLI/CLI.hpp>
 #include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
@@ -190,18 +191,18 @@ int main(int argc, char** argv) {
   syn_val.trajectories = synthetic_val;
   syn_val.seed = synthetic_val_seed;
   const auto synth_val = training::makeSyntheticReaches(syn_val);
-  std::vector<HandTrajectory> scale_set = train;
-  scale_set.insert(scale_set.end(), vr_train.begin(), vr_train.end());
-  const double scale = training::incrementScale(scale_set);
-  auto train_samples = training::buildSamples(train, scale);
+  // Without VR data the scale comes from the human-assembly windows exactly as before; with it,
+  // from all training windows (built once at scale 1 and divided, to save a pass over 2M samples).
+  const double scale_ha = training::incrementScale(train);
+  auto train_samples = training::buildSamples(train, vr_data.empty() ? scale_ha : 1.0);
   const std::size_t ha_windows = train_samples.size();
   for (int r = 1; r < ha_repeat; ++r) {
     train_samples.insert(train_samples.end(), train_samples.begin(),
                          train_samples.begin() + static_cast<long>(ha_windows));
   }
   {
-    auto vr_samples = training::buildSamples(vr_train, scale, vr_spacing);
-    auto aug_samples = training::buildSamples(vr_augmented, scale, vr_spacing);
+    auto vr_samples = training::buildSamples(vr_train, 1.0, vr_spacing);
+    auto aug_samples = training::buildSamples(vr_augmented, 1.0, vr_spacing);
     std::printf(
         "windows: human-assembly %zu x %d, VR %zu, rate-augmented %zu (%zu trajectories "
         "at %s Hz)\n",
@@ -209,6 +210,17 @@ int main(int argc, char** argv) {
         augment_rates.empty() ? "no other" : augment_rates.c_str());
     train_samples.insert(train_samples.end(), vr_samples.begin(), vr_samples.end());
     train_samples.insert(train_samples.end(), aug_samples.begin(), aug_samples.end());
+  }
+  double scale = scale_ha;
+  if (!vr_data.empty()) {
+    double ss = 0.0;
+    for (const auto& w : train_samples) ss += w.x.squaredNorm();
+    scale = std::max(
+        std::sqrt(ss / (static_cast<double>(train_samples.size()) * 3 * lstm::kWindow)), 1e-4);
+    for (auto& w : train_samples) {
+      w.x /= scale;
+      w.target /= scale;
+    }
   }
   const auto dev_samples = training::buildSamples(dev, scale);
   const auto val_samples = training::buildSamples(val, scale);

@@ -18,7 +18,15 @@ if(TARGET hri)
            COMMAND hri predict-eval --data ${PROJECT_SOURCE_DIR}/tests/data/prediction/right_wrist_human2_task1.csv
                    --format csv --horizon-s 1.0 --report ${CMAKE_CURRENT_BINARY_DIR}/predict_eval.json)
   set_tests_properties(hri_predict_eval_csv PROPERTIES LABELS unit
-                       PASS_REGULAR_EXPRESSION "lstm +[0-9.]+.*cv +[0-9.]+.*ca +[0-9.]+.*zero +[0-9.]+")
+                       PASS_REGULAR_EXPRESSION "zero +[0-9.]+.*cv +[0-9.]+.*ca +[0-9.]+.*kcv +[0-9.]+.*imm +[0-9.]+.*lstm +[0-9.]+.*lstm\\+cv +[0-9.]+")
+  # Two data sets of different formats and rates (15 Hz csv, the held-out 90 Hz VR trial): one
+  # table each and the leave-one-data-set-out summary.
+  add_test(NAME hri_predict_eval_two_sets
+           COMMAND hri predict-eval --data ${PROJECT_SOURCE_DIR}/tests/data/prediction/right_wrist_human2_task1.csv
+                   --data ${PROJECT_SOURCE_DIR}/tests/data/vr-pick-place --predictor zero,imm,lstm+cv
+                   --report ${CMAKE_CURRENT_BINARY_DIR}/predict_eval_two.json)
+  set_tests_properties(hri_predict_eval_two_sets PROPERTIES LABELS unit
+                       PASS_REGULAR_EXPRESSION "vr-pick-place; 1 trajectories.*imm +[0-9.]+.*leave-one-data-set-out")
   add_test(NAME hri_predict_eval_bad_horizon
            COMMAND hri predict-eval --data ${PROJECT_SOURCE_DIR}/tests/data/prediction/right_wrist_human2_task1.csv
                    --format csv --horizon-s 0.25)

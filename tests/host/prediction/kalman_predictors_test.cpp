@@ -98,15 +98,16 @@ TEST(MeasurementNoise, RecoversTheSigmaOfWhiteNoiseOnMotion) {
   tr.p[100].x() += 0.1;  // a single jump does not move a median-based estimate
   const SourceNoise n = estimateMeasurementNoise({tr});
   EXPECT_NEAR(n.sigma_m, 0.0015, 0.0002);
+  EXPECT_GT(n.rms_m, n.sigma_m);  // the jump counts in the RMS
   EXPECT_NEAR(n.median_step_s, 1 / 90.0, 0.003);
   EXPECT_EQ(estimateMeasurementNoise({}).sigma_m, 0.0);
 }
 
 TEST(PredictorFactory, SetsTheFiltersFromTheSourceNoise) {
-  SourceNoise reference{kReferenceSigmaM, kReferenceStepS, 1};
+  SourceNoise reference{kReferenceSigmaM, 0.0, kReferenceStepS, 1};
   EXPECT_NEAR(fitWindowScale(reference), 1.0, 1e-12);
   EXPECT_NEAR(fitWindowScale(SourceNoise{}), 1.0, 1e-12);  // unknown: the tuned windows
-  SourceNoise clean{0.0003, 1 / 90.0, 1};
+  SourceNoise clean{0.0003, 0.0, 1 / 90.0, 1};
   EXPECT_LT(fitWindowScale(clean), 0.5);  // clean fast tracking: a much shorter window
   PredictorOptions o;
   o.noise = clean;

@@ -62,8 +62,12 @@ TEST(LstmPredictor, IsDeterministicAndAllocationFree) {
   ZeroVelocityPredictor zero;
   ConstantAccelerationKalmanPredictor ca;
   ReachBoundPredictor reach;
-  std::vector<HandPredictor*> all{&a, &b, &cv, &zero, &ca, &reach};
-  Eigen::Vector3d out[6][10];
+  std::string err;
+  auto imm = makePredictor("imm", &m, &err), kcv = makePredictor("kcv", &m, &err);
+  auto cover = makePredictor("lstm+imm", &m, &err);
+  std::vector<HandPredictor*> all{&a,     &b,        &cv,       &zero,      &ca,
+                                  &reach, imm.get(), kcv.get(), cover.get()};
+  Eigen::Vector3d out[9][10];
   {
     hri::test::ScopedAllocationCounter counter;
     for (int i = 0; i <= 30; ++i) {
@@ -85,6 +89,28 @@ TEST(LstmPredictor, IsDeterministicAndAllocationFree) {
   // Longer than the trained horizon plus the staleness margin is refused.
   Eigen::Vector3d longer[kMaxPredictionSteps];
   EXPECT_FALSE(a.predict(0.1, kMaxPredictionSteps, longer));
+}
+
+// No silent fallback at high rates: at 240 Hz (and 10 Hz) the network itself forecasts once the
+// history spans its 1 s window, and its forecast of the same motion agrees across rates.
+TEST(LstmPredictor, RunsTheNetworkAtAnyInputRate) {
+  const lstm::ModelFile model = shippedModel();
+  auto at = [](double t) { return Eigen::Vector3d(0.2 + 0.1 * std::sin(2 * t), 0.05 * t, 0.8); };
+  Eigen::Vector3d ref[5];
+  bool have_ref = false;
+  for (const double rate : {240.0, 120.0, 90.0, 30.0, 10.0}) {
+    LstmPredictor p(model);
+    const int n = static_cast<int>(2.0 * rate);
+    for (int i = 0; i <= n; ++i) p.observe(i / rate, at(i / rate), true);
+    Eigen::Vector3d out[5];
+    ASSERT_TRUE(p.predict(0.1, 5, out)) << rate << " Hz";
+    EXPECT_FALSE(p.usedFallback()) << rate << " Hz";
+    if (!have_ref) {
+      for (int k = 0; k < 5; ++k) ref[k] = out[k];
+      have_ref = true;
+    }
+    for (int k = 0; k < 5; ++k) EXPECT_LT((out[k] - ref[k]).norm(), 0.01) << rate << " Hz";
+  }
 }
 
 TEST(LstmPredictor, ForecastsWithConstantVelocityUntilItHasOneSecondOfHistory) {

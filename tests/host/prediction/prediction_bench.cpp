@@ -1,8 +1,11 @@
-// One predict() of each predictor after a realistic history (15 Hz wrist samples).
+// One predict() of each predictor after a realistic history (15 Hz wrist samples; the *240Hz
+// variants feed 240 Hz tracking, i.e. full 60 Hz-averaged rings), and one observe()+predict()
+// cycle of the Kalman filters, whose work is in observe().
 #include <benchmark/benchmark.h>
 
 #include <cmath>
 #include <cstdio>
+#include <memory>
 
 #include "prediction/baseline_predictors.hpp"
 #include "prediction/lstm_predictor.hpp"
@@ -18,8 +21,19 @@ void feed(HandPredictor& p) {
   }
 }
 
-void run(benchmark::State& state, HandPredictor& p) {
-  feed(p);
+void feed240(HandPredictor& p) {
+  for (int i = 0; i <= 480; ++i) {
+    const double t = i / 240.0;
+    p.observe(t, Eigen::Vector3d(0.2 + 0.1 * std::sin(2 * t), 0.05 * std::cos(t), 0.8), true);
+  }
+}
+
+void run(benchmark::State& state, HandPredictor& p, bool fast = false) {
+  if (fast) {
+    feed240(p);
+  } else {
+    feed(p);
+  }
   Eigen::Vector3d out[10];
   for (auto _ : state) {
     benchmark::DoNotOptimize(p.predict(0.1, 10, out));
@@ -59,10 +73,50 @@ void BM_KalmanPredict(benchmark::State& state) {
   ConstantAccelerationKalmanPredictor p;
   run(state, p);
 }
+std::unique_ptr<HandPredictor> named(benchmark::State& state, const char* name) {
+  static lstm::ModelFile m;
+  static const auto r =
+      lstm::loadModelFile(std::string(HRI_SOURCE_DIR) + "/" + kShippedWeightsRelativePath, &m);
+  std::string error;
+  auto p = r.ok ? makePredictor(name, &m, &error) : nullptr;
+  if (!p) state.SkipWithError(r.ok ? error.c_str() : r.error.c_str());
+  return p;
+}
+void BM_ImmPredict(benchmark::State& state) {
+  if (auto p = named(state, "imm")) run(state, *p);
+}
+void BM_LstmCoveredByImmPredict(benchmark::State& state) {
+  if (auto p = named(state, "lstm+imm")) run(state, *p);
+}
+void BM_LstmPredict240Hz(benchmark::State& state) {
+  if (auto p = named(state, "lstm")) run(state, *p, true);
+}
+void BM_LstmCoveredByCvPredict240Hz(benchmark::State& state) {
+  if (auto p = named(state, "lstm+cv")) run(state, *p, true);
+}
+// One camera frame of the IMM: the update (three filters, mixing) and the forecast.
+void BM_ImmObserveAndPredict(benchmark::State& state) {
+  auto p = named(state, "imm");
+  if (!p) return;
+  feed(*p);
+  Eigen::Vector3d out[10];
+  double t = 3.0;
+  for (auto _ : state) {
+    t += 1.0 / 90.0;
+    p->observe(t, Eigen::Vector3d(0.2 + 0.1 * std::sin(2 * t), 0.05 * std::cos(t), 0.8), true);
+    benchmark::DoNotOptimize(p->predict(0.1, 10, out));
+    benchmark::DoNotOptimize(out[9]);
+  }
+}
 BENCHMARK(BM_LstmPredict)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_LstmCoveredByCvPredict)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_ConstantVelocityPredict)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_KalmanPredict)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_ImmPredict)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_ImmObserveAndPredict)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_LstmCoveredByImmPredict)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_LstmPredict240Hz)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_LstmCoveredByCvPredict240Hz)->Unit(benchmark::kMicrosecond);
 }  // namespace
 
 BENCHMARK_MAIN();
