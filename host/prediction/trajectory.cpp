@@ -87,7 +87,7 @@ std::string checkUnits(const HandTrajectory& traj, const std::string& where) {
   char buf[320];
   if (far > kMaxPositionM) {
     std::snprintf(buf, sizeof buf,
-                  "%s: %s: a position is %.4g m from the origin (more than %g m): this looks like "
+                  "%s: %s: a coordinate reaches %.4g m (more than %g m): this looks like "
                   "millimetres; positions must be in metres",
                   where.c_str(), traj.name.c_str(), far, kMaxPositionM);
     return buf;
