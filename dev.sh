@@ -12,7 +12,7 @@ cd "$(dirname "$0")"
 PACKAGES=(
   build-essential cmake ninja-build pkg-config git
   libeigen3-dev libgtest-dev libgmock-dev libbenchmark-dev
-  libcli11-dev nlohmann-json3-dev libyaml-cpp-dev libtomlplusplus-dev
+  libcli11-dev nlohmann-json3-dev libyaml-cpp-dev libtomlplusplus-dev zlib1g-dev
   libccd-dev liburdfdom-dev libtinyxml2-dev
   libopencv-dev libopencv-contrib-dev libopenni2-dev
   clang libclang-rt-14-dev clang-format
