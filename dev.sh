@@ -31,6 +31,7 @@ host  libcli11-dev
 host  nlohmann-json3-dev
 host  libyaml-cpp-dev
 host  libtomlplusplus-dev
+host  zlib1g-dev
 host  libccd-dev
 host  liburdfdom-dev
 host  libtinyxml2-dev

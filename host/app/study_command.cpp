@@ -242,7 +242,7 @@ int runStudy(int argc, char** argv) {
       ->add_option("--scenario", serve_settings.trial.scenario, "the hand of a simulated trial")
       ->capture_default_str();
   serve_cmd->add_option("--trial-duration", serve_settings.trial.duration_s, "seconds per trial")
-      ->check(CLI::Range(0.5, 3600.0))
+      ->check(hri::cli::inRange(0.5, 3600.0))
       ->capture_default_str();
   serve_cmd->add_option("--trial-seed", serve_settings.trial_seed, "seed of simulated trials")
       ->capture_default_str();

@@ -161,7 +161,7 @@ TEST(BadInput, NanIsRefusedByEveryNumericFlag) {
 TEST(BadInput, NonsenseFilesAreRefusedNamingFileLineOrKey) {
   for (const BadCase& c : std::vector<BadCase>{
            {kHri, "sim --duration 1 --scenario replay:" + corpus("replay-repeated-time.csv"),
-            "replay-repeated-time.csv: line 4: time 0.100000 s is not after"},
+            "replay-repeated-time.csv: line 4: time repeated"},
            {kHri, "sim --duration 1 --scenario replay:" + corpus("replay-decreasing-time.csv"),
             "replay-decreasing-time.csv: line 4"},
            {kHri, "perceive --tum /nonexistent --calib " + corpus("calibration-tiny-focal.yml"),
