@@ -19,6 +19,9 @@ PACKAGES=(
   g++-aarch64-linux-gnu g++-arm-linux-gnueabihf gcc-arm-none-eabi libstdc++-arm-none-eabi-newlib
   qemu-user qemu-system-arm
   qemu-system-x86 linux-image-amd64 busybox-static can-utils cpio
+  # figures (hri sim --plot, experiment1, campaign, sweep: host/plot/hri_plot.py) and the
+  # single-node Slurm cluster of the slurm_sweep_test (slurmctld + slurmd + munged, as root)
+  python3-matplotlib slurm-wlm munge
 )
 
 as_root() { if [ "$(id -u)" -eq 0 ]; then "$@"; else sudo "$@"; fi; }

@@ -10,6 +10,9 @@ add_executable(hri
   sim_command.cpp
   experiment1_command.cpp
   campaign_command.cpp
+  campaign_execution.cpp
+  campaign_figures.cpp
+  sweep_command.cpp
   robot_command.cpp
   can_budget_command.cpp
   perceive_command.cpp
@@ -17,7 +20,8 @@ add_executable(hri
   predict_eval_command.cpp
   run_command.cpp)
 target_link_libraries(hri PRIVATE hri_host_includes hri_qp hri_sim hri_robot hri_protocol
-                                  hri_perception hri_prediction hri_link CLI11::CLI11
+                                  hri_perception hri_prediction hri_link hri_campaign hri_plot
+                                  CLI11::CLI11
                                   nlohmann_json::nlohmann_json Threads::Threads hri_warnings)
 # predict-eval and sim default to the weights shipped in the source tree.
 target_compile_definitions(hri PRIVATE HRI_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -5,10 +5,12 @@
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <vector>
 
 #include "app/cli_parse.hpp"
 #include "app/sim_options.hpp"
 #include "planning/behaviour.hpp"
+#include "plot/figure_writer.hpp"
 #include "sim/sim_output.hpp"
 
 namespace hri::app {
@@ -46,6 +48,8 @@ int runExperiment1(int argc, char** argv) {
       "MPC median / p99 (ms) |\n"
       "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   bool safe = true;
+  nlohmann::json figures = nlohmann::json::array();
+  std::vector<sim::SimReport> runs;
   for (const char* id : {"B1", "B2", "B3", "B4"}) {
     SimOptions bo = o;
     bo.behaviour = id;
@@ -67,17 +71,10 @@ int runExperiment1(int argc, char** argv) {
     safe = safe && r.collisions_while_moving == 0 && r.joint_limit_violations == 0 &&
            r.plans_not_at_rest == 0;
     all.push_back(sim::reportJson(r));
-    for (const auto& [file, err] :
-         {std::pair<std::string, std::string>{
-              out + "/" + id + "_speed_vs_distance.png",
-              sim::writeSpeedDistancePlot(out + "/" + id + "_speed_vs_distance.png", r)},
-          {out + "/" + id + "_timeline.png",
-           sim::writeTimePlot(out + "/" + id + "_timeline.png", r)}}) {
-      if (!err.empty()) {
-        std::fprintf(stderr, "hri experiment1: error: %s\n", err.c_str());
-        return kExitBadInput;
-      }
-    }
+    figures.push_back(sim::timePlotFigure(out + "/" + id + "_timeline", r));
+    figures.push_back(sim::speedDistanceFigure(out + "/" + id + "_speed_vs_distance", {r},
+                                               "EE speed against hand distance (approach)"));
+    runs.push_back(r);
     char row[512];
     const double ratio = r.nominal_ee_speed_mps > 0
                              ? r.peak_ee_speed_during_avoidance_mps / r.nominal_ee_speed_mps
@@ -99,13 +96,21 @@ int runExperiment1(int argc, char** argv) {
         r.mpc_p99_ms);
     md += row;
   }
+  figures.push_back(sim::speedDistanceFigure(
+      out + "/experiment1_speed_vs_distance", runs,
+      "Experiment 1: EE speed against hand distance while the hand approaches"));
+  if (const std::string err = plot::drawFigures(figures); !err.empty()) {
+    std::fprintf(stderr, "hri experiment1: error: %s\n", err.c_str());
+    return kExitBadInput;
+  }
   md +=
-      "\nFigures: `B*_speed_vs_distance.png` (EE speed against hand distance while the hand "
-      "approaches), `B*_timeline.png` (EE speed and clearance over time, avoidance shaded).\n";
+      "\nFigures (PNG and SVG): `experiment1_speed_vs_distance` (the four behaviours side by "
+      "side), `B*_speed_vs_distance` (EE speed against hand distance while the hand "
+      "approaches), `B*_timeline` (EE speed and clearance over time, avoidance shaded).\n";
   std::ofstream(out + "/experiment1.md") << md;
   std::ofstream(out + "/experiment1.json") << all.dump(2) << '\n';
-  std::printf("\n%s\nwrote %s/experiment1.md, experiment1.json and 8 figures\n", md.c_str(),
-              out.c_str());
+  std::printf("\n%s\nwrote %s/experiment1.md, experiment1.json and 9 figures (PNG + SVG)\n",
+              md.c_str(), out.c_str());
   return safe ? kExitOk : kExitFailed;
 }
 

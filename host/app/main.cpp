@@ -12,6 +12,7 @@ int runBehaviours(int argc, char** argv);
 int runSim(int argc, char** argv);
 int runExperiment1(int argc, char** argv);
 int runCampaign(int argc, char** argv);
+int runSweep(int argc, char** argv);
 int runRobot(int argc, char** argv);
 int runCanBudget(int argc, char** argv);
 int runRun(int argc, char** argv);
@@ -41,6 +42,8 @@ constexpr Command kCommands[] = {
      hri::app::runExperiment1},
     {"campaign", "randomised passive-safety campaign (all behaviours, many seeds)",
      hri::app::runCampaign},
+    {"sweep", "design sweep over (v_max, d_max): a campaign per cell, heatmaps (--vmax LO:HI:N)",
+     hri::app::runSweep},
     {"can-budget", "worst-case CAN load of the drive buses ([--rate HZ] [--fd] [--buses K])",
      hri::app::runCanBudget},
     {"run", "the real loop over CAN: planner -> hri-executor -> drives (hri run --bus IF|loopback)",

@@ -16,7 +16,8 @@ int runSim(int argc, char** argv) {
   std::string report, log, plot, dump_qp;
   cli.add_option("--report", report, "write the JSON report here");
   cli.add_option("--log", log, "write the time series (CSV) here");
-  cli.add_option("--plot", plot, "write a PNG of EE speed and clearance over time here");
+  cli.add_option("--plot", plot,
+                 "write a figure of EE speed and clearance over time here (P.png + P.svg)");
   cli.add_option("--dump-qp", dump_qp, "write every MPC QP (QP file format) into this folder");
   if (auto code = parseOrExit(cli, argc, argv)) return *code;
   sim::SimConfig cfg;

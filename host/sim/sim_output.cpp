@@ -4,8 +4,8 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
-#include <opencv2/imgcodecs.hpp>
-#include <opencv2/imgproc.hpp>
+
+#include "plot/figure_writer.hpp"
 
 namespace hri::sim {
 
@@ -77,99 +77,69 @@ std::string writeLogCsv(const std::string& path, const SimReport& r) {
 }
 
 namespace {
-struct Panel {
-  cv::Rect area;
-  double x0, x1, y0, y1;
-  cv::Point map(double x, double y) const {
-    const double u = (x - x0) / (x1 - x0), v = (y - y0) / (y1 - y0);
-    return {area.x + static_cast<int>(u * area.width),
-            area.y + area.height - static_cast<int>(std::clamp(v, 0.0, 1.0) * area.height)};
-  }
-};
-
-void axes(cv::Mat& img, const Panel& p, const std::string& title, const std::string& xlabel,
-          const std::string& ylabel) {
-  cv::rectangle(img, p.area, cv::Scalar(0, 0, 0), 1);
-  cv::putText(img, title, {p.area.x, p.area.y - 8}, cv::FONT_HERSHEY_SIMPLEX, 0.5, {0, 0, 0}, 1);
-  cv::putText(img, xlabel, {p.area.x + p.area.width - 120, p.area.y + p.area.height + 32},
-              cv::FONT_HERSHEY_SIMPLEX, 0.45, {0, 0, 0}, 1);
-  cv::putText(img, ylabel, {p.area.x - 60, p.area.y + 14}, cv::FONT_HERSHEY_SIMPLEX, 0.4, {0, 0, 0},
-              1);
-  for (int i = 0; i <= 4; ++i) {
-    char buf[32];
-    const double x = p.x0 + (p.x1 - p.x0) * i / 4, y = p.y0 + (p.y1 - p.y0) * i / 4;
-    std::snprintf(buf, sizeof(buf), "%.2f", x);
-    cv::putText(img, buf, p.map(x, p.y0) + cv::Point(-12, 16), cv::FONT_HERSHEY_SIMPLEX, 0.35,
-                {60, 60, 60}, 1);
-    std::snprintf(buf, sizeof(buf), "%.2f", y);
-    cv::putText(img, buf, p.map(p.x0, y) + cv::Point(-42, 4), cv::FONT_HERSHEY_SIMPLEX, 0.35,
-                {60, 60, 60}, 1);
-  }
-}
-
-std::string save(const std::string& path, const cv::Mat& img) {
-  try {
-    if (!cv::imwrite(path, img)) return path + ": cannot write PNG";
-  } catch (const cv::Exception& e) {
-    return path + ": " + e.what();
-  }
-  return "";
+std::string runTitle(const SimReport& r) {
+  char buf[160];
+  std::snprintf(buf, sizeof(buf), "%s: v_max %.2f m/s, d_max %.2f m, scenario %s, seed %u",
+                r.behaviour.c_str(), r.vmax, r.dmax, r.scenario.c_str(), r.seed);
+  return buf;
 }
 }  // namespace
 
-std::string writeTimePlot(const std::string& path, const SimReport& r) {
-  if (r.log.empty()) return path + ": no time series to plot";
-  cv::Mat img(620, 1000, CV_8UC3, cv::Scalar(255, 255, 255));
-  const double t1 = r.log.back().t;
-  double vmax = 0.1;
-  for (const LogRow& row : r.log) vmax = std::max(vmax, row.ee_speed * 1.1);
-  Panel speed{{80, 40, 880, 230}, 0, t1, 0, vmax};
-  Panel clear{{80, 340, 880, 230}, 0, t1, 0, 0.8};
-  for (const Panel* p : {&speed, &clear}) {
-    for (std::size_t i = 0; i + 1 < r.log.size(); ++i) {  // avoidance phases shaded
-      if (!r.log[i].avoiding) continue;
-      const cv::Point a = p->map(r.log[i].t, p->y1), b = p->map(r.log[i + 1].t, p->y0);
-      cv::rectangle(img, cv::Rect(a, b), cv::Scalar(215, 235, 255), cv::FILLED);
-    }
+nlohmann::json timePlotFigure(const std::string& path, const SimReport& r) {
+  nlohmann::json t = nlohmann::json::array(), speed = nlohmann::json::array(),
+                 clearance = nlohmann::json::array(), avoiding = nlohmann::json::array();
+  for (const LogRow& row : r.log) {
+    t.push_back(row.t);
+    speed.push_back(row.ee_speed);
+    clearance.push_back(std::isfinite(row.clearance) ? nlohmann::json(row.clearance) : nullptr);
+    avoiding.push_back(row.avoiding);
   }
-  axes(img, speed, "end-effector speed (m/s); shaded: avoidance active", "time (s)", "m/s");
-  axes(img, clear, "clearance robot-hand (m, libccd); dashed: d_safe", "time (s)", "m");
-  for (std::size_t i = 1; i < r.log.size(); ++i) {
-    cv::line(img, speed.map(r.log[i - 1].t, r.log[i - 1].ee_speed),
-             speed.map(r.log[i].t, r.log[i].ee_speed), {200, 80, 0}, 2);
-    if (std::isfinite(r.log[i - 1].clearance) && std::isfinite(r.log[i].clearance)) {
-      cv::line(img, clear.map(r.log[i - 1].t, r.log[i - 1].clearance),
-               clear.map(r.log[i].t, r.log[i].clearance), {0, 120, 0}, 2);
-    }
-  }
-  for (double t = 0; t < t1; t += t1 / 60) {
-    cv::line(img, clear.map(t, r.d_safe), clear.map(t + t1 / 120, r.d_safe), {0, 0, 200}, 1);
-  }
-  cv::putText(img,
-              r.behaviour + "  v_max=" + std::to_string(r.vmax).substr(0, 4) +
-                  "  d_max=" + std::to_string(r.dmax).substr(0, 4) + "  " + r.scenario,
-              {80, 20}, cv::FONT_HERSHEY_SIMPLEX, 0.55, {0, 0, 0}, 1);
-  return save(path, img);
+  return {{"kind", "timeline"},   {"out", plot::figureBase(path)},
+          {"title", runTitle(r)}, {"vmax", r.vmax},
+          {"d_safe", r.d_safe},   {"t", t},
+          {"ee_speed", speed},    {"clearance", clearance},
+          {"avoiding", avoiding}};
 }
 
-std::string writeSpeedDistancePlot(const std::string& path, const SimReport& r) {
-  if (r.log.empty()) return path + ": no time series to plot";
-  cv::Mat img(420, 640, CV_8UC3, cv::Scalar(255, 255, 255));
-  double vmax = 0.1;
-  for (const LogRow& row : r.log) vmax = std::max(vmax, row.ee_speed * 1.1);
-  Panel p{{80, 40, 520, 310}, 0.0, 0.6, 0.0, vmax};
-  axes(img, p, r.behaviour + ": EE speed vs hand distance (approach)", "distance (m)", "m/s");
+nlohmann::json speedDistanceSeries(const SimReport& r) {
+  nlohmann::json d = nlohmann::json::array(), v = nlohmann::json::array(),
+                 avoiding = nlohmann::json::array();
   for (std::size_t i = 1; i < r.log.size(); ++i) {
     const LogRow& a = r.log[i - 1];
     const LogRow& b = r.log[i];
     if (!std::isfinite(a.clearance) || !std::isfinite(b.clearance)) continue;
     if (b.clearance > 0.6 || b.clearance >= a.clearance) continue;  // approaching only
-    cv::circle(img, p.map(b.clearance, b.ee_speed), 2,
-               b.avoiding ? cv::Scalar(0, 90, 230) : cv::Scalar(160, 160, 160), cv::FILLED);
+    d.push_back(b.clearance);
+    v.push_back(b.ee_speed);
+    avoiding.push_back(b.avoiding);
   }
-  cv::putText(img, "orange: avoidance active", {90, 395}, cv::FONT_HERSHEY_SIMPLEX, 0.4,
-              {0, 90, 230}, 1);
-  return save(path, img);
+  char title[96];
+  std::snprintf(title, sizeof(title), "%s (v_max %.2f m/s, d_max %.2f m)", r.behaviour.c_str(),
+                r.vmax, r.dmax);
+  return {{"id", r.behaviour}, {"title", title}, {"vmax", r.vmax},      {"dmax", r.dmax},
+          {"distance", d},     {"speed", v},     {"avoiding", avoiding}};
+}
+
+nlohmann::json speedDistanceFigure(const std::string& path, const std::vector<SimReport>& runs,
+                                   const std::string& title) {
+  nlohmann::json series = nlohmann::json::array();
+  for (const SimReport& r : runs) series.push_back(speedDistanceSeries(r));
+  return {{"kind", "speed_distance"},
+          {"out", plot::figureBase(path)},
+          {"title", title},
+          {"max_distance", 0.6},
+          {"series", series}};
+}
+
+std::string writeTimePlot(const std::string& path, const SimReport& r) {
+  if (r.log.empty()) return path + ": no time series to plot";
+  return plot::drawFigures(nlohmann::json::array({timePlotFigure(path, r)}));
+}
+
+std::string writeSpeedDistancePlot(const std::string& path, const SimReport& r) {
+  if (r.log.empty()) return path + ": no time series to plot";
+  return plot::drawFigures(nlohmann::json::array(
+      {speedDistanceFigure(path, {r}, "EE speed against hand distance while it approaches")}));
 }
 
 }  // namespace hri::sim

@@ -1,0 +1,224 @@
+#include "campaign/campaign_runs.hpp"
+
+#include <atomic>
+#include <charconv>
+#include <cmath>
+#include <map>
+#include <mutex>
+#include <thread>
+
+namespace hri::campaign {
+
+nlohmann::json specJson(const CampaignSpec& spec) {
+  nlohmann::json groups = nlohmann::json::array();
+  for (const planning::Behaviour& b : spec.groups) {
+    groups.push_back({{"id", b.id}, {"name", b.name}, {"vmax", b.v_max}, {"dmax", b.d_max}});
+  }
+  nlohmann::json j = {{"kind", spec.kind},
+                      {"groups", groups},
+                      {"runs_per_group", spec.runs_per_group},
+                      {"duration_s", spec.duration_s},
+                      {"predictor", spec.predictor},
+                      {"weights", spec.weights},
+                      {"scenarios", spec.scenarios}};
+  if (spec.kind == "sweep") {
+    j["vmax_axis"] = spec.vmax_axis;
+    j["dmax_axis"] = spec.dmax_axis;
+  }
+  return j;
+}
+
+bool specFromJson(const nlohmann::json& j, CampaignSpec& spec, std::string& error) {
+  try {
+    spec = CampaignSpec{};
+    spec.kind = j.at("kind").get<std::string>();
+    for (const nlohmann::json& g : j.at("groups")) {
+      spec.groups.push_back({g.at("id").get<std::string>(), g.at("name").get<std::string>(),
+                             g.at("vmax").get<double>(), g.at("dmax").get<double>()});
+    }
+    spec.runs_per_group = j.at("runs_per_group").get<int>();
+    spec.duration_s = j.at("duration_s").get<double>();
+    spec.predictor = j.at("predictor").get<std::string>();
+    spec.weights = j.at("weights").get<std::string>();
+    spec.scenarios = j.at("scenarios").get<std::vector<std::string>>();
+    if (spec.kind == "sweep") {
+      spec.vmax_axis = j.at("vmax_axis").get<std::vector<double>>();
+      spec.dmax_axis = j.at("dmax_axis").get<std::vector<double>>();
+    }
+  } catch (const nlohmann::json::exception& e) {
+    error = std::string("campaign spec: ") + e.what();
+    return false;
+  }
+  if (spec.groups.empty() || spec.runs_per_group < 1 || spec.scenarios.empty()) {
+    error = "campaign spec: no groups, runs or scenarios";
+    return false;
+  }
+  return true;
+}
+
+bool parseShard(const std::string& text, Shard& shard, std::string& error) {
+  const std::size_t slash = text.find('/');
+  auto number = [](const std::string& s, int& v) {
+    const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
+    return ec == std::errc() && end == s.data() + s.size();
+  };
+  Shard s;
+  if (slash == std::string::npos || !number(text.substr(0, slash), s.k) ||
+      !number(text.substr(slash + 1), s.n) || s.n < 1 || s.n > 100000 || s.k < 1 || s.k > s.n) {
+    error = "--shard: expected K/N with 1 <= K <= N <= 100000, got '" + text + "'";
+    return false;
+  }
+  shard = s;
+  return true;
+}
+
+RunRecord recordFromReport(const sim::SimReport& r, int group, int run) {
+  RunRecord rec;
+  rec.group = group;
+  rec.run = run;
+  rec.seed = r.seed;
+  rec.scenario = r.scenario;
+  rec.collision_substeps_while_moving = r.collisions_while_moving;
+  rec.contact_substeps_at_rest = r.contacts_at_rest;
+  rec.joint_limit_violations = r.joint_limit_violations;
+  rec.plans = r.plans;
+  rec.plans_not_at_rest = r.plans_not_at_rest;
+  rec.infeasible_steps = r.infeasible_steps;
+  rec.moves = r.tasks_completed;
+  rec.task_time_per_move_s = r.task_time_s;
+  rec.min_clearance_m = r.min_distance_m;
+  if (r.first_deviation_distance_m && std::isfinite(*r.first_deviation_distance_m)) {
+    rec.first_deviation_m = *r.first_deviation_distance_m;
+  }
+  if (r.peak_ee_speed_during_avoidance_mps > 0 && r.nominal_ee_speed_mps > 0) {
+    rec.peak_over_nominal_speed = r.peak_ee_speed_during_avoidance_mps / r.nominal_ee_speed_mps;
+  }
+  rec.mpc_p99_ms = r.mpc_p99_ms;
+  rec.mpc_max_ms = r.mpc_max_ms;
+  return rec;
+}
+
+nlohmann::json recordJson(const RunRecord& rec) {
+  auto optional = [](double v, bool present) {
+    return present ? nlohmann::json(v) : nlohmann::json();
+  };
+  return {{"group", rec.group},
+          {"run", rec.run},
+          {"seed", rec.seed},
+          {"scenario", rec.scenario},
+          {"collision_substeps_while_moving", rec.collision_substeps_while_moving},
+          {"contact_substeps_at_rest", rec.contact_substeps_at_rest},
+          {"joint_limit_violations", rec.joint_limit_violations},
+          {"plans", rec.plans},
+          {"plans_not_at_rest", rec.plans_not_at_rest},
+          {"infeasible_steps", rec.infeasible_steps},
+          {"moves", rec.moves},
+          {"task_time_per_move_s", rec.task_time_per_move_s},
+          {"min_clearance_m", optional(rec.min_clearance_m, std::isfinite(rec.min_clearance_m))},
+          {"first_deviation_m", optional(rec.first_deviation_m, rec.first_deviation_m >= 0)},
+          {"peak_over_nominal_speed",
+           optional(rec.peak_over_nominal_speed, rec.peak_over_nominal_speed >= 0)},
+          {"timing", {{"mpc_p99_ms", rec.mpc_p99_ms}, {"mpc_max_ms", rec.mpc_max_ms}}}};
+}
+
+bool recordFromJson(const nlohmann::json& j, RunRecord& rec, std::string& error) {
+  try {
+    auto optional = [&](const char* key, double absent) {
+      const nlohmann::json& v = j.at(key);
+      return v.is_null() ? absent : v.get<double>();
+    };
+    rec.group = j.at("group").get<int>();
+    rec.run = j.at("run").get<int>();
+    rec.seed = j.at("seed").get<unsigned>();
+    rec.scenario = j.at("scenario").get<std::string>();
+    rec.collision_substeps_while_moving = j.at("collision_substeps_while_moving").get<int>();
+    rec.contact_substeps_at_rest = j.at("contact_substeps_at_rest").get<int>();
+    rec.joint_limit_violations = j.at("joint_limit_violations").get<int>();
+    rec.plans = j.at("plans").get<int>();
+    rec.plans_not_at_rest = j.at("plans_not_at_rest").get<int>();
+    rec.infeasible_steps = j.at("infeasible_steps").get<int>();
+    rec.moves = j.at("moves").get<int>();
+    rec.task_time_per_move_s = j.at("task_time_per_move_s").get<double>();
+    rec.min_clearance_m = optional("min_clearance_m", INFINITY);
+    rec.first_deviation_m = optional("first_deviation_m", -1.0);
+    rec.peak_over_nominal_speed = optional("peak_over_nominal_speed", -1.0);
+    rec.mpc_p99_ms = j.at("timing").at("mpc_p99_ms").get<double>();
+    rec.mpc_max_ms = j.at("timing").at("mpc_max_ms").get<double>();
+  } catch (const nlohmann::json::exception& e) {
+    error = std::string("run record: ") + e.what();
+    return false;
+  }
+  return true;
+}
+
+namespace {
+// fn(i) for i in [0, count) on `threads` workers.
+template <typename Fn>
+void parallelFor(std::size_t count, int threads, Fn fn) {
+  std::atomic<std::size_t> next{0};
+  auto worker = [&]() {
+    for (std::size_t i = next++; i < count; i = next++) fn(i);
+  };
+  std::vector<std::thread> pool;
+  for (int t = 0; t < threads; ++t) pool.emplace_back(worker);
+  for (std::thread& t : pool) t.join();
+}
+
+sim::SimConfig configFor(const CampaignSpec& spec, int group) {
+  sim::SimConfig cfg = sim::defaultSimConfig();
+  cfg.behaviour = spec.groups[static_cast<std::size_t>(group)];
+  cfg.duration_s = spec.duration_s;
+  cfg.predictor = spec.predictor;
+  cfg.weights_path = spec.weights;
+  return cfg;
+}
+}  // namespace
+
+bool runShard(const CampaignSpec& spec, const Shard& shard, int threads,
+              std::vector<RunRecord>& records, std::string& error) {
+  const long per_group = spec.runs_per_group;
+  const long total = per_group * static_cast<long>(spec.groups.size());
+  std::vector<long> owned;
+  for (long g = shard.k - 1; g < total; g += shard.n) owned.push_back(g);
+  // The path without a hand, once per group this shard touches: the reference for the first
+  // deviation (deterministic, so every shard computes the same one).
+  std::vector<int> groups;
+  for (long g : owned) {
+    const int group = static_cast<int>(g / per_group);
+    if (groups.empty() || groups.back() != group) groups.push_back(group);
+  }
+  std::map<int, sim::NominalRun> nominal;
+  std::mutex mu;
+  parallelFor(groups.size(), threads, [&](std::size_t i) {
+    sim::SimConfig cfg = configFor(spec, groups[i]);
+    cfg.seed = 1000;
+    sim::NominalRun n = sim::runNominal(cfg);
+    std::lock_guard<std::mutex> lock(mu);
+    nominal[groups[i]] = std::move(n);
+  });
+  records.assign(owned.size(), RunRecord{});
+  std::string first_error;
+  parallelFor(owned.size(), threads, [&](std::size_t i) {
+    const int group = static_cast<int>(owned[i] / per_group);
+    const int run = static_cast<int>(owned[i] % per_group);
+    sim::SimConfig cfg = configFor(spec, group);
+    cfg.seed = static_cast<unsigned>(1000 + run);
+    const std::string& scenario =
+        spec.scenarios[static_cast<std::size_t>(run) % spec.scenarios.size()];
+    const sim::NominalRun& n = nominal.at(group);
+    const sim::SimReport r = sim::runSimulation(cfg, scenario, &n.ee, n.peak_speed);
+    if (!r.error.empty()) {
+      std::lock_guard<std::mutex> lock(mu);
+      if (first_error.empty()) first_error = r.error;
+      return;
+    }
+    records[i] = recordFromReport(r, group, run);
+  });
+  if (!first_error.empty()) {
+    error = first_error;
+    return false;
+  }
+  return true;
+}
+
+}  // namespace hri::campaign
