@@ -5,6 +5,7 @@
 
 #include "app/cli_parse.hpp"
 #include "app/sim_options.hpp"
+#include "plot/figure_writer.hpp"
 #include "sim/sim_output.hpp"
 
 namespace hri::app {
@@ -51,7 +52,8 @@ int runSim(int argc, char** argv) {
       std::fprintf(stderr, "hri sim: error: %s\n", err.c_str());
       return kExitBadInput;
     }
-    std::printf("wrote %s\n", path.c_str());
+    std::printf(writer == sim::writeTimePlot ? "wrote %s (.png + .svg)\n" : "wrote %s\n",
+                writer == sim::writeTimePlot ? plot::figureBase(path).c_str() : path.c_str());
   }
   const bool safe =
       r.collisions_while_moving == 0 && r.joint_limit_violations == 0 && r.plans_not_at_rest == 0;

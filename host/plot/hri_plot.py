@@ -101,7 +101,7 @@ def speed_distance(f):
         ax.set_title(s["title"])
         ax.set_xlim(0, f.get("max_distance", 0.6))
         ax.set_ylim(0, top)
-        ax.legend(loc="upper left", markerscale=2)
+        ax.legend(loc="best", markerscale=2)
     for ax in axes[-1]:
         ax.set_xlabel("hand distance (m)")
     for ax in axes[:, 0]:
