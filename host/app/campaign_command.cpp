@@ -25,18 +25,7 @@ int runCampaign(int argc, char** argv) {
   campaign::CampaignSpec spec;
   spec.kind = "campaign";
   CampaignRunOptions o;
-  cli.add_option("--runs", spec.runs_per_group, "runs per behaviour")
-      ->check(CLI::Range(1, 1000000))
-      ->capture_default_str();
-  cli.add_option("--duration", spec.duration_s, "simulated seconds per run")
-      ->check(CLI::Range(1.0, 600.0))
-      ->capture_default_str();
-  cli.add_option("--predictor", spec.predictor,
-                 "lstm+cv|lstm|cv|ca|zero|reach|reach:<cap m>|<a>+<b>")
-      ->capture_default_str();
-  cli.add_option("--scenarios", spec.scenarios, "scenarios to cycle through");
-  cli.add_option("--weights", spec.weights,
-                 "LSTM weights / inflation radii file (default: the shipped weights)");
+  addCampaignSpecOptions(cli, spec, "runs per behaviour");
   std::vector<std::string> only;
   cli.add_option("--behaviours", only, "run only these presets (default: all)");
   addCampaignRunOptions(cli, o);

@@ -160,6 +160,21 @@ std::string taskArguments(int argc, char** argv, int threads, const std::string&
 
 }  // namespace
 
+void addCampaignSpecOptions(CLI::App& cli, campaign::CampaignSpec& spec, const char* runs_help) {
+  cli.add_option("--runs", spec.runs_per_group, runs_help)
+      ->check(CLI::Range(1, 1000000))
+      ->capture_default_str();
+  cli.add_option("--duration", spec.duration_s, "simulated seconds per run")
+      ->check(CLI::Range(1.0, 600.0))
+      ->capture_default_str();
+  cli.add_option("--predictor", spec.predictor,
+                 "lstm+cv|lstm|cv|ca|zero|reach|reach:<cap m>|<a>+<b>")
+      ->capture_default_str();
+  cli.add_option("--scenarios", spec.scenarios, "scenarios to cycle through");
+  cli.add_option("--weights", spec.weights,
+                 "LSTM weights / inflation radii file (default: the shipped weights)");
+}
+
 void addCampaignRunOptions(CLI::App& cli, CampaignRunOptions& o) {
   cli.add_option("--threads", o.threads, "worker threads")
       ->check(CLI::Range(1, 64))

@@ -21,6 +21,8 @@ struct CampaignRunOptions {
 };
 
 void addCampaignRunOptions(CLI::App& cli, CampaignRunOptions& o);
+// --runs, --duration, --predictor, --scenarios, --weights into the spec.
+void addCampaignSpecOptions(CLI::App& cli, campaign::CampaignSpec& spec, const char* runs_help);
 
 // argv: the command's own (argv[0] "hri campaign"), used to resubmit the same job to Slurm.
 int executeCampaign(const char* name, const campaign::CampaignSpec& spec,

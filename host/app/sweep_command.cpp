@@ -64,18 +64,7 @@ int runSweep(int argc, char** argv) {
   std::string vmax_text, dmax_text;
   cli.add_option("--vmax", vmax_text, "v_max axis LO:HI:STEPS, m/s (e.g. 0.2:1.2:6)")->required();
   cli.add_option("--dmax", dmax_text, "d_max axis LO:HI:STEPS, m (e.g. 0.05:0.3:6)")->required();
-  cli.add_option("--runs", spec.runs_per_group, "runs per cell")
-      ->check(CLI::Range(1, 1000000))
-      ->capture_default_str();
-  cli.add_option("--duration", spec.duration_s, "simulated seconds per run")
-      ->check(CLI::Range(1.0, 600.0))
-      ->capture_default_str();
-  cli.add_option("--predictor", spec.predictor,
-                 "lstm+cv|lstm|cv|ca|zero|reach|reach:<cap m>|<a>+<b>")
-      ->capture_default_str();
-  cli.add_option("--scenarios", spec.scenarios, "scenarios to cycle through");
-  cli.add_option("--weights", spec.weights,
-                 "LSTM weights / inflation radii file (default: the shipped weights)");
+  addCampaignSpecOptions(cli, spec, "runs per cell");
   addCampaignRunOptions(cli, o);
   if (auto code = parseOrExit(cli, argc, argv)) return *code;
   std::string error;

@@ -15,7 +15,7 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
-from matplotlib.colors import LogNorm  # noqa: E402
+from matplotlib.colors import LogNorm, Normalize  # noqa: E402
 
 plt.rcParams.update({
     "font.size": 10,
@@ -169,7 +169,10 @@ def sweep(f):
         z = nan_list([v for row in m["values"] for v in row]).reshape(len(dy), len(vx))
         finite = z[np.isfinite(z)]
         norm = None
-        if m.get("log") and finite.size and finite.min() > 0:
+        if finite.size and finite.min() == finite.max():  # one value everywhere: low end colour
+            v = float(finite.min())
+            norm = Normalize(vmin=v, vmax=v + max(abs(v), 1.0))
+        elif m.get("log") and finite.size and finite.min() > 0:
             norm = LogNorm(vmin=finite.min(), vmax=max(finite.max(), finite.min() * 1.01))
         img = ax.imshow(z, origin="lower", aspect="auto", cmap=m.get("cmap", "viridis"),
                         norm=norm, interpolation="nearest")
