@@ -57,6 +57,8 @@ host  libcpp-httplib-dev
 host  python3-statsmodels
 host  python3-matplotlib
 check chromium
+check slurm-wlm
+check munge
 check chromium-driver
 '
 ALL_GROUPS=(host check cross hil)

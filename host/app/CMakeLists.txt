@@ -12,6 +12,9 @@ add_executable(hri
   sim_command.cpp
   experiment1_command.cpp
   campaign_command.cpp
+  campaign_execution.cpp
+  campaign_figures.cpp
+  sweep_command.cpp
   robot_command.cpp
   can_budget_command.cpp
   perceive_command.cpp
@@ -20,7 +23,8 @@ add_executable(hri
   run_command.cpp
   study_command.cpp)
 target_link_libraries(hri PRIVATE hri_host_includes hri_qp hri_sim hri_robot hri_protocol
-                                  hri_perception hri_prediction hri_link hri_study CLI11::CLI11
+                                  hri_perception hri_prediction hri_link hri_study hri_campaign
+                                  hri_plot CLI11::CLI11
                                   nlohmann_json::nlohmann_json Threads::Threads hri_warnings)
 # predict-eval and sim default to the shipped weights in <exe dir>/../share/hri-motion.
 target_link_libraries(hri PRIVATE hri_data_dir)

@@ -5,12 +5,14 @@
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <vector>
 
 #include "app/cli_parse.hpp"
 #include "app/sim_options.hpp"
 #include "hri/cli/output_paths.hpp"
 #include "app/text_table.hpp"
 #include "planning/behaviour.hpp"
+#include "plot/figure_writer.hpp"
 #include "sim/sim_output.hpp"
 
 namespace hri::app {
@@ -58,6 +60,8 @@ int runExperiment1(int argc, char** argv) {
                    {"infeasible steps", "", "infeasible"},
                    {"MPC median / p99", "ms", "MPC med/p99"}});
   bool safe = true;
+  nlohmann::json figures = nlohmann::json::array();
+  std::vector<sim::SimReport> runs;
   for (const char* id : {"B1", "B2", "B3", "B4"}) {
     SimOptions bo = o;
     bo.behaviour = id;
@@ -82,17 +86,10 @@ int runExperiment1(int argc, char** argv) {
     safe = safe && r.collisions_while_moving == 0 && r.joint_limit_violations == 0 &&
            r.plans_not_at_rest == 0;
     all.push_back(sim::reportJson(r));
-    for (const auto& [file, err] :
-         {std::pair<std::string, std::string>{
-              out + "/" + id + "_speed_vs_distance.png",
-              sim::writeSpeedDistancePlot(out + "/" + id + "_speed_vs_distance.png", r)},
-          {out + "/" + id + "_timeline.png",
-           sim::writeTimePlot(out + "/" + id + "_timeline.png", r)}}) {
-      if (!err.empty()) {
-        std::fprintf(stderr, "hri experiment1: error: %s\n", err.c_str());
-        return kExitBadInput;
-      }
-    }
+    figures.push_back(sim::timePlotFigure(out + "/" + id + "_timeline", r));
+    figures.push_back(sim::speedDistanceFigure(out + "/" + id + "_speed_vs_distance", {r},
+                                               "EE speed against hand distance (approach)"));
+    runs.push_back(r);
     const double ratio = r.nominal_ee_speed_mps > 0
                              ? r.peak_ee_speed_during_avoidance_mps / r.nominal_ee_speed_mps
                              : NAN;
@@ -111,14 +108,22 @@ int runExperiment1(int argc, char** argv) {
                   fixed(r.mpc_median_ms, kDecimalsMs) + " / " + fixed(r.mpc_p99_ms, kDecimalsMs)});
   }
   md += table.markdown();
+  figures.push_back(sim::speedDistanceFigure(
+      out + "/experiment1_speed_vs_distance", runs,
+      "Experiment 1: EE speed against hand distance while the hand approaches"));
+  if (const std::string err = plot::drawFigures(figures); !err.empty()) {
+    std::fprintf(stderr, "hri experiment1: error: %s\n", err.c_str());
+    return kExitBadInput;
+  }
   md +=
-      "\nFigures: `B*_speed_vs_distance.png` (EE speed against hand distance while the hand "
-      "approaches), `B*_timeline.png` (EE speed and clearance over time, avoidance shaded).\n";
+      "\nFigures (PNG and SVG): `experiment1_speed_vs_distance` (the four behaviours side by "
+      "side), `B*_speed_vs_distance` (EE speed against hand distance while the hand "
+      "approaches), `B*_timeline` (EE speed and clearance over time, avoidance shaded).\n";
   std::ofstream(out + "/experiment1.md") << md;
   std::ofstream(out + "/experiment1.json") << all.dump(2) << '\n';
   std::printf(
       "\nExperiment 1: scenario %s, predictor %s, %s s per behaviour\n\n%s\nwrote "
-      "%s/experiment1.md, experiment1.json and 8 figures\n",
+      "%s/experiment1.md, experiment1.json and 9 figures (PNG + SVG)\n",
       o.scenario.c_str(), o.predictor.c_str(), fixed(o.duration, 0).c_str(),
       table.aligned().c_str(), out.c_str());
   return safe ? kExitOk : kExitFailed;

@@ -6,6 +6,7 @@
 #include "app/cli_parse.hpp"
 #include "app/sim_options.hpp"
 #include "hri/cli/output_paths.hpp"
+#include "plot/figure_writer.hpp"
 #include "sim/sim_output.hpp"
 
 namespace hri::app {
@@ -17,7 +18,8 @@ int runSim(int argc, char** argv) {
   std::string report, log, plot, dump_qp;
   cli.add_option("--report", report, "write the JSON report here");
   cli.add_option("--log", log, "write the time series (CSV) here");
-  cli.add_option("--plot", plot, "write a PNG of EE speed and clearance over time here");
+  cli.add_option("--plot", plot,
+                 "write a figure of EE speed and clearance over time here (P.png + P.svg)");
   cli.add_option("--dump-qp", dump_qp, "write every MPC QP (QP file format) into this folder");
   if (auto code = parseOrExit(cli, argc, argv)) return *code;
   if (badOutputPath("hri sim",
@@ -56,7 +58,8 @@ int runSim(int argc, char** argv) {
       std::fprintf(stderr, "hri sim: error: %s\n", err.c_str());
       return kExitBadInput;
     }
-    std::printf("wrote %s\n", path.c_str());
+    std::printf(writer == sim::writeTimePlot ? "wrote %s (.png + .svg)\n" : "wrote %s\n",
+                writer == sim::writeTimePlot ? plot::figureBase(path).c_str() : path.c_str());
   }
   const bool safe =
       r.collisions_while_moving == 0 && r.joint_limit_violations == 0 && r.plans_not_at_rest == 0;

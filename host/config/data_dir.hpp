@@ -11,6 +11,8 @@ inline constexpr const char* kWeightsFile = "weights/lstm_hand_predictor.txt";
 inline constexpr const char* kPandaUrdfFile = "urdf/panda.urdf";
 inline constexpr const char* kBehavioursFile = "behaviours.toml";
 inline constexpr const char* kStudyAnalysisScript = "study/study_analysis.py";
+inline constexpr const char* kPlotScript = "plot/hri_plot.py";
+inline constexpr const char* kSlurmArrayScript = "campaign/hri-array.sbatch";
 inline constexpr const char* kHumanAssemblyDir = "human-assembly";
 inline constexpr const char* kDefaultReplayFile = "human-assembly/Task1/Human2/trial1.txt";
 
