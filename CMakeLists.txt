@@ -8,6 +8,7 @@ option(HRI_BUILD_HOST "Build the host planner, perception, prediction and the hr
 option(HRI_BUILD_LINUX_PORTS "Build the Linux firmware port and hil programs" ON)
 option(HRI_BUILD_TESTS "Build unit tests" ON)
 option(HRI_BUILD_BENCHMARKS "Build Google Benchmark programs" ON)
+option(HRI_BUILD_FUZZERS "Build the libFuzzer targets (clang only; tests/fuzz, ctest label fuzz)" OFF)
 set(HRI_SANITIZE "" CACHE STRING "Sanitizers for host builds, e.g. address,undefined")
 set(HRI_MARCH "" CACHE STRING "Value for -march= on host builds (empty: compiler default)")
 

@@ -5,6 +5,7 @@
 #   ./dev.sh test    deps + every test stage: release (unit+bench smoke), ASan/UBSan, cross, HIL
 #   ./dev.sh cross   deps + the cross stage alone (aarch64, armhf, cortex-m4f presets)
 #   ./dev.sh hil     deps + the vcan hardware-in-the-loop scenarios in a qemu VM (docs/hil.md)
+#   ./dev.sh fuzz    deps + the libFuzzer targets (clang), HRI_FUZZ_SECONDS (10) each (docs/benchmarks.md)
 set -euo pipefail
 cd "$(dirname "$0")"
 
@@ -65,6 +66,18 @@ hil() {
   echo "[hil] passed in $((SECONDS - t0)) s; artefacts in build/release/hil-artifacts"
 }
 
+# libFuzzer targets for every decoder and file parser (tests/fuzz, clang + ASan + UBSan), a fixed
+# budget each from the seed corpora; two at a time. Longer runs: docs/benchmarks.md "Fuzzing".
+fuzz() {
+  local t0=$SECONDS
+  CC=clang CXX=clang++ cmake -S . -B build/fuzz -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+    -DHRI_BUILD_FUZZERS=ON -DHRI_BUILD_BENCHMARKS=OFF \
+    -DHRI_FUZZ_SECONDS="${HRI_FUZZ_SECONDS:-10}" >/dev/null
+  cmake --build build/fuzz --target hri_fuzzers
+  ctest --test-dir build/fuzz -L fuzz -j2 --output-on-failure
+  echo "[fuzz] passed in $((SECONDS - t0)) s"
+}
+
 test_all() {
   deps
   local t0=$SECONDS
@@ -72,6 +85,8 @@ test_all() {
   cmake --workflow --preset release
   echo "=== stage 2/4: AddressSanitizer + UndefinedBehaviorSanitizer ==="
   cmake --workflow --preset asan
+  echo "=== stage 2b/4: fuzzing: libFuzzer targets of every decoder and parser, ${HRI_FUZZ_SECONDS:-10} s each ==="
+  fuzz
   echo "=== stage 3/4: cross builds (aarch64, armhf via qemu-user; Cortex-M4F on qemu-system-arm) ==="
   cross
   echo "=== stage 4/4: vcan hardware-in-the-loop (qemu VM) ==="
@@ -85,5 +100,6 @@ case "${1:-}" in
   test) test_all ;;
   cross) deps && cross ;;
   hil) hil ;;
-  *) echo "usage: $0 deps|demo|test|cross|hil" >&2; exit 2 ;;
+  fuzz) deps && fuzz ;;
+  *) echo "usage: $0 deps|demo|test|cross|hil|fuzz" >&2; exit 2 ;;
 esac

@@ -2,8 +2,10 @@
 # Core: no heap, no exceptions, no RTTI, no OS calls; time is passed in.
 add_library(hri_executor_core STATIC
   core/drive_manager.cpp
+  core/emcy_producer.cpp
   core/executor_node.cpp
-  core/joint_velocity_executor.cpp)
+  core/joint_velocity_executor.cpp
+  core/plan_transfer_reporter.cpp)
 target_include_directories(hri_executor_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(hri_executor_core PUBLIC hri_protocol hri_common
                       PRIVATE hri_warnings hri_embedded_flags)

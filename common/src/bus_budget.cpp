@@ -75,10 +75,13 @@ BusBudget computeBusBudget(const BusBudgetConfig& c) {
       const int steps = c.plan_steps < 1 ? 1 : (c.plan_steps > 20 ? 20 : c.plan_steps);
       const double payload = 76.0 + 14.0 * steps;
       const double chunk = c.fd ? 62.0 : 6.0;
-      const double nframes = std::ceil(payload / chunk) * c.plan_copies;
+      const double per_copy = std::ceil(payload / chunk);
+      const double resend = c.plan_resend > 0 ? std::floor(c.plan_resend * per_copy + 0.5) : 0.0;
+      const double nframes = per_copy * c.plan_copies + resend;
       const FrameBits fb = c.fd ? fdFrameBits(64, worst) : classicFrameBits(8, worst);
-      bits_per_s += c.plan_hz * nframes * time(fb);
-      fps += c.plan_hz * nframes;
+      const double reports = c.plan_reports > 0 ? c.plan_reports : 0;
+      bits_per_s += c.plan_hz * (nframes * time(fb) + reports * time(classicFrameBits(8, worst)));
+      fps += c.plan_hz * (nframes + reports);
     }
     const double load = bits_per_s / c.nominal_bps;
     if (worst) {

@@ -49,4 +49,29 @@ bool parseExecutorCommand(const CanFrame& f, ExecutorCommand& c) {
   return true;
 }
 
+CanFrame makePlanTransferReport(const PlanTransferReport& r, std::uint8_t counter) {
+  CanFrame f;
+  f.id = kPlanTransferReportId;
+  f.len = 8;
+  f.data[1] = counter;
+  f.data[2] = r.base;
+  f.data[3] = static_cast<std::uint8_t>((r.first & 0x3F) | (r.header_seen ? kReportHeaderSeen : 0) |
+                                        (r.complete ? kReportComplete : 0));
+  putU32(f.data.data() + 4, r.received);
+  sealFrame(f);
+  return f;
+}
+
+bool parsePlanTransferReport(const CanFrame& f, PlanTransferReport& r) {
+  if (f.fd || f.extended || f.id != kPlanTransferReportId || f.len != 8 || !frameCrcOk(f)) {
+    return false;
+  }
+  r.base = f.data[2];
+  r.first = static_cast<std::uint8_t>(f.data[3] & 0x3F);
+  r.header_seen = (f.data[3] & kReportHeaderSeen) != 0;
+  r.complete = (f.data[3] & kReportComplete) != 0;
+  r.received = getU32(f.data.data() + 4);
+  return true;
+}
+
 }  // namespace hri::protocol

@@ -173,6 +173,7 @@ EncodeStatus encodePlan(const JointPlan& plan, FrameFormat format, std::uint8_t 
 void PlanReassembler::reset() {
   slots_ = {};
   clock_ = 0;
+  generation_ = 0;
 }
 
 PlanReassembler::Slot* PlanReassembler::slotFor(std::uint8_t base, std::uint8_t chunk) {
@@ -193,7 +194,31 @@ PlanReassembler::Slot* PlanReassembler::slotFor(std::uint8_t base, std::uint8_t 
   victim->base = base;
   victim->chunk = chunk;
   victim->received = 0;
+  victim->generation = ++generation_;
   return victim;
+}
+
+PlanReassembler::TransferView PlanReassembler::newestTransfer() const {
+  const Slot* newest = nullptr;
+  for (const Slot& s : slots_) {
+    if (s.generation != 0 && (newest == nullptr || s.generation > newest->generation)) {
+      newest = &s;
+    }
+  }
+  TransferView v;
+  if (newest == nullptr || !newest->used) return v;
+  v.valid = true;
+  v.done = newest->done;
+  v.base = newest->base;
+  v.generation = newest->generation;
+  v.received = newest->received;
+  if ((newest->received & 1u) != 0) {
+    const int steps = newest->bytes[1];
+    if (steps >= 1 && steps <= kMaxPlanSteps) {
+      v.frames = static_cast<int>((planPayloadBytes(steps) + newest->chunk - 1) / newest->chunk);
+    }
+  }
+  return v;
 }
 
 PlanReassembler::Result PlanReassembler::accept(const CanFrame& f) {

@@ -10,7 +10,9 @@
 #include <hri/protocol/plan_codec.hpp>
 
 #include "core/drive_manager.hpp"
+#include "core/emcy_producer.hpp"
 #include "core/joint_velocity_executor.hpp"
+#include "core/plan_transfer_reporter.hpp"
 
 namespace hri::firmware {
 
@@ -22,12 +24,15 @@ struct ExecutorNodeConfig {
   std::uint32_t bus_cycle_divider = 1;     // drive PDOs + SYNC every Nth control step
   std::uint32_t status_period_us = 10000;  // status frame to the host
   std::uint32_t heartbeat_period_us = 100000;
+  EmcyProducerConfig emcy{};              // inhibit time (0x1015)
+  PlanTransferReporterConfig transfer{};  // repeat requests for lost plan frames
 };
 
 struct ExecutorNodeCounters {
   std::uint32_t host_frames = 0;
   std::uint32_t plans_received = 0;  // complete and intact
   std::uint32_t plans_rejected = 0;  // by the executor's validation
+  std::uint32_t plans_late = 0;      // complete only after their start time (then re-checked)
   std::uint32_t emcy_sent = 0;
   std::uint32_t tx_overflows = 0;
 };
@@ -44,15 +49,20 @@ class ExecutorNode {
   const protocol::PlanReassembler& reassembler() const { return reassembler_; }
   const ExecutorOutput& lastOutput() const { return out_; }
   const ExecutorNodeCounters& counters() const { return counters_; }
+  const EmcyProducer& emcy() const { return emcy_; }
+  const PlanTransferReporter& transferReporter() const { return transfer_; }
   PlanVerdict lastVerdict() const { return last_verdict_; }
 
  private:
-  void sendEmcy(std::uint16_t code, std::uint8_t flags, std::uint8_t joint, HostTxQueue& tx);
+  void raiseEmcy(std::uint16_t code, std::uint8_t flags, std::uint8_t detail);
+  void push(const protocol::CanFrame& f, HostTxQueue& tx);
 
   ExecutorNodeConfig cfg_{};
   JointVelocityExecutor executor_{};
   DriveManager drives_{};
   protocol::PlanReassembler reassembler_{};
+  EmcyProducer emcy_{};
+  PlanTransferReporter transfer_{};
   ExecutorOutput out_{};
   ExecutorNodeCounters counters_{};
   PlanVerdict last_verdict_ = PlanVerdict::kAccepted;
@@ -60,7 +70,10 @@ class ExecutorNode {
   std::uint64_t next_status_us_ = 0;
   std::uint64_t next_heartbeat_us_ = 0;
   std::uint8_t status_counter_ = 0;
+  std::uint8_t report_counter_ = 0;
   std::uint8_t reported_flags_ = 0;
+  std::uint8_t latched_faults_ = 0;  // drive / heartbeat / plan loss, as of the last step
+  bool booted_ = false;              // boot-up message sent
   bool reset_requested_ = false;
 };
 

@@ -82,6 +82,9 @@ void SimulatedDrive::onFrame(const protocol::CanFrame& f, DriveTxQueue& out) {
     if (before == DriveState::kOperationEnabled && state_ == DriveState::kQuickStopActive) {
       ramp_ref_ = qd_;
     }
+    if (before == DriveState::kFault && state_ != DriveState::kFault) {
+      send(canopen::makeEmcy(node_, canopen::Emcy{}), out);  // CiA 301: 0x0000 error reset
+    }
     last_controlword_ = rx_controlword_;
     target_ = rx_target_ * protocol::kVelocityLsb;  // CSV: applied at SYNC
   }

@@ -2,6 +2,7 @@
 
 #include <cinttypes>
 #include <cstring>
+#include <ctime>
 
 namespace hri::bus {
 namespace {
@@ -104,14 +105,27 @@ CandumpWriter::~CandumpWriter() {
 
 bool CandumpWriter::open(const std::string& path) {
   if (file_) std::fclose(file_);
+  have_offset_ = false;
   file_ = std::fopen(path.c_str(), "w");
   return file_ != nullptr;
 }
 
 void CandumpWriter::write(std::uint64_t time_us, const char* iface, const protocol::CanFrame& f) {
   if (!file_) return;
+  if (!have_offset_) {
+    std::uint64_t epoch_us = first_epoch_us_;
+    if (!fixed_epoch_) {
+      timespec ts{};
+      clock_gettime(CLOCK_REALTIME, &ts);
+      epoch_us = static_cast<std::uint64_t>(ts.tv_sec) * 1000000u +
+                 static_cast<std::uint64_t>(ts.tv_nsec) / 1000u;
+    }
+    offset_us_ = static_cast<std::int64_t>(epoch_us) - static_cast<std::int64_t>(time_us);
+    have_offset_ = true;
+  }
+  const std::int64_t stamped = static_cast<std::int64_t>(time_us) + offset_us_;
   char buf[256];
-  formatInto(buf, sizeof buf, time_us, iface, f);
+  formatInto(buf, sizeof buf, stamped < 0 ? 0 : static_cast<std::uint64_t>(stamped), iface, f);
   std::fputs(buf, file_);
   std::fputc('\n', file_);
   ++lines_;

@@ -14,6 +14,8 @@ ClosedLoop::ClosedLoop(const ClosedLoopConfig& config, PlanSource& source)
       link_(host_side_, config.link) {
   if (!cfg_.log_path.empty()) {
     log_ = std::make_unique<bus::CandumpWriter>();
+    if (cfg_.log_epoch_us >= 0)
+      log_->setFirstFrameEpoch(static_cast<std::uint64_t>(cfg_.log_epoch_us));
     if (log_->open(cfg_.log_path)) {
       host_bus_.setLog(log_.get());
       arm_bus_.setLog(log_.get());

@@ -24,7 +24,8 @@ struct ClosedLoopConfig {
   HostPlanLinkConfig link{};
   firmware::ExecutorNodeConfig node{};
   armsim::ArmModel arm{};
-  std::string log_path;  // candump log of both buses, empty: none
+  std::string log_path;            // candump log of both buses, empty: none
+  std::int64_t log_epoch_us = -1;  // stamp of the first logged frame; < 0: the wall clock
 };
 
 class ClosedLoop {

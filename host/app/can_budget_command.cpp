@@ -3,6 +3,7 @@
 // docs/protocol.md). Exit 0 when the busiest bus is at most --limit (60%), 1 when above.
 #include <cmath>
 #include <cstdio>
+#include <string>
 
 #include <hri/protocol/bus_budget.hpp>
 
@@ -41,10 +42,20 @@ int runCanBudget(int argc, char** argv) {
   cli.add_option("--plan-copies", c.plan_copies, "times each plan is sent")
       ->check(CLI::Range(1, 5))
       ->capture_default_str();
+  cli.add_option("--plan-resend", c.plan_resend,
+                 "resent frames per plan at most this x its frame count, plus " +
+                     std::to_string(c.plan_reports) + " transfer reports (0: no repeat requests)")
+      ->check(CLI::Range(0.0, 4.0))
+      ->capture_default_str();
   cli.add_option("--limit", limit, "highest acceptable worst-case load (fraction)")
       ->check(CLI::Range(0.01, 1.0))
       ->capture_default_str();
   if (auto code = parseOrExit(cli, argc, argv)) return *code;
+  if (!(c.plan_resend >= 0)) {  // NaN passes CLI::Range
+    std::fprintf(stderr, "hri can-budget: error: --plan-resend must be in 0..4\n");
+    return kExitBadInput;
+  }
+  if (c.plan_resend == 0) c.plan_reports = 0;
 
   const protocol::BusBudget b = protocol::computeBusBudget(c);
   if (!std::isfinite(b.worst_load)) {
@@ -59,8 +70,10 @@ int runCanBudget(int argc, char** argv) {
               b.drives_on_busiest, b.cycle_bits_worst);
   std::printf("frames          : %.0f per second\n", b.frames_per_second);
   if (c.plan_hz > 0) {
-    std::printf("plans           : %.1f/s x %d copies, N = %d, on this bus\n", c.plan_hz,
-                c.plan_copies, c.plan_steps);
+    std::printf(
+        "plans           : %.1f/s x %d copies + resend <= %.1f x frames and %d reports"
+        ", N = %d, on this bus\n",
+        c.plan_hz, c.plan_copies, c.plan_resend, c.plan_reports, c.plan_steps);
   }
   std::printf("load            : %.1f%% worst case, %.1f%% without stuff bits\n",
               100 * b.worst_load, 100 * b.nominal_load);

@@ -1,6 +1,7 @@
 // hri run: the real host loop. The planner plans every Δt on an absolute deadline, sends each plan
 // over CAN to the executor, plans from the plan the executor acknowledged, and reports the
 // robot-hand clearance computed from the drives' measured joint positions.
+#include <cmath>
 #include <cstdio>
 #include <string>
 
@@ -47,7 +48,37 @@ int runRun(int argc, char** argv) {
                  "testing, loopback: add this many times the measured planning time (the "
                  "emulated VM is about 100x slower)")
       ->check(CLI::Range(0.0, 10000.0));
+  cli.add_option("--host-drop-rate", rc.host_drop_rate,
+                 "testing, loopback: fraction of host-bus frames lost (0..0.9)");
+  cli.add_option("--plan-resend", rc.plan_resend,
+                 "resend missing plan frames the executor reports, at most this many times a "
+                 "plan's frame count per plan (0..4; 0: send each plan once, no resend)")
+      ->capture_default_str();
+  double log_epoch_s = -1;
+  cli.add_option("--log-epoch", log_epoch_s,
+                 "candump --log: epoch seconds stamped on the first frame (default: the wall "
+                 "clock, as candump -l)");
   if (auto code = parseOrExit(cli, argc, argv)) return *code;
+  // Written so that NaN fails them too.
+  if (!(rc.host_drop_rate >= 0 && rc.host_drop_rate <= 0.9)) {
+    std::fprintf(stderr, "hri run: error: --host-drop-rate must be in 0..0.9\n");
+    return kExitBadInput;
+  }
+  if (!(rc.plan_resend >= 0 && rc.plan_resend <= 4)) {
+    std::fprintf(stderr, "hri run: error: --plan-resend must be in 0..4\n");
+    return kExitBadInput;
+  }
+  if (log_epoch_s != -1) {
+    if (!(log_epoch_s >= 0 && log_epoch_s < 4e9)) {
+      std::fprintf(stderr, "hri run: error: --log-epoch must be in 0..4e9 seconds\n");
+      return kExitBadInput;
+    }
+    rc.log_epoch_us = static_cast<std::int64_t>(std::llround(log_epoch_s * 1e6));
+  }
+  if (rc.bus != "loopback" && rc.host_drop_rate > 0) {
+    std::fprintf(stderr, "hri run: error: --host-drop-rate needs --bus loopback\n");
+    return kExitBadInput;
+  }
   rc.real_time = !fast;
   if (!rc.real_time && rc.bus != "loopback") {
     std::fprintf(stderr, "hri run: error: --fast needs --bus loopback\n");
@@ -93,6 +124,13 @@ int runRun(int argc, char** argv) {
       return kExitBadInput;
     }
     std::printf("wrote %s\n", report.c_str());
+  }
+  if (r.plansLostBeyondLimit()) {
+    std::fprintf(stderr,
+                 "hri run: plans are being lost: %d of %d plans never reached the executor whole "
+                 "(%.1f%%, limit %.0f%%)\n",
+                 r.plans_lost, r.plans_sent, 100.0 * r.plans_lost / r.plans_sent,
+                 100 * link::kMaxLostPlanFraction);
   }
   std::printf("hri run: %s\n", r.passed() ? "PASS" : "FAIL");
   return r.passed() ? kExitOk : kExitFailed;

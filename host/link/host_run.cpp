@@ -64,6 +64,9 @@ double percentile(std::vector<double> v, double q) {
 void finish(const Session& s, const harness::HostPlanLink& link, RunReport& r) {
   r.plans_sent = static_cast<int>(link.plansSent());
   r.send_errors = static_cast<int>(link.sendErrors());
+  r.plans_lost = static_cast<int>(link.plansSent() - link.plansDelivered());
+  r.plan_frames_resent = static_cast<int>(link.framesResent());
+  r.plan_transfer_reports = static_cast<int>(link.transferReports());
   r.plans_acknowledged = s.acks;
   r.plans_from_ack = s.source.plansFromAck();
   r.plans_not_at_rest = s.source.plansNotAtRest();
@@ -92,6 +95,10 @@ void runLoopback(const RunConfig& cfg, Session& s, RunReport& r) {
   lc.lead_us = cfg.lead_us;
   lc.arm.q0 = cfg.sim.task.poses[0];
   lc.log_path = cfg.log_path;
+  lc.log_epoch_us = cfg.log_epoch_us;
+  lc.host_faults.drop_rate = cfg.host_drop_rate;
+  lc.host_faults.seed = cfg.sim.seed;
+  lc.link.resend_budget = cfg.plan_resend;
   harness::ClosedLoop loop(lc, s.source);
   bus::LoopbackBus::Port& monitor = loop.armBus().addPort();  // the host's view of the arm bus
   std::unique_ptr<AbsoluteTicker> ticker;
@@ -119,6 +126,7 @@ void runLoopback(const RunConfig& cfg, Session& s, RunReport& r) {
   const auto& ec = loop.node().executor().counters();
   r.executor_plans_accepted = ec.accepted;
   r.executor_plans_rejected = loop.node().counters().plans_rejected;
+  r.executor_plans_late = loop.node().counters().plans_late;
   if (ticker) {
     r.host_cycles = ticker->cycles();
     r.host_deadline_misses = ticker->misses();
@@ -140,8 +148,9 @@ void runSocketCan(const RunConfig& cfg, Session& s, RunReport& r) {
     return;
   }
   const bus::CanFilter host_filters[] = {{protocol::kExecutorStatusId, 0x7FF},
-                                         {protocol::kExecutorEmcyId, 0x7FF}};
-  plan_sock.setFilters(host_filters, 2);
+                                         {protocol::kExecutorEmcyId, 0x7FF},
+                                         {protocol::kPlanTransferReportId, 0x7FF}};
+  plan_sock.setFilters(host_filters, 3);
   std::size_t nf = 0;
   const bus::CanFilter* ff = ArmFeedback::filters(nf);
   feedback_sock.setFilters(ff, nf);
@@ -153,11 +162,14 @@ void runSocketCan(const RunConfig& cfg, Session& s, RunReport& r) {
       r.error_code = 2;
       return;
     }
+    if (cfg.log_epoch_us >= 0) log.setFirstFrameEpoch(static_cast<std::uint64_t>(cfg.log_epoch_us));
     logp = &log;
   }
   LoggingBus plan_bus(plan_sock, logp, monotonicUs);
   LoggingBus feedback_bus(feedback_sock, logp, monotonicUs);
-  harness::HostPlanLink link(plan_bus, harness::HostPlanLinkConfig{});
+  harness::HostPlanLinkConfig link_cfg;
+  link_cfg.resend_budget = cfg.plan_resend;
+  harness::HostPlanLink link(plan_bus, link_cfg);
   AbsoluteTicker ticker(cfg.tick_us);
   auto poll = [&](std::uint64_t now, bool stopped) {
     link.poll();
@@ -221,7 +233,7 @@ void runSocketCan(const RunConfig& cfg, Session& s, RunReport& r) {
 
 bool RunReport::passed() const {
   return error.empty() && plans_acknowledged > 0 && metrics.collisions_while_moving == 0 &&
-         at_rest_after_stop && plans_not_at_rest == 0;
+         at_rest_after_stop && plans_not_at_rest == 0 && !plansLostBeyondLimit();
 }
 
 RunReport runHost(const RunConfig& cfg) {
@@ -275,6 +287,11 @@ std::string writeRunReport(const std::string& path, const RunReport& r) {
   j["planner_resets"] = r.planner_resets;
   j["plans_replaced_by_braking"] = r.plans_replaced_by_braking;
   j["send_errors"] = r.send_errors;
+  j["plans_lost"] = r.plans_lost;
+  j["plans_lost_limit_fraction"] = kMaxLostPlanFraction;
+  j["plan_frames_resent"] = r.plan_frames_resent;
+  j["plan_transfer_reports"] = r.plan_transfer_reports;
+  j["executor_plans_late"] = r.executor_plans_late;
   j["executor_emcy"] = r.executor_emcy;
   j["executor_fault_flags"] = r.executor_fault_flags;
   j["executor_plans_accepted"] = r.executor_plans_accepted;
@@ -312,6 +329,13 @@ void printRunReport(const RunReport& r) {
     std::printf("%-38s %lld accepted, %lld rejected\n", "executor (in-process)",
                 static_cast<long long>(r.executor_plans_accepted),
                 static_cast<long long>(r.executor_plans_rejected));
+  }
+  std::printf("%-38s %d of %d (limit %.0f%%); %d frames resent, %d transfer reports\n",
+              "plans lost (never whole at executor)", r.plans_lost, r.plans_sent,
+              100 * kMaxLostPlanFraction, r.plan_frames_resent, r.plan_transfer_reports);
+  if (r.executor_plans_late >= 0) {
+    std::printf("%-38s %lld\n", "plans complete after their start",
+                static_cast<long long>(r.executor_plans_late));
   }
   std::printf("%-38s %d\n", "moves completed (pick/place)", r.moves_completed);
   std::printf("%-38s %d\n", "plans ready after their start (late)", r.plans_late);

@@ -35,7 +35,15 @@ struct RunConfig {
   // time: plan_latency_ms + plan_latency_factor × the measured planning time (a slow host).
   double plan_latency_ms = 0;
   double plan_latency_factor = 0;
+  // Testing (loopback only): fraction of the frames on the host bus (plans, status, reports)
+  // that are lost.
+  double host_drop_rate = 0;
+  double plan_resend = 1.0;        // resent frames per plan <= this x its frames; 0: never
+  std::int64_t log_epoch_us = -1;  // candump stamp of the first frame; < 0: the wall clock
 };
+
+// A run fails when more plans than this never reached the executor whole (docs/protocol.md).
+inline constexpr double kMaxLostPlanFraction = 0.05;
 
 struct RunReport {
   std::string error;  // non-empty: did not run; error_code says why (2 bad input, 1 failure)
@@ -47,15 +55,21 @@ struct RunReport {
   int planner_resets = 0, plans_replaced_by_braking = 0;
   int plans_late = 0;  // SocketCAN: planning ended after the plan's start (sent)
   int send_errors = 0;
+  int plans_lost = 0;  // sent, never confirmed whole (no "complete" report, never acknowledged)
+  int plan_frames_resent = 0, plan_transfer_reports = 0;
   std::uint32_t executor_emcy = 0;
   int executor_fault_flags = 0;  // last status
   // loopback only (the executor object is in-process)
   std::int64_t executor_plans_rejected = -1, executor_plans_accepted = -1;
+  std::int64_t executor_plans_late = -1;  // complete at the executor only after their start
   RunMetricsData metrics;
   bool at_rest_after_stop = false;
   double mpc_median_ms = 0, mpc_p99_ms = 0, mpc_max_ms = 0;
   std::uint64_t host_cycles = 0, host_deadline_misses = 0, host_max_lateness_us = 0;
   std::uint64_t feedback_frames = 0;
+  bool plansLostBeyondLimit() const {
+    return plans_sent > 0 && plans_lost > kMaxLostPlanFraction * plans_sent;
+  }
   bool passed() const;
 };
 

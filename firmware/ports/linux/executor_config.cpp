@@ -82,6 +82,9 @@ bool applyLine(const char* b, const char* e, ExecutorFileConfig& c, char* why, s
   } else if (std::strcmp(key, "continuity_qd_tol") == 0) {
     if (!(v > 0 && v < 10)) return fail("continuity_qd_tol must be in (0, 10) rad/s");
     c.node.executor.continuity_qd_tol = v;
+  } else if (std::strcmp(key, "emcy_inhibit_100us") == 0) {  // CiA 301 object 0x1015
+    if (!range(0, 65535) || v != std::floor(v)) return fail("emcy_inhibit_100us must be 0..65535");
+    c.node.emcy.inhibit_100us = static_cast<std::uint16_t>(v);
   } else {
     std::snprintf(why, size, "unknown key '%s'", key);
     return false;

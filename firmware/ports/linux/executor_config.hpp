@@ -18,7 +18,7 @@ constexpr std::size_t kMaxConfigFileBytes = 8192;
 constexpr std::size_t kMaxConfigLineChars = 255;
 
 // Keys: rate_hz, velocity_scale, plan_timeout_ms, heartbeat_consumer_ms, first_node,
-// status_period_ms, bus_cycle_divider, continuity_q_tol, continuity_qd_tol.
+// status_period_ms, bus_cycle_divider, continuity_q_tol, continuity_qd_tol, emcy_inhibit_100us.
 // On failure `out` is untouched and error[0..error_size) says what and where.
 bool loadExecutorConfig(const char* path, ExecutorFileConfig& out, char* error,
                         std::size_t error_size);

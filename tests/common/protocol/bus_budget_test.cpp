@@ -55,8 +55,30 @@ TEST(BusBudget, PlansSharingTheBusAreCounted) {
   BusBudgetConfig c;
   const double base = computeBusBudget(c).worst_load;
   c.plan_hz = 10;
+  c.plan_resend = 0;
+  c.plan_reports = 0;
   // 36 classic frames x 135 bits x 10 plans/s = 48 600 bit/s.
   EXPECT_NEAR(computeBusBudget(c).worst_load - base, 0.0486, 1e-12);
+  // With repeat requests: at most 36 frames resent and 10 transfer reports (8 bytes) per plan:
+  // (36 + 36 + 10) x 135 x 10 = 110 700 bit/s.
+  c.plan_resend = 1.0;
+  c.plan_reports = 10;
+  EXPECT_NEAR(computeBusBudget(c).worst_load - base, 0.1107, 1e-12);
+  // N = 20: 60 frames, resend budget 60.
+  c.plan_steps = 20;
+  EXPECT_NEAR(computeBusBudget(c).worst_load - base, (60 + 60 + 10) * 135 * 10 / 1e6, 1e-12);
+}
+
+TEST(BusBudget, SharedBusAt200HzWithRepeatRequestsFits) {
+  // The documented shared-bus configuration (docs/protocol.md): 1 classic bus, 200 Hz, plans
+  // N = 10 at 10/s sent once with up to one plan's worth of resent frames and 10 reports.
+  BusBudgetConfig c;
+  c.cycle_hz = 200;
+  c.plan_hz = 10;
+  const BusBudget b = computeBusBudget(c);
+  // 2330 x 200 + 4550 + 110 700 = 581 250 bit/s.
+  EXPECT_NEAR(b.worst_load, 0.58125, 1e-9);
+  EXPECT_LT(b.worst_load, 0.60);
 }
 
 TEST(BusBudget, BadConfigurationGivesNan) {

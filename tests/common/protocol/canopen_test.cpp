@@ -57,6 +57,36 @@ TEST(CanOpenGolden, ExecutorStatusAndCommand) {
             "210#1509010000000000");
 }
 
+// Bytes and CRC-8 computed independently (Python).
+TEST(CanOpenGolden, PlanTransferReport) {
+  protocol::PlanTransferReport r;
+  r.base = 0x24;
+  r.first = 5;
+  r.header_seen = true;
+  r.received = 0x0000FFFE;
+  EXPECT_EQ(wire(protocol::makePlanTransferReport(r, 3)), "290#93032445FEFF0000");
+  protocol::PlanTransferReport done;
+  done.base = 0x24;
+  done.header_seen = true;
+  done.complete = true;
+  done.received = 0xFFFFFFFF;
+  EXPECT_EQ(wire(protocol::makePlanTransferReport(done, 4)), "290#F90424C0FFFFFFFF");
+  protocol::PlanTransferReport back;
+  ASSERT_TRUE(protocol::parsePlanTransferReport(protocol::makePlanTransferReport(r, 3), back));
+  EXPECT_EQ(back.base, 0x24);
+  EXPECT_EQ(back.first, 5);
+  EXPECT_TRUE(back.header_seen);
+  EXPECT_FALSE(back.complete);
+  EXPECT_FALSE(back.has(5));  // bit 0 of 0xFFFE: frame 5 missing
+  EXPECT_TRUE(back.has(6));
+  EXPECT_FALSE(back.has(4));  // below the window: not described
+  EXPECT_FALSE(back.has(21));
+  CanFrame bad = protocol::makePlanTransferReport(r, 3);
+  bad.data[5] ^= 1;
+  EXPECT_FALSE(protocol::parsePlanTransferReport(bad, back));  // CRC
+  EXPECT_FALSE(protocol::parsePlanTransferReport(protocol::makeExecutorStatus({}, 0), back));
+}
+
 TEST(CanOpenParse, RoundTripsAndRejectsWrongShapes) {
   std::uint8_t node = 0;
   DrivePdoCommand c;

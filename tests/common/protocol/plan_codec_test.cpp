@@ -142,6 +142,38 @@ TEST(PlanCodec, MissingFrameMeansNoPlan) {
   }
 }
 
+// What the executor's transfer report is built from: the newest transmission's frames.
+TEST(PlanCodec, NewestTransferSaysWhichFramesAreHere) {
+  JointPlan p = goldenPlan();
+  p.steps = 10;
+  PlanFrames a, b;
+  ASSERT_EQ(encodePlan(p, FrameFormat::kClassic, 0, a), EncodeStatus::kOk);
+  p.id = 8;
+  ASSERT_EQ(encodePlan(p, FrameFormat::kClassic, 36, b), EncodeStatus::kOk);
+  ASSERT_EQ(a.count, 36u);
+  PlanReassembler r;
+  EXPECT_FALSE(r.newestTransfer().valid);
+  for (std::size_t i = 1; i < a.count; ++i) r.accept(a.frames[i]);
+  PlanReassembler::TransferView v = r.newestTransfer();
+  ASSERT_TRUE(v.valid);
+  EXPECT_FALSE(v.done);
+  EXPECT_EQ(v.base, 0);
+  EXPECT_EQ(v.frames, 0);  // header not here: length unknown
+  EXPECT_EQ(v.received, ((std::uint64_t{1} << 36) - 1) & ~std::uint64_t{1});
+  const std::uint32_t g = v.generation;
+  ASSERT_EQ(r.accept(a.frames[0]), PlanReassembler::Result::kComplete);
+  v = r.newestTransfer();
+  EXPECT_TRUE(v.done);
+  EXPECT_EQ(v.frames, 36);
+  EXPECT_EQ(v.generation, g);
+  r.accept(b.frames[3]);  // the next plan starts: it is the newest now
+  v = r.newestTransfer();
+  EXPECT_FALSE(v.done);
+  EXPECT_EQ(v.base, 36);
+  EXPECT_NE(v.generation, g);
+  EXPECT_EQ(v.received, std::uint64_t{1} << 3);
+}
+
 TEST(PlanCodec, CorruptedBitIsRejectedByTheFrameCrc) {
   PlanFrames frames;
   ASSERT_EQ(encodePlan(goldenPlan(), FrameFormat::kClassic, 0, frames), EncodeStatus::kOk);

@@ -43,6 +43,11 @@ class ExecutorNodeTest : public ::testing::Test {
           emcy.push_back(e.error_code);
         protocol::ExecutorStatus s;
         if (protocol::parseExecutorStatus(f, s)) ++status_frames;
+        protocol::PlanTransferReport r;
+        if (protocol::parsePlanTransferReport(f, r)) reports.push_back(r);
+        canopen::NmtState hb;
+        if (canopen::parseHeartbeat(f, n, hb) && n == protocol::kExecutorNode)
+          heartbeats.push_back(hb);
       }
     }
   }
@@ -58,6 +63,8 @@ class ExecutorNodeTest : public ::testing::Test {
     return false;
   }
   std::vector<std::uint16_t> emcy;
+  std::vector<protocol::PlanTransferReport> reports;
+  std::vector<canopen::NmtState> heartbeats;
   int status_frames = 0;
   using CanFrame = protocol::CanFrame;
   ExecutorNode node;
@@ -126,12 +133,110 @@ TEST_F(ExecutorNodeTest, StepAndFrameIntakeDoNotTouchTheHeap) {
   protocol::PlanFrames frames;
   ASSERT_EQ(protocol::encodePlan(p, protocol::FrameFormat::kClassic, 0, frames),
             protocol::EncodeStatus::kOk);
-  emcy.reserve(1000);
+  emcy.reserve(1000);  // the test's own records: allocated before counting
+  reports.reserve(1000);
+  heartbeats.reserve(1000);
   hri::test::ScopedAllocationCounter counter;
   for (std::size_t i = 0; i < frames.count; ++i) node.onHostFrame(frames.frames[i], kT0 + 40000);
   run(kT0 + 40000, kT0 + 1200000, DriveState::kOperationEnabled);
   EXPECT_EQ(counter.count().allocations, 0u);
   EXPECT_EQ(node.lastVerdict(), PlanVerdict::kAccepted);
+}
+
+TEST_F(ExecutorNodeTest, SendsBootUpOnceThenOperationalHeartbeats) {
+  run(kT0, kT0 + 250000, DriveState::kOperationEnabled);
+  ASSERT_EQ(heartbeats.size(), 3u);  // boot-up at start, then every 100 ms
+  EXPECT_EQ(heartbeats[0], canopen::NmtState::kBootUp);
+  EXPECT_EQ(heartbeats[1], canopen::NmtState::kOperational);
+  EXPECT_EQ(heartbeats[2], canopen::NmtState::kOperational);
+}
+
+TEST_F(ExecutorNodeTest, FaultResetIsFollowedByEmcyErrorReset) {
+  run(kT0, kT0 + 40000, DriveState::kOperationEnabled, 3);
+  ASSERT_TRUE(hostSawEmcy(protocol::kEmcyDriveFault));
+  EXPECT_FALSE(hostSawEmcy(protocol::kEmcyErrorReset));
+  node.onHostFrame(protocol::makeExecutorCommand(protocol::ExecutorCommand::kResetFaults, 0),
+                   kT0 + 40000);
+  run(kT0 + 40000, kT0 + 200000, DriveState::kSwitchOnDisabled);
+  ASSERT_EQ(emcy.size(), 2u);  // the fault, then "error reset / no error"
+  EXPECT_EQ(emcy[0], protocol::kEmcyDriveFault);
+  EXPECT_EQ(emcy[1], protocol::kEmcyErrorReset);
+}
+
+TEST_F(ExecutorNodeTest, RejectedPlansDoNotFloodEmcyBeyondTheInhibitTime) {
+  ExecutorNodeConfig c;
+  c.emcy.inhibit_100us = 5000;  // 500 ms
+  ASSERT_TRUE(node.init(c, kT0));
+  run(kT0, kT0 + 40000, DriveState::kOperationEnabled);
+  // A plan every 20 ms that starts far from the arm: each one rejected (discontinuous).
+  JointVector far = home();
+  far[0] += 0.5;
+  std::uint8_t counter = 0;
+  int plans = 0;
+  for (std::uint64_t t = kT0 + 40000; t < kT0 + 1040000; t += 20000) {
+    const JointPlan p = test::restEndingPlan(static_cast<std::uint32_t>(1 + plans), t, far, 0.0);
+    protocol::PlanFrames frames;
+    ASSERT_EQ(protocol::encodePlan(p, protocol::FrameFormat::kClassic, counter, frames),
+              protocol::EncodeStatus::kOk);
+    counter = static_cast<std::uint8_t>(counter + frames.count);
+    for (std::size_t i = 0; i < frames.count; ++i) node.onHostFrame(frames.frames[i], t);
+    ++plans;
+    run(t, t + 20000, DriveState::kOperationEnabled);
+  }
+  ASSERT_EQ(plans, 50);
+  EXPECT_EQ(node.counters().plans_rejected, 50u);
+  // 1 s of rejections with a 500 ms inhibit time: 2 or 3 EMCYs, not 50; the rest merged.
+  EXPECT_GE(emcy.size(), 2u);
+  EXPECT_LE(emcy.size(), 3u);
+  for (std::uint16_t code : emcy) EXPECT_EQ(code, protocol::kEmcyPlanRejected);
+  EXPECT_GT(node.emcy().counters().merged, 0u);
+}
+
+TEST_F(ExecutorNodeTest, ReportsMissingPlanFramesAndCompletesFromTheResentOnes) {
+  run(kT0, kT0 + 40000, DriveState::kOperationEnabled);
+  const JointPlan p = test::restEndingPlan(1, kT0 + 80000, home(), 1.0);
+  protocol::PlanFrames frames;
+  ASSERT_EQ(protocol::encodePlan(p, protocol::FrameFormat::kClassic, 7, frames),
+            protocol::EncodeStatus::kOk);
+  ASSERT_EQ(frames.count, 36u);
+  for (std::size_t i = 0; i < frames.count; ++i) {
+    if (i != 0 && i != 5 && i != 35) node.onHostFrame(frames.frames[i], kT0 + 40000);
+  }
+  run(kT0 + 40000, kT0 + 48000, DriveState::kOperationEnabled);
+  ASSERT_EQ(reports.size(), 1u);  // after the quiet time, once
+  const protocol::PlanTransferReport r = reports[0];
+  EXPECT_EQ(r.base, 7);
+  EXPECT_FALSE(r.complete);
+  EXPECT_FALSE(r.header_seen);  // frame 0 is missing
+  EXPECT_EQ(r.first, 0);
+  for (std::size_t i = 0; i < 32; ++i) EXPECT_EQ(r.has(i), i != 0 && i != 5) << i;
+  // Resend what it asked for: it then knows the length and asks for frame 35.
+  node.onHostFrame(frames.frames[0], kT0 + 48000);
+  node.onHostFrame(frames.frames[5], kT0 + 48000);
+  run(kT0 + 48000, kT0 + 56000, DriveState::kOperationEnabled);
+  ASSERT_EQ(reports.size(), 2u);
+  EXPECT_TRUE(reports[1].header_seen);
+  EXPECT_EQ(reports[1].first, 35);
+  EXPECT_FALSE(reports[1].has(35));
+  node.onHostFrame(frames.frames[35], kT0 + 56000);
+  EXPECT_EQ(node.lastVerdict(), PlanVerdict::kAccepted);
+  run(kT0 + 56000, kT0 + 100000, DriveState::kOperationEnabled);
+  ASSERT_EQ(reports.size(), 3u);  // "complete", once
+  EXPECT_TRUE(reports[2].complete);
+  EXPECT_EQ(reports[2].base, 7);
+  EXPECT_EQ(node.counters().plans_late, 0u);
+}
+
+TEST_F(ExecutorNodeTest, RepeatsAnUnansweredRequestAtMostMaxRequestsTimes) {
+  run(kT0, kT0 + 40000, DriveState::kOperationEnabled);
+  const JointPlan p = test::restEndingPlan(1, kT0 + 80000, home(), 1.0);
+  protocol::PlanFrames frames;
+  ASSERT_EQ(protocol::encodePlan(p, protocol::FrameFormat::kClassic, 0, frames),
+            protocol::EncodeStatus::kOk);
+  for (std::size_t i = 1; i < frames.count; ++i) node.onHostFrame(frames.frames[i], kT0 + 40000);
+  run(kT0 + 40000, kT0 + 400000, DriveState::kOperationEnabled);
+  EXPECT_EQ(reports.size(), PlanTransferReporterConfig{}.max_requests);
+  for (const auto& r : reports) EXPECT_FALSE(r.has(0));
 }
 
 }  // namespace

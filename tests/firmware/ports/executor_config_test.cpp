@@ -22,6 +22,17 @@ TEST(ExecutorConfig, ParsesKnownKeysWithComments) {
   EXPECT_EQ(c.node.drives.first_node, 11);
 }
 
+TEST(ExecutorConfig, EmcyInhibitTimeIn100MicrosecondUnits) {
+  ExecutorFileConfig c;
+  EXPECT_EQ(c.node.emcy.inhibit_100us, 1000);  // default 100 ms
+  char error[512] = {};
+  ASSERT_TRUE(parseExecutorConfig("emcy_inhibit_100us = 250\n", c, error, sizeof error)) << error;
+  EXPECT_EQ(c.node.emcy.inhibit_100us, 250);
+  EXPECT_FALSE(parseExecutorConfig("emcy_inhibit_100us = 70000\n", c, error, sizeof error));
+  EXPECT_FALSE(parseExecutorConfig("emcy_inhibit_100us = 1.5\n", c, error, sizeof error));
+  EXPECT_NE(std::string(error).find("emcy_inhibit_100us"), std::string::npos) << error;
+}
+
 TEST(ExecutorConfig, NamesTheBadLine) {
   ExecutorFileConfig c;
   char error[512] = {};

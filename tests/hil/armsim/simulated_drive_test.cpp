@@ -109,6 +109,52 @@ TEST_F(DriveTest, InjectedFaultSendsEmcyAndNeedsAResetEdge) {
   EXPECT_EQ(drive.state(), DriveState::kSwitchOnDisabled);
 }
 
+// CiA 301: after the fault is reset the drive says "error reset / no error" (EMCY 0x0000), once.
+TEST_F(DriveTest, FaultResetSendsEmcyErrorReset) {
+  enable();
+  drive.injectFault(0x2310);
+  for (int i = 0; i < 10; ++i) cycle(canopen::kCwEnableOperation, 0.0);
+  ASSERT_EQ(drive.state(), DriveState::kFault);
+  auto resets = [&] {
+    int n = 0;
+    protocol::CanFrame f;
+    while (out.pop(f)) {
+      std::uint8_t node;
+      canopen::Emcy e;
+      if (canopen::parseEmcy(f, node, e) && e.error_code == 0x0000) {
+        EXPECT_EQ(node, 3);
+        EXPECT_EQ(e.error_register, 0);
+        ++n;
+      }
+    }
+    return n;
+  };
+  EXPECT_EQ(resets(), 0);
+  drive.clearFaultCause();
+  cycle(canopen::kCwDisableVoltage, 0.0);
+  EXPECT_EQ(resets(), 0);
+  cycle(canopen::kCwFaultReset, 0.0);
+  ASSERT_EQ(drive.state(), DriveState::kSwitchOnDisabled);
+  EXPECT_EQ(resets(), 1);
+  for (int i = 0; i < 5; ++i) cycle(canopen::kCwShutdown, 0.0);
+  EXPECT_EQ(resets(), 0);
+}
+
+TEST_F(DriveTest, ResetCommunicationBootsAgainWithABootUpMessage) {
+  enable();
+  out.clear();
+  drive.onFrame(canopen::makeNmt(canopen::NmtCommand::kResetCommunication, 3), out);
+  drive.tick(t_us, out);
+  protocol::CanFrame f;
+  ASSERT_TRUE(out.pop(f));
+  std::uint8_t node;
+  canopen::NmtState st;
+  ASSERT_TRUE(canopen::parseHeartbeat(f, node, st));
+  EXPECT_EQ(node, 3);
+  EXPECT_EQ(st, canopen::NmtState::kBootUp);
+  EXPECT_EQ(drive.nmt(), canopen::NmtState::kPreOperational);
+}
+
 TEST_F(DriveTest, SilentDriveSendsNothingButStillObeys) {
   enable();
   drive.setSilent(true);

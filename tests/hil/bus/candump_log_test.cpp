@@ -1,6 +1,7 @@
 #include "bus/candump_log.hpp"
 
 #include <cstdio>
+#include <ctime>
 #include <fstream>
 
 #include <gtest/gtest.h>
@@ -65,6 +66,7 @@ TEST(Candump, LoopbackBusLogsEveryTransmittedFrame) {
   {
     CandumpWriter w;
     ASSERT_TRUE(w.open(path));
+    w.setFirstFrameEpoch(1700000000123456ull);  // the bus starts at 1.0 s of test time
     LoopbackBus bus("vcan0");
     bus.setLog(&w);
     auto& a = bus.addPort();
@@ -83,19 +85,50 @@ TEST(Candump, LoopbackBusLogsEveryTransmittedFrame) {
   std::string line;
   int n = 0;
   while (std::getline(in, line)) {
+    if (n == 0) {
+      EXPECT_EQ(line, "(1700000000.123456) vcan0 700#05");  // exactly candump -l
+    }
     std::uint64_t t;
     std::string iface;
     CanFrame g;
     ASSERT_TRUE(parseCandump(line, t, iface, g)) << line;
     EXPECT_EQ(iface, "vcan0");
     EXPECT_EQ(g.id, 0x700u + n);
-    EXPECT_EQ(t, 1000000u + n * 1000u);
+    EXPECT_EQ(t, 1700000000123456ull + n * 1000u);  // epoch, spacing of the bus time
     ++n;
   }
   EXPECT_EQ(n, 5);
   std::remove(path.c_str());
   CandumpWriter bad;
   EXPECT_FALSE(bad.open("/nonexistent-dir/x.log"));
+}
+
+TEST(Candump, DefaultTimeBaseIsTheWallClockLikeCandump) {
+  const std::string path = std::string(HRI_BINARY_DIR) + "/candump_epoch_test.log";
+  const auto before = static_cast<std::uint64_t>(std::time(nullptr));
+  {
+    CandumpWriter w;
+    ASSERT_TRUE(w.open(path));
+    CanFrame f;
+    f.id = 0x710;
+    f.len = 1;
+    w.write(1000000, "vcan0", f);  // harness time 1.0 s
+    w.write(1250000, "vcan0", f);
+  }
+  const auto after = static_cast<std::uint64_t>(std::time(nullptr));
+  std::ifstream in(path);
+  std::string line;
+  std::uint64_t t[2] = {0, 0};
+  for (std::uint64_t& ti : t) {
+    ASSERT_TRUE(std::getline(in, line));
+    std::string iface;
+    CanFrame g;
+    ASSERT_TRUE(parseCandump(line, ti, iface, g)) << line;
+  }
+  EXPECT_GE(t[0] / 1000000, before);
+  EXPECT_LE(t[0] / 1000000, after);
+  EXPECT_EQ(t[1] - t[0], 250000u);
+  std::remove(path.c_str());
 }
 
 }  // namespace

@@ -83,6 +83,7 @@ TEST(ClosedLoop, StillTracksWithTenPercentFrameLossOnThePlanBus) {
   c.host_faults.drop_rate = 0.10;
   c.host_faults.seed = 11;
   c.link.copies = 2;
+  c.link.resend_budget = 0;  // copies alone (the repeat requests are tested below)
   ClosedLoop loop(c, planner);
   const Tracking t = run(loop, planner, 8000000);
   const auto& ctr = loop.node().executor().counters();
@@ -92,6 +93,46 @@ TEST(ClosedLoop, StillTracksWithTenPercentFrameLossOnThePlanBus) {
   EXPECT_EQ(loop.node().counters().plans_rejected, 0u);
   EXPECT_LT(t.max_vs_reference, 3e-3);
   EXPECT_LT(t.max_vs_nominal, 3e-3);
+}
+
+// Repeat requests (docs/protocol.md "Lost frames"): one copy per plan, the executor reports
+// the missing frames, the host resends them. At 10 % and 30 % loss nearly every plan arrives.
+class ClosedLoopLoss : public ::testing::TestWithParam<double> {};
+
+TEST_P(ClosedLoopLoss, ResentFramesCompleteNearlyEveryPlan) {
+  ScriptedPlanner planner(plannerConfig());
+  ClosedLoopConfig c = loopConfig();
+  c.host_faults.drop_rate = GetParam();
+  c.host_faults.seed = 11;
+  ClosedLoop loop(c, planner);
+  const Tracking t = run(loop, planner, 8000000);
+  const auto& ctr = loop.node().executor().counters();
+  const std::uint32_t sent = loop.plansSent();
+  std::printf(
+      "[ figures  ] drop %.0f%%: %u plans sent, %u delivered, %u accepted, %u late, "
+      "%u frames resent, %u reports\n",
+      100 * GetParam(), sent, loop.link().plansDelivered(), ctr.accepted,
+      loop.node().counters().plans_late, loop.link().framesResent(), loop.link().transferReports());
+  EXPECT_GT(loop.link().framesResent(), 0u);
+  EXPECT_GE(loop.link().plansDelivered() + sent / 20, sent);  // at most 5 % lost
+  EXPECT_GE(ctr.accepted + sent / 20, sent);
+  EXPECT_EQ(loop.node().counters().plans_rejected, 0u);
+  EXPECT_LT(t.max_vs_reference, 3e-3);
+  EXPECT_LT(t.max_vs_nominal, 3e-3);
+}
+INSTANTIATE_TEST_SUITE_P(DropRates, ClosedLoopLoss, ::testing::Values(0.10, 0.30));
+
+TEST(ClosedLoop, WithoutRepeatRequestsMostPlansAreLostAtTenPercent) {
+  ScriptedPlanner planner(plannerConfig());
+  ClosedLoopConfig c = loopConfig();
+  c.host_faults.drop_rate = 0.10;
+  c.host_faults.seed = 11;
+  c.link.resend_budget = 0;  // the transport before repeat requests: each plan sent once
+  ClosedLoop loop(c, planner);
+  run(loop, planner, 8000000);
+  // 0.9^36 = 2.2 % of plans arrive whole; the host knows which (no "complete" report).
+  EXPECT_LT(loop.link().plansDelivered() * 5, loop.plansSent());
+  EXPECT_EQ(loop.link().framesResent(), 0u);
 }
 
 TEST(ClosedLoop, CorruptedReorderedAndDuplicatedPlanFramesNeverReachTheArm) {

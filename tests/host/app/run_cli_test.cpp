@@ -35,6 +35,12 @@ TEST(HriRun, BadFlagsAreBadInput) {
             std::string::npos)
       << slow.out;
   EXPECT_EQ(run("run --bus loopback --plan-latency-ms -1").code, 2);
+  EXPECT_EQ(run("run --bus loopback --fast --host-drop-rate nan").code, 2);
+  EXPECT_EQ(run("run --bus loopback --fast --host-drop-rate 0.95").code, 2);
+  EXPECT_EQ(run("run --bus hri-none0 --host-drop-rate 0.1").code, 2);
+  EXPECT_EQ(run("run --bus loopback --fast --plan-resend nan").code, 2);
+  EXPECT_EQ(run("run --bus loopback --fast --plan-resend 5").code, 2);
+  EXPECT_EQ(run("run --bus loopback --fast --log-epoch nan").code, 2);
   const auto trace = run("run --bus loopback --fast --duration 1 --trace /nonexistent-dir/t.csv");
   EXPECT_EQ(trace.code, 2);
   EXPECT_NE(trace.out.find("cannot write trace '/nonexistent-dir/t.csv'"), std::string::npos)
@@ -47,7 +53,7 @@ TEST(HriRun, LoopbackInTestTimePassesAndWritesItsReport) {
   const auto report = dir / "run.json";
   const auto log = dir / "run.log";
   const CliRun r = run("run --bus loopback --fast --scenario intrusion --duration 6 --report " +
-                       report.string() + " --log " + log.string());
+                       report.string() + " --log " + log.string() + " --log-epoch 1700000000");
   ASSERT_EQ(r.code, 0) << r.out;
   EXPECT_NE(r.out.find("hri run: PASS"), std::string::npos) << r.out;
   std::ifstream f(report);
@@ -56,7 +62,39 @@ TEST(HriRun, LoopbackInTestTimePassesAndWritesItsReport) {
   EXPECT_TRUE(j["passed"].get<bool>());
   EXPECT_EQ(j["collisions_while_moving"], 0);
   EXPECT_GT(j["plans_acknowledged"].get<int>(), 40);
+  EXPECT_EQ(j["plans_lost"], 0);
   EXPECT_GT(std::filesystem::file_size(log), 10000u);
+  // candump -l format with the given epoch on the first frame.
+  std::ifstream lf(log);
+  std::string first;
+  ASSERT_TRUE(std::getline(lf, first));
+  EXPECT_EQ(first.rfind("(1700000000.000000) ", 0), 0u) << first;
+}
+
+// Frame loss on the plan bus: sent once (as before repeat requests), most plans never arrive
+// whole and the run fails saying so; with the repeat requests (default) the same loss passes.
+TEST(HriRun, LoopbackLosingPlansFailsTheVerdictAndSaysSo) {
+  const auto dir = std::filesystem::path(HRI_BINARY_DIR) / "test-out" / "hri-run";
+  std::filesystem::create_directories(dir);
+  const auto report = dir / "lossy.json";
+  const CliRun lost =
+      run("run --bus loopback --fast --scenario none --duration 4 "
+          "--host-drop-rate 0.1 --plan-resend 0 --report " +
+          report.string());
+  EXPECT_EQ(lost.code, 1) << lost.out;
+  EXPECT_NE(lost.out.find("hri run: plans are being lost:"), std::string::npos) << lost.out;
+  EXPECT_NE(lost.out.find("hri run: FAIL"), std::string::npos) << lost.out;
+  std::ifstream f(report);
+  const nlohmann::json j = nlohmann::json::parse(f);
+  EXPECT_GT(j["plans_lost"].get<int>(), j["plans_sent"].get<int>() / 2);
+  EXPECT_EQ(j["plan_frames_resent"], 0);
+  EXPECT_FALSE(j["passed"].get<bool>());
+
+  const CliRun ok =
+      run("run --bus loopback --fast --scenario none --duration 4 "
+          "--host-drop-rate 0.1");
+  EXPECT_EQ(ok.code, 0) << ok.out;
+  EXPECT_EQ(ok.out.find("plans are being lost"), std::string::npos) << ok.out;
 }
 
 }  // namespace

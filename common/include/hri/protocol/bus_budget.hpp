@@ -26,6 +26,11 @@ struct BusBudgetConfig {
   double plan_hz = 0;        // plans sharing bus 0 (0: plans on a separate host bus)
   int plan_steps = 10;
   int plan_copies = 1;
+  // Repeat requests for lost frames (docs/protocol.md): the host resends at most
+  // plan_resend x a plan's frame count per plan, the executor sends at most plan_reports
+  // transfer reports (8 bytes) per plan, on the same bus. 0 / 0: plans sent blind.
+  double plan_resend = 1.0;
+  int plan_reports = 10;
 };
 struct BusBudget {
   double worst_load = 0;    // of the busiest bus, 0..1+

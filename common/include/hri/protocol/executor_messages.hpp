@@ -5,6 +5,11 @@
 //   status  0 crc | 1 counter | 2 mode | 3 fault flags | 4..5 last accepted plan id (low 16) |
 //           6..7 executor time, ms (low 16)
 //   command 0 crc | 1 counter | 2 command (1 = reset faults) | 3..7 zero
+//   plan transfer report 0x290 (executor -> host, the receiver-driven repeat request of a plan)
+//           0 crc | 1 counter | 2 counter base of the plan's frames | 3 bits 0-5 first frame
+//           index of the bitmap, bit 6 header seen, bit 7 complete | 4..7 u32 bitmap of the
+//           frames received, bit i = frame (first + i)
+#include <cstddef>
 #include <cstdint>
 
 #include <hri/protocol/can_frame.hpp>
@@ -16,6 +21,7 @@ inline constexpr std::uint32_t kExecutorStatusId = 0x180 + kExecutorNode;
 inline constexpr std::uint32_t kExecutorEmcyId = 0x080 + kExecutorNode;
 inline constexpr std::uint32_t kExecutorHeartbeatId = 0x700 + kExecutorNode;
 inline constexpr std::uint32_t kExecutorCommandId = 0x200 + kExecutorNode;
+inline constexpr std::uint32_t kPlanTransferReportId = 0x280 + kExecutorNode;  // TPDO2 slot
 
 // Status byte 2: executor mode (0 no plan, 1 tracking, 2 holding, 3 quick stop) in bits 0..3,
 // bit 7 set when all drives are in Operation Enabled.
@@ -35,6 +41,7 @@ inline constexpr std::uint16_t kEmcyPlanLoss = 0x8130;    // life guard / heartb
 inline constexpr std::uint16_t kEmcyDriveFault = 0xFF01;  // device specific
 inline constexpr std::uint16_t kEmcyHeartbeat = 0x8130;
 inline constexpr std::uint16_t kEmcyPlanRejected = 0xFF02;
+inline constexpr std::uint16_t kEmcyErrorReset = 0x0000;  // CiA 301 "error reset or no error"
 
 struct ExecutorStatus {
   std::uint8_t mode = 0;
@@ -48,5 +55,24 @@ CanFrame makeExecutorStatus(const ExecutorStatus& s, std::uint8_t counter);
 bool parseExecutorStatus(const CanFrame& f, ExecutorStatus& s);  // checks id, length, CRC
 CanFrame makeExecutorCommand(ExecutorCommand c, std::uint8_t counter);
 bool parseExecutorCommand(const CanFrame& f, ExecutorCommand& c);
+
+// Which frames of one plan transmission (identified by its counter base) the executor holds.
+// The bitmap covers 32 frames from `first` (the lowest missing index, so a plan of up to 36
+// frames is described whole; longer plans in two rounds).
+inline constexpr std::uint8_t kReportHeaderSeen = 0x40;
+inline constexpr std::uint8_t kReportComplete = 0x80;
+struct PlanTransferReport {
+  std::uint8_t base = 0;
+  std::uint8_t first = 0;  // 0..63
+  bool header_seen = false;
+  bool complete = false;
+  std::uint32_t received = 0;
+  bool has(std::size_t index) const {
+    return complete ||
+           (index >= first && index < first + 32u && ((received >> (index - first)) & 1u) != 0);
+  }
+};
+CanFrame makePlanTransferReport(const PlanTransferReport& r, std::uint8_t counter);
+bool parsePlanTransferReport(const CanFrame& f, PlanTransferReport& r);  // id, length, CRC
 
 }  // namespace hri::protocol

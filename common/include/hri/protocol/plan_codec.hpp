@@ -107,6 +107,18 @@ class PlanReassembler {
   const ReassemblyCounters& counters() const { return counters_; }
   void reset();
 
+  // The most recently started transmission (what a transfer report describes): which frames
+  // of it are here. `generation` changes with every new transmission.
+  struct TransferView {
+    bool valid = false;  // false: none, or its slot was dropped (conflict, bad header)
+    bool done = false;   // complete and decoded
+    std::uint8_t base = 0;
+    std::uint32_t generation = 0;
+    std::uint64_t received = 0;  // bit per frame index
+    int frames = 0;              // the plan's frame count once its header is here, else 0
+  };
+  TransferView newestTransfer() const;
+
  private:
   struct Slot {
     bool used = false;
@@ -114,6 +126,7 @@ class PlanReassembler {
     std::uint8_t base = 0;
     std::uint8_t chunk = 0;
     std::uint32_t touched = 0;
+    std::uint32_t generation = 0;
     std::uint64_t received = 0;                            // bit per frame index
     std::array<std::uint8_t, kMaxPlanFrames * 6> bytes{};  // classic: 64 x 6; FD: 6 x 62 fits
   };
@@ -122,6 +135,7 @@ class PlanReassembler {
 
   std::array<Slot, 2> slots_{};
   std::uint32_t clock_ = 0;
+  std::uint32_t generation_ = 0;
   JointPlan plan_{};
   DecodeStatus last_decode_ = DecodeStatus::kOk;
   ReassemblyCounters counters_{};
