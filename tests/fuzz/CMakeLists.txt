@@ -47,8 +47,10 @@ target_link_libraries(hri_fuzz_core PUBLIC hri_common PRIVATE hri_warnings)
 # Frames into every CAN parser and the reassembler (the harness of tests/common/protocol).
 hri_add_fuzzer(hri_protocol_fuzz
   SOURCES ${src}/tests/common/protocol/protocol_fuzz.cpp LIBS hri_fuzz_core)
-hri_add_fuzzer(fuzz_plan_codec SOURCES fuzz_plan_codec.cpp LIBS hri_fuzz_core)
-hri_add_fuzzer(fuzz_executor_messages SOURCES fuzz_executor_messages.cpp LIBS hri_fuzz_core)
+hri_add_fuzzer(fuzz_plan_codec SOURCES fuzz_plan_codec.cpp LIBS hri_fuzz_core
+  SEEDS ${seeds}/plan_codec)
+hri_add_fuzzer(fuzz_executor_messages SOURCES fuzz_executor_messages.cpp LIBS hri_fuzz_core
+  SEEDS ${seeds}/executor_messages)
 hri_add_fuzzer(fuzz_cia402 SOURCES fuzz_cia402.cpp LIBS hri_fuzz_core)
 if(TARGET hri_executor_linux)
   hri_add_fuzzer(fuzz_executor_config
@@ -60,7 +62,7 @@ if(HRI_BUILD_HOST)
   find_package(nlohmann_json REQUIRED)
   hri_add_fuzzer(fuzz_qp_file SOURCES fuzz_qp_file.cpp ${src}/host/planning/qp/qp_file.cpp
     LIBS hri_host_includes nlohmann_json::nlohmann_json Eigen3::Eigen
-    SEEDS ${seeds}/qp_file ${src}/tests/data/qp/plane)
+    SEEDS ${src}/tests/data/qp/plane)
   hri_add_fuzzer(fuzz_lstm_weights
     SOURCES fuzz_lstm_weights.cpp ${src}/host/prediction/lstm_weights_file.cpp
             ${src}/host/prediction/lstm_network.cpp

@@ -48,7 +48,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     DriveTpdo1 t;
     std::int32_t v;
     if (parseNmt(f, cmd, node)) check(sameBytes(makeNmt(cmd, node), f));
-    if (parseHeartbeat(f, node, st)) check(sameBytes(makeHeartbeat(node, st), f));
+    if (parseHeartbeat(f, node, st)) {  // bit 7 is the node-guarding toggle bit: not kept
+      const CanFrame g = makeHeartbeat(node, st);
+      check(g.id == f.id && g.len == 1 && g.data[0] == (f.data[0] & 0x7F));
+    }
     if (parseEmcy(f, node, e)) check(sameBytes(makeEmcy(node, e), f));
     if (parseRpdo1(f, node, c)) check(sameBytes(makeRpdo1(node, c), f));
     if (parseTpdo1(f, node, t)) check(sameBytes(makeTpdo1(node, t), f));

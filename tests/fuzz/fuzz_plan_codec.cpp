@@ -49,7 +49,23 @@ void decodePath(const std::uint8_t* data, std::size_t size) {
   std::uint8_t out[kMaxPlanPayload];
   std::size_t len = 0;
   JointPlan sent;
-  check(serializePlan(p, out, len, &sent) == EncodeStatus::kOk);
+  const EncodeStatus st = serializePlan(p, out, len, &sent);
+  if (st != EncodeStatus::kOk) {
+    // The one asymmetry: the decoder takes the most negative integers (-32768 LSB, INT32_MIN),
+    // the encoder keeps its range symmetric (±32767, ±2^31-1). Anything else must encode.
+    bool most_negative = false;
+    for (int j = 0; j < kNumJoints; ++j) {
+      most_negative |= getU32(buf + kPlanHeaderBytes + 4 * j) == 0x80000000u;
+      most_negative |= getU32(buf + kPlanHeaderBytes + 28 + 4 * j) == 0x80000000u;
+    }
+    for (int k = 0; k < p.steps; ++k) {
+      for (int j = 0; j < kNumJoints; ++j) {
+        most_negative |= getU16(buf + 74 + 14 * k + 2 * j) == 0x8000u;
+      }
+    }
+    check(st == EncodeStatus::kOutOfRange && most_negative);
+    return;
+  }
   check(len == planPayloadBytes(p.steps));
   JointPlan again;
   check(deserializePlan(out, len, again) == DecodeStatus::kOk);
@@ -69,7 +85,7 @@ void decodePath(const std::uint8_t* data, std::size_t size) {
 void encodePath(const std::uint8_t* data, std::size_t size) {
   if (size < 8) return;
   JointPlan p;
-  p.steps = static_cast<std::uint8_t>(data[0] % 24);
+  p.steps = static_cast<std::uint8_t>(data[0] & 0x1F);  // 0..31: also bad shapes
   p.dt_us = getU32(data + 1) % 300000;
   p.id = data[5];
   std::size_t off = 8;
