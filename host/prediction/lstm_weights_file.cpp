@@ -9,6 +9,8 @@ namespace hri::prediction::lstm {
 
 namespace {
 
+constexpr int kMaxUncertaintySteps = 1000;  // per-step radii of a forecast: 10 here
+
 // Name, shape and storage of every tensor the file must hold.
 struct TensorSlot {
   std::string name;
@@ -123,8 +125,10 @@ LoadResult loadModelFile(const std::string& path, ModelFile* out) {
         return fail(lineno, "tensor 'out.baseline' appears twice");
       }
     } else if (name.rfind("uncertainty.", 0) == 0) {
-      if (rows != 1) {
-        return fail(lineno, "tensor '" + name + "' has shape " + shape + ", expected 1xN");
+      // N checked before allocating (fuzz_lstm_weights: "1 2000000000" allocated 16 GB).
+      if (rows != 1 || cols > kMaxUncertaintySteps) {
+        return fail(lineno, "tensor '" + name + "' has shape " + shape +
+                                ", expected 1xN, N <= " + std::to_string(kMaxUncertaintySteps));
       }
     } else if (slot == nullptr) {
       return fail(lineno, "unknown tensor '" + name + "'");

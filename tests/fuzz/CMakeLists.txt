@@ -60,9 +60,10 @@ if(TARGET hri_executor_linux)
 endif()
 if(HRI_BUILD_HOST)
   find_package(nlohmann_json REQUIRED)
+  find_package(OpenCV 4 REQUIRED COMPONENTS core imgcodecs)
   hri_add_fuzzer(fuzz_qp_file SOURCES fuzz_qp_file.cpp ${src}/host/planning/qp/qp_file.cpp
     LIBS hri_host_includes nlohmann_json::nlohmann_json Eigen3::Eigen
-    SEEDS ${src}/tests/data/qp/plane)
+    SEEDS ${seeds}/qp_file ${src}/tests/data/qp/plane)
   hri_add_fuzzer(fuzz_lstm_weights
     SOURCES fuzz_lstm_weights.cpp ${src}/host/prediction/lstm_weights_file.cpp
             ${src}/host/prediction/lstm_network.cpp

@@ -7,6 +7,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
+#include <utility>
 
 namespace hri::qp {
 
@@ -73,7 +74,7 @@ QpFileResult parseQpJson(const std::string& text, const std::string& source) {
   json j;
   try {
     j = json::parse(text);
-  } catch (const json::parse_error& e) {
+  } catch (const json::exception& e) {  // parse_error, and out_of_range for 1e400
     r.error = source + ": not valid JSON: " + e.what();
     return r;
   }
@@ -91,6 +92,26 @@ QpFileResult parseQpJson(const std::string& text, const std::string& source) {
   if (n == 0) {
     r.error = source + ": key 'n': a problem needs at least one variable";
     return r;
+  }
+  // Sizes checked against the arrays before allocating: n = 100000 in a 20-byte file must not
+  // allocate n x n doubles (found by fuzz_qp_file).
+  const std::pair<const char*, std::size_t> shapes[] = {
+      {"H", std::size_t(n) * n}, {"g", std::size_t(n)},   {"A", std::size_t(m) * n},
+      {"lbA", std::size_t(m)},   {"ubA", std::size_t(m)}, {"lb", std::size_t(n)},
+      {"ub", std::size_t(n)}};
+  for (const auto& [key, count] : shapes) {
+    const auto it = j.find(key);
+    if (it != j.end() && it->is_array() && it->size() != count) {
+      r.error = source + ": key '" + key + "': expected " + std::to_string(count) +
+                " numbers, got " + std::to_string(it->size());
+      return r;
+    }
+    if (it == j.end() || !it->is_array()) {
+      r.error = source + ": " +
+                (it == j.end() ? std::string("missing key '") + key + "'"
+                               : std::string("key '") + key + "': expected an array of numbers");
+      return r;
+    }
   }
   QpProblem p = QpProblem::unconstrained(n, m);
   Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> Hrow(n, n);
