@@ -1,6 +1,7 @@
 #include "perception/camera_calibration.hpp"
 
 #include <cmath>
+#include <exception>
 #include <filesystem>
 
 #include <Eigen/LU>
@@ -175,6 +176,9 @@ Status loadCalibration(const std::string& path, CameraCalibration& calibration) 
   } catch (const cv::Exception& e) {
     return Status::failure("calibration file '" + path +
                            "' is not valid OpenCV FileStorage: " + e.err);
+  } catch (const std::exception& e) {  // FileStorage also throws std::length_error (fuzzing)
+    return Status::failure("calibration file '" + path +
+                           "' is not valid OpenCV FileStorage: " + e.what());
   }
   if (Status s = validateCalibration(c); !s.ok()) return Status::failure(path + ": " + s.message());
   calibration = c;
