@@ -48,9 +48,25 @@ Status validateIntrinsics(const CameraIntrinsics& in, const std::string& prefix)
   return Status::success();
 }
 
+// Reads a small matrix; its declared size is checked before OpenCV allocates rows x cols
+// (fuzz_camera_calibration: "rows: 1000000000" made cv::Mat::create allocate 48 GB).
+Status readSmallMat(const cv::FileStorage& fs, const std::string& key, cv::Mat& out) {
+  const cv::FileNode node = fs[key];
+  if (node.isMap()) {
+    const cv::FileNode rows = node["rows"], cols = node["cols"];
+    if (!rows.isInt() || !cols.isInt() || static_cast<int>(rows) < 0 ||
+        static_cast<int>(cols) < 0 ||
+        static_cast<long long>(static_cast<int>(rows)) * static_cast<int>(cols) > 64) {
+      return Status::failure("'" + key + "' must be a small matrix (at most 64 entries)");
+    }
+  }
+  node >> out;
+  return Status::success();
+}
+
 Status readIntrinsics(const cv::FileStorage& fs, const std::string& prefix, CameraIntrinsics& out) {
   cv::Mat k;
-  fs[prefix + "camera_matrix"] >> k;
+  if (Status s = readSmallMat(fs, prefix + "camera_matrix", k); !s.ok()) return s;
   if (k.empty()) return Status::failure("missing key '" + prefix + "camera_matrix'");
   if (k.rows != 3 || k.cols != 3) {
     return Status::failure("'" + prefix + "camera_matrix' must be 3x3, got " +
@@ -59,7 +75,7 @@ Status readIntrinsics(const cv::FileStorage& fs, const std::string& prefix, Came
   k.convertTo(k, CV_64F);
   out.camera_matrix = cv::Matx33d(k);
   cv::Mat d;
-  fs[prefix + "distortion_coefficients"] >> d;
+  if (Status s = readSmallMat(fs, prefix + "distortion_coefficients", d); !s.ok()) return s;
   if (d.empty()) {
     out.distortion = cv::Mat::zeros(1, 5, CV_64F);
   } else {
@@ -82,7 +98,7 @@ Status readIntrinsics(const cv::FileStorage& fs, const std::string& prefix, Came
 Status readTransform(const cv::FileStorage& fs, const std::string& key, bool required,
                      Eigen::Matrix4d& out) {
   cv::Mat t;
-  fs[key] >> t;
+  if (Status s = readSmallMat(fs, key, t); !s.ok()) return s;
   if (t.empty()) {
     if (required) return Status::failure("missing key '" + key + "' (4x4 transform)");
     return Status::success();
