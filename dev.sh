@@ -3,9 +3,11 @@
 #   ./dev.sh demo    host packages + the hri program + the main job: hri experiment1 (closed loop)
 #   ./dev.sh test    all packages + every test stage: release (unit+bench smoke), ASan/UBSan, cross, HIL
 #   ./dev.sh deps [GROUP...]   install package groups (default: all; needs root or sudo)
+#   ./dev.sh fuzz    check group + the libFuzzer targets (clang), HRI_FUZZ_SECONDS (10) each (docs/benchmarks.md)
 #   ./dev.sh packages [GROUP...]   print the packages of the groups, one per line
 #   ./dev.sh cross   cross group + the cross stage alone (aarch64, armhf, cortex-m4f presets)
 #   ./dev.sh hil     host+hil groups + the vcan hardware-in-the-loop scenarios in a qemu VM
+#   ./dev.sh fuzz    check group + the libFuzzer targets (clang), HRI_FUZZ_SECONDS (10) each (docs/benchmarks.md)
 #   ./dev.sh package host+cross groups + the .deb packages for amd64, arm64, armhf (docs/deployment.md)
 # Output: one line per step; the full apt/dpkg, configure and build logs go to build/logs/.
 set -euo pipefail
@@ -213,6 +215,18 @@ package() {
   ls -1 build/packages/*.deb
 }
 
+# libFuzzer targets for every decoder and file parser (tests/fuzz, clang + ASan + UBSan), a fixed
+# budget each from the seed corpora; two at a time. Longer runs: docs/benchmarks.md "Fuzzing".
+fuzz() {
+  local t0=$SECONDS
+  step "configure fuzz" "$LOG_DIR/configure-fuzz.log" env CC=clang CXX=clang++ \
+    cmake -S . -B build/fuzz -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+    -DHRI_BUILD_FUZZERS=ON -DHRI_BUILD_BENCHMARKS=OFF -DHRI_FUZZ_SECONDS="${HRI_FUZZ_SECONDS:-10}"
+  build build/fuzz hri_fuzzers
+  ctest --test-dir build/fuzz -L fuzz -j2 --output-on-failure --progress
+  echo "[fuzz] passed in $((SECONDS - t0)) s"
+}
+
 test_all() {
   deps
   local t0=$SECONDS
@@ -224,6 +238,8 @@ test_all() {
   configure asan
   build build/asan
   ctest --preset asan --progress
+  echo "=== stage 2b/4: fuzzing: libFuzzer targets of every decoder and parser, ${HRI_FUZZ_SECONDS:-10} s each ==="
+  fuzz
   echo "=== stage 3/4: cross builds (aarch64, armhf via qemu-user; Cortex-M4F on qemu-system-arm) ==="
   cross
   echo "=== stage 4/4: vcan hardware-in-the-loop (qemu VM) ==="
@@ -239,5 +255,6 @@ case "${1:-}" in
   cross) deps cross && cross ;;
   hil) deps host hil && hil ;;
   package) deps host cross && package ;;
-  *) echo "usage: $0 demo|test|deps [GROUP...]|packages [GROUP...]|cross|hil|package" >&2; exit 2 ;;
+  fuzz) deps host check && fuzz ;;
+  *) echo "usage: $0 demo|test|deps [GROUP...]|packages [GROUP...]|cross|hil|fuzz|package" >&2; exit 2 ;;
 esac
