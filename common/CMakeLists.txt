@@ -18,3 +18,8 @@ add_library(hri_protocol STATIC
   src/joint_plan.cpp
   src/plan_codec.cpp)
 target_link_libraries(hri_protocol PUBLIC hri_common PRIVATE hri_warnings hri_embedded_flags)
+
+# CAN transport (bus interface, SocketCAN, candump, plan link): needs an OS.
+if(NOT CMAKE_SYSTEM_NAME STREQUAL "Generic")
+  add_subdirectory(transport)
+endif()

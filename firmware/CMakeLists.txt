@@ -4,7 +4,9 @@ add_library(hri_executor_core STATIC
   core/drive_manager.cpp
   core/executor_node.cpp
   core/joint_velocity_executor.cpp)
-target_include_directories(hri_executor_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+# Include root: the project ("firmware/core/...", "firmware/ports/..."), so that an include says
+# which module it is from.
+target_include_directories(hri_executor_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(hri_executor_core PUBLIC hri_protocol hri_common
                       PRIVATE hri_warnings hri_embedded_flags)
 

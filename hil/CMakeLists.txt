@@ -1,29 +1,26 @@
-# hil/: CAN bus interface (loopback + SocketCAN), simulated CiA 402 drives, loopback harness.
-# Host-side code (heap allowed at set-up; the per-frame paths are preallocated).
-add_library(hri_can_bus STATIC
-  bus/can_bus.cpp
-  bus/candump_log.cpp
-  bus/loopback_bus.cpp)
-if(CMAKE_SYSTEM_NAME STREQUAL "Linux")
-  target_sources(hri_can_bus PRIVATE bus/socketcan_bus.cpp)
-endif()
-target_include_directories(hri_can_bus PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(hri_can_bus PUBLIC hri_protocol PRIVATE hri_warnings)
+# hil/: test equipment only: the loopback bus with fault injection, simulated CiA 402 drives, the
+# in-process loopback harness, the vcan VM runner. The CAN transport itself is common/transport.
+# Host-side code (heap allowed at set-up; the per-frame paths are preallocated). Include root:
+# the project ("hil/bus/...", "hil/armsim/...", "hil/harness/...").
+add_library(hri_loopback_bus STATIC bus/loopback_bus.cpp)
+target_include_directories(hri_loopback_bus PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(hri_loopback_bus PUBLIC hri_transport hri_protocol PRIVATE hri_warnings)
 
 # Simulated CiA 402 drives.
 add_library(hri_armsim STATIC
   armsim/simulated_arm.cpp
   armsim/simulated_drive.cpp)
-target_include_directories(hri_armsim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(hri_armsim PUBLIC hri_can_bus hri_protocol hri_common PRIVATE hri_warnings)
+target_include_directories(hri_armsim PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(hri_armsim PUBLIC hri_transport hri_protocol hri_common PRIVATE hri_warnings)
 
-# In-process closed loop: scripted planner (a PlanSource) + host plan link + executor + drives.
+# In-process closed loop: a PlanSource (the scripted planner here) + the host plan link
+# (common/transport) + executor + simulated drives on loopback buses.
 add_library(hri_loopback_harness STATIC
   harness/closed_loop.cpp
-  harness/host_plan_link.cpp
   harness/scripted_planner.cpp)
-target_include_directories(hri_loopback_harness PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(hri_loopback_harness PUBLIC hri_armsim hri_can_bus hri_executor_core
+target_include_directories(hri_loopback_harness PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(hri_loopback_harness PUBLIC hri_armsim hri_loopback_bus hri_transport
+                      hri_executor_core
                       PRIVATE hri_warnings)
 
 # hri-executor-loopback: the executor's Linux port in real time against the in-process harness.

@@ -1,4 +1,4 @@
-#include "core/executor_node.hpp"
+#include "firmware/core/executor_node.hpp"
 
 #include <hri/protocol/canopen.hpp>
 

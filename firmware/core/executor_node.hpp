@@ -9,8 +9,8 @@
 #include <hri/protocol/frame_queue.hpp>
 #include <hri/protocol/plan_codec.hpp>
 
-#include "core/drive_manager.hpp"
-#include "core/joint_velocity_executor.hpp"
+#include "firmware/core/drive_manager.hpp"
+#include "firmware/core/joint_velocity_executor.hpp"
 
 namespace hri::firmware {
 

@@ -1,4 +1,4 @@
-#include "core/joint_velocity_executor.hpp"
+#include "firmware/core/joint_velocity_executor.hpp"
 
 #include <cmath>
 

@@ -1,4 +1,4 @@
-#include "armsim/armsim_app.hpp"
+#include "hil/armsim/armsim_app.hpp"
 
 #include <sched.h>
 #include <time.h>
@@ -10,8 +10,8 @@
 #include <cstdio>
 #include <vector>
 
-#include "armsim/simulated_arm.hpp"
-#include "bus/socketcan_bus.hpp"
+#include "hil/armsim/simulated_arm.hpp"
+#include <hri/transport/socketcan_bus.hpp>
 
 namespace hri::armsim {
 namespace {

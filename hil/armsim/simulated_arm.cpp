@@ -1,4 +1,4 @@
-#include "armsim/simulated_arm.hpp"
+#include "hil/armsim/simulated_arm.hpp"
 
 namespace hri::armsim {
 

@@ -1,4 +1,4 @@
-#include "armsim/simulated_drive.hpp"
+#include "hil/armsim/simulated_drive.hpp"
 
 #include <cmath>
 

@@ -1,4 +1,4 @@
-#include "bus/loopback_bus.hpp"
+#include "hil/bus/loopback_bus.hpp"
 
 #include <algorithm>
 

@@ -10,8 +10,8 @@
 #include <string>
 #include <vector>
 
-#include "bus/can_bus.hpp"
-#include "bus/candump_log.hpp"
+#include <hri/transport/can_bus.hpp>
+#include <hri/transport/candump_log.hpp>
 
 namespace hri::bus {
 

@@ -1,4 +1,4 @@
-#include "harness/closed_loop.hpp"
+#include "hil/harness/closed_loop.hpp"
 
 namespace hri::harness {
 

@@ -6,13 +6,18 @@
 #include <memory>
 #include <string>
 
-#include "armsim/simulated_arm.hpp"
-#include "bus/loopback_bus.hpp"
-#include "core/executor_node.hpp"
-#include "harness/host_plan_link.hpp"
-#include "harness/plan_source.hpp"
+#include "hil/armsim/simulated_arm.hpp"
+#include "hil/bus/loopback_bus.hpp"
+#include "firmware/core/executor_node.hpp"
+#include <hri/transport/host_plan_link.hpp>
+#include <hri/transport/plan_source.hpp>
 
 namespace hri::harness {
+
+using transport::HostPlanLink;
+using transport::HostPlanLinkConfig;
+using transport::PlanRequest;
+using transport::PlanSource;
 
 struct ClosedLoopConfig {
   std::uint32_t period_us = 4000;    // executor / bus cycle (250 Hz)

@@ -1,4 +1,4 @@
-#include "harness/scripted_planner.hpp"
+#include "hil/harness/scripted_planner.hpp"
 
 #include <algorithm>
 #include <cmath>

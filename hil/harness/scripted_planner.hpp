@@ -7,9 +7,12 @@
 
 #include <hri/common/joint_limits.hpp>
 
-#include "harness/plan_source.hpp"
+#include <hri/transport/plan_source.hpp>
 
 namespace hri::harness {
+
+using transport::PlanRequest;
+using transport::PlanSource;
 
 struct ScriptedPlannerConfig {
   std::vector<JointVector> waypoints;  // visited in a loop, starting at waypoints[0]

@@ -1,14 +1,14 @@
-#include "loopback/loopback_app.hpp"
+#include "hil/loopback/loopback_app.hpp"
 
 #include <cmath>
 #include <cstdio>
 #include <memory>
 
-#include "harness/closed_loop.hpp"
-#include "harness/scripted_planner.hpp"
-#include "ports/linux/command_line.hpp"
-#include "ports/linux/executor_config.hpp"
-#include "ports/linux/periodic_loop.hpp"
+#include "hil/harness/closed_loop.hpp"
+#include "hil/harness/scripted_planner.hpp"
+#include "firmware/ports/linux/command_line.hpp"
+#include "firmware/ports/linux/executor_config.hpp"
+#include "firmware/ports/linux/periodic_loop.hpp"
 
 namespace hri::hil {
 namespace {

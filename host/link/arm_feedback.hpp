@@ -8,7 +8,7 @@
 #include <hri/common/joint_types.hpp>
 #include <hri/protocol/can_frame.hpp>
 
-#include "bus/can_bus.hpp"
+#include <hri/transport/can_bus.hpp>
 
 namespace hri::link {
 

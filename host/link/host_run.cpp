@@ -9,13 +9,13 @@
 
 #include <nlohmann/json.hpp>
 
-#include "bus/candump_log.hpp"
-#include "bus/socketcan_bus.hpp"
-#include "harness/closed_loop.hpp"
-#include "harness/host_plan_link.hpp"
+#include <hri/transport/candump_log.hpp>
+#include <hri/transport/socketcan_bus.hpp>
+#include "hil/harness/closed_loop.hpp"
+#include <hri/transport/host_plan_link.hpp>
 #include "link/absolute_ticker.hpp"
 #include "link/arm_feedback.hpp"
-#include "link/logging_bus.hpp"
+#include <hri/transport/logging_bus.hpp>
 #include "link/mpc_plan_source.hpp"
 
 namespace hri::link {
@@ -34,7 +34,7 @@ struct Session {
   int late_plans = 0;
   std::uint64_t next_metric_us = 0;
 
-  void afterFeedback(const harness::HostPlanLink& link, std::uint64_t now_us, bool stopped) {
+  void afterFeedback(const transport::HostPlanLink& link, std::uint64_t now_us, bool stopped) {
     source.setMeasured({feedback.positions(), feedback.velocities()}, feedback.complete());
     if (link.haveStatus() && link.status().last_plan_id != 0 &&
         (!have_ack || link.status().last_plan_id != last_ack)) {
@@ -61,7 +61,7 @@ double percentile(std::vector<double> v, double q) {
   return v[std::min(v.size() - 1, static_cast<std::size_t>(q * v.size()))];
 }
 
-void finish(const Session& s, const harness::HostPlanLink& link, RunReport& r) {
+void finish(const Session& s, const transport::HostPlanLink& link, RunReport& r) {
   r.plans_sent = static_cast<int>(link.plansSent());
   r.send_errors = static_cast<int>(link.sendErrors());
   r.plans_acknowledged = s.acks;
@@ -155,9 +155,9 @@ void runSocketCan(const RunConfig& cfg, Session& s, RunReport& r) {
     }
     logp = &log;
   }
-  LoggingBus plan_bus(plan_sock, logp, monotonicUs);
-  LoggingBus feedback_bus(feedback_sock, logp, monotonicUs);
-  harness::HostPlanLink link(plan_bus, harness::HostPlanLinkConfig{});
+  bus::LoggingBus plan_bus(plan_sock, logp, monotonicUs);
+  bus::LoggingBus feedback_bus(feedback_sock, logp, monotonicUs);
+  transport::HostPlanLink link(plan_bus, transport::HostPlanLinkConfig{});
   AbsoluteTicker ticker(cfg.tick_us);
   auto poll = [&](std::uint64_t now, bool stopped) {
     link.poll();
@@ -188,7 +188,7 @@ void runSocketCan(const RunConfig& cfg, Session& s, RunReport& r) {
     now = ticker.wait();
     poll(now, false);
     if (now < next_plan) continue;
-    harness::PlanRequest req;
+    transport::PlanRequest req;
     req.now_us = now;
     req.start_us = next_plan + cfg.lead_us;
     req.base = link.ackedPlan();  // never an unacknowledged plan

@@ -93,7 +93,7 @@ planning::HandForecast MpcPlanSource::forecast() {
                                    planner_->settings().mpc.horizon, pred_.data());
 }
 
-bool MpcPlanSource::nextPlan(const harness::PlanRequest& req, JointPlan& out) {
+bool MpcPlanSource::nextPlan(const transport::PlanRequest& req, JointPlan& out) {
   if (!planner_) return false;
   if (!started_) {
     if (!measured_valid_) return false;  // no feedback yet: nothing to plan from

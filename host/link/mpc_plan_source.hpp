@@ -1,5 +1,5 @@
 #pragma once
-// MpcPlanSource: the host's Algorithm-1 planner as a harness::PlanSource, so the same object
+// MpcPlanSource: the host's Algorithm-1 planner as a transport::PlanSource, so the same object
 // plans over the in-process loopback buses (harness::ClosedLoop) and over SocketCAN (HostRunLoop).
 // Each plan starts from the plan the executor ACKNOWLEDGED, evaluated at the new plan's start
 // (never from an unacknowledged one); before the first acknowledgement, from the arm's measured
@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-#include "harness/plan_source.hpp"
+#include <hri/transport/plan_source.hpp>
 #include "planning/motion_planner.hpp"
 #include "prediction/hand_predictor.hpp"
 #include "prediction/lstm_weights_file.hpp"
@@ -41,7 +41,7 @@ struct PlanCycleRecord {
   planning::PlanCycleStats stats;
 };
 
-class MpcPlanSource : public harness::PlanSource {
+class MpcPlanSource : public transport::PlanSource {
  public:
   MpcPlanSource();
   ~MpcPlanSource() override;
@@ -52,7 +52,7 @@ class MpcPlanSource : public harness::PlanSource {
     measured_ = s;
     measured_valid_ = valid;
   }
-  bool nextPlan(const harness::PlanRequest& request, JointPlan& out) override;
+  bool nextPlan(const transport::PlanRequest& request, JointPlan& out) override;
   std::uint64_t planningLatencyUs() const override;
   // Records when the plan goes out; a plan from rest with nothing acknowledged that would be
   // sent after its start is re-timed to start a lead after sending (see nextPlan's comment).

@@ -22,3 +22,8 @@ target_include_directories(hri_protocol_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
 if(TARGET hri_protocol_fuzz)
   target_include_directories(hri_protocol_fuzz PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 endif()
+
+# common/transport (not on bare-metal targets)
+if(TARGET hri_transport AND TARGET hri_loopback_bus)
+  add_subdirectory(transport)
+endif()

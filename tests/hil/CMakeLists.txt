@@ -1,7 +1,6 @@
 # tests for hil/
-hri_add_test(hri_can_bus_test
-  SOURCES bus/loopback_bus_test.cpp bus/candump_log_test.cpp bus/socketcan_bus_test.cpp
-  LIBS hri_can_bus hri_allocation_counter)
+hri_add_test(hri_loopback_bus_test SOURCES bus/loopback_bus_test.cpp
+             LIBS hri_loopback_bus hri_allocation_counter)
 hri_add_test(hri_armsim_test SOURCES armsim/simulated_drive_test.cpp LIBS hri_armsim)
 hri_add_test(hri_closed_loop_test
   SOURCES harness/closed_loop_test.cpp

@@ -3,7 +3,7 @@
 # replaces the linker script's memory map and supplies now(), CAN tx and rx (docs/deployment.md).
 # OBJECT library so that the vector table is always linked.
 add_library(hri_cortex_m_port OBJECT startup.cpp semihosting.cpp)
-target_include_directories(hri_cortex_m_port PUBLIC ${PROJECT_SOURCE_DIR}/firmware)
+target_include_directories(hri_cortex_m_port PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(hri_cortex_m_port PRIVATE hri_warnings hri_embedded_flags)
 set(HRI_CORTEX_M_LINKER_SCRIPT ${CMAKE_CURRENT_SOURCE_DIR}/mps2_an386.ld
     CACHE INTERNAL "linker script of the Cortex-M test image")
@@ -15,7 +15,7 @@ function(hri_add_cortex_m_image name)
   cmake_parse_arguments(I "" "" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${I_SOURCES} $<TARGET_OBJECTS:hri_cortex_m_port>)
   set_target_properties(${name} PROPERTIES SUFFIX ".elf")
-  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/firmware)
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
   target_link_libraries(${name} PRIVATE ${I_LIBS} hri_warnings hri_embedded_flags)
   target_link_options(${name} PRIVATE -nostdlib -T${HRI_CORTEX_M_LINKER_SCRIPT}
                       -Wl,-Map=$<TARGET_FILE_DIR:${name}>/${name}.map -Wl,--no-warn-rwx-segments)

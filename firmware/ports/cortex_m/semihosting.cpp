@@ -1,4 +1,4 @@
-#include "ports/cortex_m/semihosting.hpp"
+#include "firmware/ports/cortex_m/semihosting.hpp"
 
 namespace hri::firmware::cortex_m {
 namespace {

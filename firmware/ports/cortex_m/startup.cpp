@@ -3,7 +3,7 @@
 // and report its result through semihosting. Symbols come from mps2_an386.ld.
 #include <cstdint>
 
-#include "ports/cortex_m/semihosting.hpp"
+#include "firmware/ports/cortex_m/semihosting.hpp"
 
 extern "C" {
 extern std::uint32_t __data_load, __data_start, __data_end, __bss_start, __bss_end, __stack_top;

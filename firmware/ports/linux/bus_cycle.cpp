@@ -1,4 +1,4 @@
-#include "ports/linux/bus_cycle.hpp"
+#include "firmware/ports/linux/bus_cycle.hpp"
 
 namespace hri::firmware::linux_port {
 

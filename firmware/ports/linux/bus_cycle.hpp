@@ -5,8 +5,8 @@
 // bus in tests); allocates nothing.
 #include <cstdint>
 
-#include "bus/can_bus.hpp"
-#include "core/executor_node.hpp"
+#include <hri/transport/can_bus.hpp>
+#include "firmware/core/executor_node.hpp"
 
 namespace hri::firmware::linux_port {
 

@@ -1,4 +1,4 @@
-#include "ports/linux/command_line.hpp"
+#include "firmware/ports/linux/command_line.hpp"
 
 #include <cerrno>
 #include <cmath>

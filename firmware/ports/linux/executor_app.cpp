@@ -1,4 +1,4 @@
-#include "ports/linux/executor_app.hpp"
+#include "firmware/ports/linux/executor_app.hpp"
 
 #include <net/if.h>
 
@@ -7,11 +7,11 @@
 #include <cstdio>
 #include <cstring>
 
-#include "bus/socketcan_bus.hpp"
-#include "ports/linux/command_line.hpp"
-#include "ports/linux/executor_config.hpp"
-#include "ports/linux/executor_loop.hpp"
-#include "ports/linux/periodic_loop.hpp"
+#include <hri/transport/socketcan_bus.hpp>
+#include "firmware/ports/linux/command_line.hpp"
+#include "firmware/ports/linux/executor_config.hpp"
+#include "firmware/ports/linux/executor_loop.hpp"
+#include "firmware/ports/linux/periodic_loop.hpp"
 
 namespace hri::firmware::linux_port {
 namespace {

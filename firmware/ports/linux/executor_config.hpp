@@ -4,7 +4,7 @@
 // read into a fixed buffer and errors are written into the caller's buffer.
 #include <cstddef>
 
-#include "core/executor_node.hpp"
+#include "firmware/core/executor_node.hpp"
 
 namespace hri::firmware::linux_port {
 

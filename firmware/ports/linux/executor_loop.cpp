@@ -1,4 +1,4 @@
-#include "ports/linux/executor_loop.hpp"
+#include "firmware/ports/linux/executor_loop.hpp"
 
 namespace hri::firmware::linux_port {
 

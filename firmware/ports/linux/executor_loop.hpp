@@ -6,9 +6,9 @@
 #include <cstdint>
 #include <cstdio>
 
-#include "bus/can_bus.hpp"
-#include "core/executor_node.hpp"
-#include "ports/linux/bus_cycle.hpp"
+#include <hri/transport/can_bus.hpp>
+#include "firmware/core/executor_node.hpp"
+#include "firmware/ports/linux/bus_cycle.hpp"
 
 namespace hri::firmware::linux_port {
 

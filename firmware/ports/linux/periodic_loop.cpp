@@ -1,4 +1,4 @@
-#include "ports/linux/periodic_loop.hpp"
+#include "firmware/ports/linux/periodic_loop.hpp"
 
 #include <sched.h>
 #include <sys/mman.h>

@@ -1,4 +1,4 @@
-#include "core/drive_manager.hpp"
+#include "firmware/core/drive_manager.hpp"
 
 #include <gtest/gtest.h>
 

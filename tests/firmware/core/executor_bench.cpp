@@ -2,7 +2,7 @@
 // cost of taking in one plan (36 frames: reassembly, CRCs, decode, validation).
 #include <benchmark/benchmark.h>
 
-#include "core/executor_node.hpp"
+#include "firmware/core/executor_node.hpp"
 #include "firmware/core/test_plans.hpp"
 
 namespace hri::firmware {

@@ -12,8 +12,8 @@
 #include <hri/protocol/executor_messages.hpp>
 #include <hri/protocol/plan_codec.hpp>
 
-#include "core/executor_node.hpp"
-#include "ports/cortex_m/semihosting.hpp"
+#include "firmware/core/executor_node.hpp"
+#include "firmware/ports/cortex_m/semihosting.hpp"
 
 extern "C" std::uint32_t __stack_bottom;
 

@@ -1,14 +1,14 @@
 // hri-executor's SocketCAN loop body (runBusCycle) on loopback buses with simulated drives: it
 // starts the drives, plays a plan sent as frames, and allocates nothing after start-up (the
 // loop of the real program, minus the socket system calls).
-#include "ports/linux/bus_cycle.hpp"
+#include "firmware/ports/linux/bus_cycle.hpp"
 
 #include <gtest/gtest.h>
 
 #include <hri/protocol/plan_codec.hpp>
 
-#include "armsim/simulated_arm.hpp"
-#include "bus/loopback_bus.hpp"
+#include "hil/armsim/simulated_arm.hpp"
+#include "hil/bus/loopback_bus.hpp"
 #include "firmware/core/test_plans.hpp"
 #include "support/allocation_counter.hpp"
 

@@ -1,6 +1,6 @@
 // The heap-free flag parser of the Linux firmware programs (hri-executor): forms, every error
 // naming the flag, and no allocation while parsing.
-#include "ports/linux/command_line.hpp"
+#include "firmware/ports/linux/command_line.hpp"
 
 #include <string>
 #include <vector>

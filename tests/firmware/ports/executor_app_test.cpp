@@ -1,11 +1,11 @@
-#include "ports/linux/executor_app.hpp"
+#include "firmware/ports/linux/executor_app.hpp"
 
 #include <string>
 #include <vector>
 
 #include <gtest/gtest.h>
 
-#include "loopback/loopback_app.hpp"
+#include "hil/loopback/loopback_app.hpp"
 
 namespace hri::firmware::linux_port {
 namespace {

@@ -1,4 +1,4 @@
-#include "ports/linux/executor_config.hpp"
+#include "firmware/ports/linux/executor_config.hpp"
 
 #include <cstdio>
 #include <string>

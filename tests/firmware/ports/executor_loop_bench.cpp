@@ -4,9 +4,9 @@
 
 #include <cstdlib>
 
-#include "harness/closed_loop.hpp"
-#include "harness/scripted_planner.hpp"
-#include "ports/linux/periodic_loop.hpp"
+#include "hil/harness/closed_loop.hpp"
+#include "hil/harness/scripted_planner.hpp"
+#include "firmware/ports/linux/periodic_loop.hpp"
 
 namespace {
 

@@ -1,14 +1,14 @@
 // The loop body of hri-executor (ExecutorLoop::cycle, as runSocketCan calls it) on loopback ports:
 // after start-up, cycles that receive plans, command the drives and report status allocate
 // nothing, with one shared interface and with separate host and arm buses.
-#include "ports/linux/executor_loop.hpp"
+#include "firmware/ports/linux/executor_loop.hpp"
 
 #include <gtest/gtest.h>
 
-#include "armsim/simulated_arm.hpp"
-#include "bus/loopback_bus.hpp"
-#include "harness/host_plan_link.hpp"
-#include "harness/scripted_planner.hpp"
+#include "hil/armsim/simulated_arm.hpp"
+#include "hil/bus/loopback_bus.hpp"
+#include <hri/transport/host_plan_link.hpp>
+#include "hil/harness/scripted_planner.hpp"
 #include "support/allocation_counter.hpp"
 
 namespace hri::firmware::linux_port {
@@ -28,7 +28,7 @@ struct Rig {
         exec_host(host_bus.addPort()),
         exec_arm(shared ? exec_host : arm_bus.addPort()),
         arm_side(shared ? host_bus.addPort() : arm_bus.addPort()),
-        link(host_side, harness::HostPlanLinkConfig{}) {
+        link(host_side, transport::HostPlanLinkConfig{}) {
     harness::ScriptedPlannerConfig pc;
     JointVector away;
     away << 0.6, 0.2, -0.4, -1.4, 0.5, 2.2, 0.2;
@@ -46,7 +46,7 @@ struct Rig {
     arm_bus.setTime(now);
     link.poll();
     if (link.drivesEnabled() && now >= next_plan) {
-      harness::PlanRequest req{now, now + 12000, link.ackedPlan()};
+      transport::PlanRequest req{now, now + 12000, link.ackedPlan()};
       JointPlan p;
       if (planner->nextPlan(req, p)) link.sendPlan(p);
       next_plan = now + 100000;
@@ -62,7 +62,7 @@ struct Rig {
   bus::LoopbackBus::Port& exec_host;
   bus::CanBus& exec_arm;
   bus::LoopbackBus::Port& arm_side;
-  harness::HostPlanLink link;
+  transport::HostPlanLink link;
   std::unique_ptr<harness::ScriptedPlanner> planner;
   armsim::SimulatedArm arm;
   ExecutorLoop loop;

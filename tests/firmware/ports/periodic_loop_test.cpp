@@ -1,9 +1,9 @@
-#include "ports/linux/periodic_loop.hpp"
+#include "firmware/ports/linux/periodic_loop.hpp"
 
 #include <gtest/gtest.h>
 
-#include "harness/closed_loop.hpp"
-#include "harness/scripted_planner.hpp"
+#include "hil/harness/closed_loop.hpp"
+#include "hil/harness/scripted_planner.hpp"
 #include "support/allocation_counter.hpp"
 
 namespace hri::firmware::linux_port {

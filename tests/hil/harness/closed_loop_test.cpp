@@ -1,13 +1,13 @@
 // Closed loop over the loopback buses: scripted planner -> plan frames -> executor -> CiA 402
 // frames -> simulated drives, in test time. Tolerances are stated in docs/firmware.md.
-#include "harness/closed_loop.hpp"
+#include "hil/harness/closed_loop.hpp"
 
 #include <cmath>
 #include <cstdio>
 
 #include <gtest/gtest.h>
 
-#include "harness/scripted_planner.hpp"
+#include "hil/harness/scripted_planner.hpp"
 #include "support/allocation_counter.hpp"
 
 namespace hri::harness {

@@ -1,4 +1,4 @@
-#include "bus/candump_log.hpp"
+#include <hri/transport/candump_log.hpp>
 
 #include <cinttypes>
 #include <cstring>

@@ -1,4 +1,4 @@
-#include "bus/can_bus.hpp"
+#include <hri/transport/can_bus.hpp>
 
 namespace hri::bus {
 

@@ -6,7 +6,7 @@
 
 #include <hri/common/joint_plan.hpp>
 
-namespace hri::harness {
+namespace hri::transport {
 
 struct PlanRequest {
   std::uint64_t now_us = 0;
@@ -29,4 +29,4 @@ class PlanSource {
   virtual void beforeSend(JointPlan& /*plan*/, std::uint64_t /*sent_us*/) {}
 };
 
-}  // namespace hri::harness
+}  // namespace hri::transport

@@ -1,8 +1,8 @@
-#include "harness/host_plan_link.hpp"
+#include <hri/transport/host_plan_link.hpp>
 
 #include <hri/protocol/canopen.hpp>
 
-namespace hri::harness {
+namespace hri::transport {
 
 HostPlanLink::HostPlanLink(bus::CanBus& bus, const HostPlanLinkConfig& config)
     : bus_(bus), cfg_(config) {
@@ -59,4 +59,4 @@ const PlanTrajectory* HostPlanLink::ackedPlan() const {
   return best;
 }
 
-}  // namespace hri::harness
+}  // namespace hri::transport

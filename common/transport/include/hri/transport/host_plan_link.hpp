@@ -11,9 +11,9 @@
 #include <hri/protocol/executor_messages.hpp>
 #include <hri/protocol/plan_codec.hpp>
 
-#include "bus/can_bus.hpp"
+#include <hri/transport/can_bus.hpp>
 
-namespace hri::harness {
+namespace hri::transport {
 
 struct HostPlanLinkConfig {
   protocol::FrameFormat format = protocol::FrameFormat::kClassic;
@@ -55,4 +55,4 @@ class HostPlanLink {
   std::uint32_t send_errors_ = 0;
 };
 
-}  // namespace hri::harness
+}  // namespace hri::transport

@@ -1,6 +1,6 @@
 // SocketCAN needs a kernel with CAN; the CI machines have none (EAFNOSUPPORT). Here we check that
 // opening fails cleanly with a message that names the problem; the vcan tests run in a VM later.
-#include "bus/socketcan_bus.hpp"
+#include <hri/transport/socketcan_bus.hpp>
 
 #include <sys/socket.h>
 #include <unistd.h>

@@ -1,11 +1,11 @@
-#include "bus/candump_log.hpp"
+#include <hri/transport/candump_log.hpp>
 
 #include <cstdio>
 #include <fstream>
 
 #include <gtest/gtest.h>
 
-#include "bus/loopback_bus.hpp"
+#include "hil/bus/loopback_bus.hpp"
 
 namespace hri::bus {
 namespace {

@@ -9,7 +9,7 @@
 #include <cstddef>
 #include <string>
 
-#include "bus/can_bus.hpp"
+#include <hri/transport/can_bus.hpp>
 
 namespace hri::bus {
 

@@ -1,4 +1,4 @@
-#include "bus/socketcan_bus.hpp"
+#include <hri/transport/socketcan_bus.hpp>
 
 #include <linux/can.h>
 #include <linux/can/raw.h>
