@@ -3,13 +3,14 @@
 namespace hri {
 
 void PlanTrajectory::rebuild() {
-  const double dt = plan.dt_us * 1e-6;
+  // The host planner rolls out the same integrator with the same arithmetic (bit for bit).
+  const double dt = plan.dt_us / 1e6;
   q_k[0] = plan.q0;
   qd_k[0] = plan.qd0;
   const int n = plan.steps > kMaxPlanSteps ? kMaxPlanSteps : plan.steps;
   for (int k = 0; k < n; ++k) {
-    q_k[k + 1] = q_k[k] + qd_k[k] * dt + 0.5 * plan.u[k] * dt * dt;
-    qd_k[k + 1] = qd_k[k] + plan.u[k] * dt;
+    q_k[k + 1] = q_k[k] + dt * qd_k[k] + 0.5 * dt * dt * plan.u[k];
+    qd_k[k + 1] = qd_k[k] + dt * plan.u[k];
   }
 }
 

@@ -10,8 +10,8 @@
 #include <cstdio>
 #include <vector>
 
-#include "hil/armsim/simulated_arm.hpp"
 #include <hri/transport/socketcan_bus.hpp>
+#include "hil/armsim/simulated_arm.hpp"
 
 namespace hri::armsim {
 namespace {

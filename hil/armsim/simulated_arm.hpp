@@ -6,8 +6,8 @@
 
 #include <hri/common/joint_limits.hpp>
 
-#include "hil/armsim/simulated_drive.hpp"
 #include <hri/transport/can_bus.hpp>
+#include "hil/armsim/simulated_drive.hpp"
 
 namespace hri::armsim {
 

@@ -6,11 +6,11 @@
 #include <memory>
 #include <string>
 
-#include "hil/armsim/simulated_arm.hpp"
-#include "hil/bus/loopback_bus.hpp"
-#include "firmware/core/executor_node.hpp"
 #include <hri/transport/host_plan_link.hpp>
 #include <hri/transport/plan_source.hpp>
+#include "firmware/core/executor_node.hpp"
+#include "hil/armsim/simulated_arm.hpp"
+#include "hil/bus/loopback_bus.hpp"
 
 namespace hri::harness {
 

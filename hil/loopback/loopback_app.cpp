@@ -4,11 +4,11 @@
 #include <cstdio>
 #include <memory>
 
-#include "hil/harness/closed_loop.hpp"
-#include "hil/harness/scripted_planner.hpp"
 #include "firmware/ports/linux/command_line.hpp"
 #include "firmware/ports/linux/executor_config.hpp"
 #include "firmware/ports/linux/periodic_loop.hpp"
+#include "hil/harness/closed_loop.hpp"
+#include "hil/harness/scripted_planner.hpp"
 
 namespace hri::hil {
 namespace {

@@ -2,6 +2,9 @@
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(Threads REQUIRED)
+# hri run --bus loopback: the host loop against hil/'s in-process executor and drives.
+add_library(hri_loopback_run STATIC loopback_run.cpp)
+target_link_libraries(hri_loopback_run PUBLIC hri_link hri_loopback_harness PRIVATE hri_warnings)
 add_executable(hri
   main.cpp
   qp_command.cpp
@@ -17,7 +20,7 @@ add_executable(hri
   predict_eval_command.cpp
   run_command.cpp)
 target_link_libraries(hri PRIVATE hri_host_includes hri_qp hri_sim hri_robot hri_protocol
-                                  hri_perception hri_prediction hri_link CLI11::CLI11
+                                  hri_perception hri_prediction hri_link hri_loopback_run CLI11::CLI11
                                   nlohmann_json::nlohmann_json Threads::Threads hri_warnings)
 # predict-eval and sim default to the weights shipped in the source tree.
 target_compile_definitions(hri PRIVATE HRI_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

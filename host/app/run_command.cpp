@@ -5,6 +5,7 @@
 #include <string>
 
 #include "app/cli_parse.hpp"
+#include "app/loopback_run.hpp"
 #include "app/sim_options.hpp"
 #include "link/host_run.hpp"
 
@@ -63,24 +64,28 @@ int runRun(int argc, char** argv) {
     return kExitBadInput;
   }
   std::string error;
-  if (!makeSimConfig(o, rc.sim, error)) {
+  sim::SimConfig sc;
+  if (!makeSimConfig(o, sc, error)) {
     std::fprintf(stderr, "hri run: error: %s\n", error.c_str());
     return kExitBadInput;
   }
-  if (rc.sim.perception != "ideal") {
-    std::fprintf(stderr, "hri run: error: --perception %s is not supported (ideal only)\n",
-                 rc.sim.perception.c_str());
-    return kExitBadInput;
-  }
-  rc.scenario = o.scenario;
+  rc.pipeline = sc;  // the pipeline part of the simulator's configuration
+  rc.hand.camera = sc.camera;
+  rc.hand.calib = sc.calib;
+  rc.hand.scenario = o.scenario;
+  rc.hand.perception = sc.perception;
+  rc.hand.noise_m = sc.observation_noise_m;
+  rc.hand.seed = sc.seed;
+  rc.duration_s = sc.duration_s;
   rc.lead_us = static_cast<std::uint32_t>(lead_ms * 1000.0);
   rc.wait_executor_s = wait_s;
   std::printf("hri run: bus %s, behaviour %s, scenario %s, %.1f s, predictor %s%s\n",
-              rc.bus.c_str(), rc.sim.behaviour.id.c_str(), rc.scenario.c_str(), rc.sim.duration_s,
-              rc.sim.predictor.c_str(),
+              rc.bus.c_str(), rc.pipeline.behaviour.id.c_str(),
+              (rc.hand.camera.empty() ? rc.hand.scenario : rc.hand.camera).c_str(), rc.duration_s,
+              rc.pipeline.predictor.c_str(),
               rc.bus == "loopback" ? (rc.real_time ? ", real time" : ", test time") : "");
   std::fflush(stdout);
-  const link::RunReport r = link::runHost(rc);
+  const link::RunReport r = rc.bus == "loopback" ? runLoopback(rc) : link::runHost(rc);
   if (!r.error.empty()) {
     std::fprintf(stderr, "hri run: error: %s\n", r.error.c_str());
     return r.error_code == kExitBadInput ? kExitBadInput : kExitFailed;

@@ -26,6 +26,11 @@ void addSimOptions(CLI::App& cli, SimOptions& o) {
                  "ideal (true hand + noise) | synthetic (rendered RGB-D frames through the "
                  "perception pipeline)")
       ->capture_default_str();
+  cli.add_option("--camera", o.camera,
+                 "the hand from a camera through perception instead of the simulated one: "
+                 "tum:DIR (a TUM RGB-D recording; its groundtruth_hand.csv is the truth) or "
+                 "openni2[:URI] (live)");
+  cli.add_option("--calib", o.calib, "calibration of --camera (OpenCV YAML, camera_to_base)");
 }
 
 bool makeSimConfig(const SimOptions& o, sim::SimConfig& cfg, std::string& error) {
@@ -55,6 +60,8 @@ bool makeSimConfig(const SimOptions& o, sim::SimConfig& cfg, std::string& error)
   cfg.predictor = o.predictor;
   cfg.weights_path = o.weights;
   cfg.perception = o.perception;
+  cfg.camera = o.camera;
+  cfg.calib = o.calib;
   return true;
 }
 

@@ -17,6 +17,7 @@ struct SimOptions {
   std::string predictor = sim::kDefaultPredictor;  // lstm+cv (docs/results.md)
   std::string weights;
   std::string perception = "ideal";
+  std::string camera, calib;  // a recording or live camera instead of the simulated one
 };
 
 void addSimOptions(CLI::App& cli, SimOptions& o);

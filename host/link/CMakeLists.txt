@@ -4,9 +4,9 @@ add_library(hri_link STATIC
   absolute_ticker.cpp
   arm_feedback.cpp
   host_run.cpp
+  host_session.cpp
   mpc_plan_source.cpp
   run_metrics.cpp)
-target_link_libraries(hri_link PUBLIC hri_host_includes hri_sim hri_planning hri_prediction
-                               hri_robot hri_loopback_harness hri_transport
+target_link_libraries(hri_link PUBLIC hri_host_includes hri_pipeline hri_hands hri_planning hri_prediction
+                               hri_robot hri_transport
                                PRIVATE nlohmann_json::nlohmann_json hri_warnings)
-target_compile_definitions(hri_link PRIVATE HRI_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -10,153 +10,56 @@
 #include <nlohmann/json.hpp>
 
 #include <hri/transport/candump_log.hpp>
-#include <hri/transport/socketcan_bus.hpp>
-#include "hil/harness/closed_loop.hpp"
 #include <hri/transport/host_plan_link.hpp>
-#include "link/absolute_ticker.hpp"
-#include "link/arm_feedback.hpp"
 #include <hri/transport/logging_bus.hpp>
-#include "link/mpc_plan_source.hpp"
+#include <hri/transport/socketcan_bus.hpp>
+#include "link/absolute_ticker.hpp"
+#include "link/host_session.hpp"
 
 namespace hri::link {
 namespace {
 
-// What both transports share: the planner, the feedback, the metrics and the bookkeeping.
-struct Session {
-  explicit Session(const RunConfig& c) : cfg(c) {}
-  const RunConfig& cfg;
-  MpcPlanSource source;
-  ArmFeedback feedback;
-  std::unique_ptr<RunMetrics> metrics;
-  std::uint16_t last_ack = 0;
-  bool have_ack = false;
-  int acks = 0;
-  int late_plans = 0;
-  std::uint64_t next_metric_us = 0;
+// The host's two SocketCAN sockets (plans + executor status; drive TPDOs), filtered to what it
+// reads, and the optional candump log of both.
+struct SocketCanBuses {
+  bus::SocketCanBus plan_sock, feedback_sock;
+  bus::CandumpWriter log;
+  bus::CandumpWriter* logp = nullptr;
 
-  void afterFeedback(const transport::HostPlanLink& link, std::uint64_t now_us, bool stopped) {
-    source.setMeasured({feedback.positions(), feedback.velocities()}, feedback.complete());
-    if (link.haveStatus() && link.status().last_plan_id != 0 &&
-        (!have_ack || link.status().last_plan_id != last_ack)) {
-      last_ack = link.status().last_plan_id;
-      have_ack = true;
-      ++acks;
+  bool open(const RunConfig& cfg, RunReport& r) {
+    std::string why;
+    r.error_code = 2;
+    if (!plan_sock.open(cfg.bus, false, &why)) {
+      r.error = "bus interface '" + cfg.bus + "': " + why;
+      return false;
     }
-    if (!source.started() || !feedback.complete() || now_us < next_metric_us) return;
-    next_metric_us = now_us + cfg.tick_us;
-    // The drives follow the executor's command with a lag: allow 100 ms after the plan's end.
-    const bool after_end = stopped && now_us >= source.lastPlanEndUs() + 100000;
-    metrics->sample(source.scenarioTime(now_us), feedback.positions(), feedback.velocities(),
-                    after_end);
-    if (const PlanTrajectory* acked = link.ackedPlan()) {
-      metrics->trackingError(
-          (acked->sample(now_us).q - feedback.positions()).cwiseAbs().maxCoeff());
+    if (!feedback_sock.open(r.arm_bus, false, &why)) {
+      r.error = "arm bus interface '" + r.arm_bus + "': " + why;
+      return false;
     }
+    const bus::CanFilter host_filters[] = {{protocol::kExecutorStatusId, 0x7FF},
+                                           {protocol::kExecutorEmcyId, 0x7FF}};
+    plan_sock.setFilters(host_filters, 2);
+    std::size_t nf = 0;
+    const bus::CanFilter* ff = ArmFeedback::filters(nf);
+    feedback_sock.setFilters(ff, nf);
+    if (!cfg.log_path.empty()) {
+      if (!log.open(cfg.log_path)) {
+        r.error = "cannot create log file '" + cfg.log_path + "'";
+        return false;
+      }
+      logp = &log;
+    }
+    r.error_code = 0;
+    return true;
   }
 };
 
-double percentile(std::vector<double> v, double q) {
-  if (v.empty()) return 0.0;
-  std::sort(v.begin(), v.end());
-  return v[std::min(v.size() - 1, static_cast<std::size_t>(q * v.size()))];
-}
-
-void finish(const Session& s, const transport::HostPlanLink& link, RunReport& r) {
-  r.plans_sent = static_cast<int>(link.plansSent());
-  r.send_errors = static_cast<int>(link.sendErrors());
-  r.plans_acknowledged = s.acks;
-  r.plans_from_ack = s.source.plansFromAck();
-  r.plans_not_at_rest = s.source.plansNotAtRest();
-  r.infeasible_cycles = s.source.infeasible();
-  r.moves_completed = s.source.movesCompleted();
-  r.plans_late = s.late_plans;
-  r.planner_resets = s.source.plannerResets();
-  r.plans_replaced_by_braking = s.source.plansReplacedByBraking();
-  r.executor_emcy = link.emcyCount();
-  r.executor_fault_flags = link.haveStatus() ? link.status().fault_flags : 0;
-  r.metrics = s.metrics->data();
-  r.at_rest_after_stop = r.metrics.samples_after_plan_end > 0 &&
-                         r.metrics.max_speed_after_plan_end <= s.cfg.rest_speed;
-  std::vector<double> ms;
-  for (const PlanCycleRecord& c : s.source.cycles()) ms.push_back(c.ms);
-  r.mpc_median_ms = percentile(ms, 0.5);
-  r.mpc_p99_ms = percentile(ms, 0.99);
-  r.mpc_max_ms = ms.empty() ? 0.0 : *std::max_element(ms.begin(), ms.end());
-  r.feedback_frames = s.feedback.frames();
-}
-
-void runLoopback(const RunConfig& cfg, Session& s, RunReport& r) {
-  harness::ClosedLoopConfig lc;
-  lc.period_us = cfg.executor_period_us;
-  lc.replan_us = cfg.replan_us;
-  lc.lead_us = cfg.lead_us;
-  lc.arm.q0 = cfg.sim.task.poses[0];
-  lc.log_path = cfg.log_path;
-  harness::ClosedLoop loop(lc, s.source);
-  bus::LoopbackBus::Port& monitor = loop.armBus().addPort();  // the host's view of the arm bus
-  std::unique_ptr<AbsoluteTicker> ticker;
-  if (cfg.real_time) ticker = std::make_unique<AbsoluteTicker>(cfg.executor_period_us);
-  auto step = [&](bool stopped) {
-    if (ticker) ticker->wait();
-    loop.tick();
-    s.feedback.drain(monitor, loop.now());
-    s.afterFeedback(loop.link(), loop.now(), stopped);
-  };
-  const std::uint64_t give_up = loop.now() + static_cast<std::uint64_t>(cfg.wait_executor_s * 1e6);
-  while (!s.source.started() && loop.now() < give_up) step(false);
-  if (!s.source.started()) {
-    r.error = "the in-process executor never enabled the drives";
-    r.error_code = 1;
-    return;
-  }
-  const std::uint64_t end = loop.now() + static_cast<std::uint64_t>(cfg.sim.duration_s * 1e6);
-  while (loop.now() < end) step(false);
-  loop.stopPlanning();
-  const std::uint64_t settle_end =
-      s.source.lastPlanEndUs() + 100000 + static_cast<std::uint64_t>(cfg.settle_s * 1e6);
-  while (loop.now() < settle_end) step(true);
-  finish(s, loop.link(), r);
-  const auto& ec = loop.node().executor().counters();
-  r.executor_plans_accepted = ec.accepted;
-  r.executor_plans_rejected = loop.node().counters().plans_rejected;
-  if (ticker) {
-    r.host_cycles = ticker->cycles();
-    r.host_deadline_misses = ticker->misses();
-    r.host_max_lateness_us = ticker->maxLatenessUs();
-  }
-}
-
-void runSocketCan(const RunConfig& cfg, Session& s, RunReport& r) {
-  bus::SocketCanBus plan_sock, feedback_sock;
-  std::string why;
-  if (!plan_sock.open(cfg.bus, false, &why)) {
-    r.error = "bus interface '" + cfg.bus + "': " + why;
-    r.error_code = 2;
-    return;
-  }
-  if (!feedback_sock.open(r.arm_bus, false, &why)) {
-    r.error = "arm bus interface '" + r.arm_bus + "': " + why;
-    r.error_code = 2;
-    return;
-  }
-  const bus::CanFilter host_filters[] = {{protocol::kExecutorStatusId, 0x7FF},
-                                         {protocol::kExecutorEmcyId, 0x7FF}};
-  plan_sock.setFilters(host_filters, 2);
-  std::size_t nf = 0;
-  const bus::CanFilter* ff = ArmFeedback::filters(nf);
-  feedback_sock.setFilters(ff, nf);
-  bus::CandumpWriter log;
-  bus::CandumpWriter* logp = nullptr;
-  if (!cfg.log_path.empty()) {
-    if (!log.open(cfg.log_path)) {
-      r.error = "cannot create log file '" + cfg.log_path + "'";
-      r.error_code = 2;
-      return;
-    }
-    logp = &log;
-  }
-  bus::LoggingBus plan_bus(plan_sock, logp, monotonicUs);
-  bus::LoggingBus feedback_bus(feedback_sock, logp, monotonicUs);
+void runSocketCan(const RunConfig& cfg, HostSession& s, RunReport& r) {
+  SocketCanBuses buses;
+  if (!buses.open(cfg, r)) return;
+  bus::LoggingBus plan_bus(buses.plan_sock, buses.logp, monotonicUs);
+  bus::LoggingBus feedback_bus(buses.feedback_sock, buses.logp, monotonicUs);
   transport::HostPlanLink link(plan_bus, transport::HostPlanLinkConfig{});
   AbsoluteTicker ticker(cfg.tick_us);
   auto poll = [&](std::uint64_t now, bool stopped) {
@@ -180,7 +83,7 @@ void runSocketCan(const RunConfig& cfg, Session& s, RunReport& r) {
     return;
   }
   std::uint64_t next_plan = now;
-  const std::uint64_t end = now + static_cast<std::uint64_t>(cfg.sim.duration_s * 1e6);
+  const std::uint64_t end = now + static_cast<std::uint64_t>(cfg.duration_s * 1e6);
   std::printf("hri run: drives enabled, planning on %s every %.0f ms\n", cfg.bus.c_str(),
               cfg.replan_us / 1000.0);
   std::fflush(stdout);
@@ -210,48 +113,31 @@ void runSocketCan(const RunConfig& cfg, Session& s, RunReport& r) {
     now = ticker.wait();
     poll(now, true);
   }
-  finish(s, link, r);
+  s.finish(link, r);
   r.host_cycles = ticker.cycles();
   r.host_deadline_misses = ticker.misses();
   r.host_max_lateness_us = ticker.maxLatenessUs();
-  log.flush();
+  buses.log.flush();
 }
 
 }  // namespace
 
 bool RunReport::passed() const {
   return error.empty() && plans_acknowledged > 0 && metrics.collisions_while_moving == 0 &&
-         at_rest_after_stop && plans_not_at_rest == 0;
+         metrics.limit_violations == 0 && at_rest_after_stop && plans_not_at_rest == 0;
 }
 
 RunReport runHost(const RunConfig& cfg) {
   RunReport r;
-  r.transport = cfg.bus == "loopback" ? "loopback" : "socketcan";
-  r.bus = cfg.bus;
-  r.arm_bus = cfg.arm_bus.empty() ? cfg.bus : cfg.arm_bus;
-  r.behaviour = cfg.sim.behaviour.id;
-  r.scenario = cfg.scenario;
-  r.predictor = cfg.sim.predictor;
-  r.duration_s = cfg.sim.duration_s;
-  Session s(cfg);
-  if (!s.source.init(cfg.sim, cfg.scenario, r.error)) {
+  if (cfg.bus == "loopback") {
+    r.error = "the loopback transport is composed by the hri program (app::runLoopback)";
     r.error_code = 2;
     return r;
   }
-  r.d_safe = s.source.dSafe();
-  s.metrics = std::make_unique<RunMetrics>(s.source.kinematics(), s.source.scenario(),
-                                           cfg.sim.hand_radius_m);
-  s.source.setInjectedLatency(static_cast<std::uint64_t>(std::llround(cfg.plan_latency_ms * 1e3)),
-                              cfg.plan_latency_factor);
-  if (r.transport == "loopback") {
-    runLoopback(cfg, s, r);
-  } else {
-    runSocketCan(cfg, s, r);
-  }
-  if (!cfg.trace_path.empty() && r.error.empty()) {
-    r.error = s.source.writeTrace(cfg.trace_path);
-    if (!r.error.empty()) r.error_code = 2;
-  }
+  HostSession s(cfg);
+  if (!s.open(r)) return r;
+  runSocketCan(cfg, s, r);
+  s.close(r);
   return r;
 }
 
@@ -284,6 +170,7 @@ std::string writeRunReport(const std::string& path, const RunReport& r) {
                                                           : nlohmann::json(nullptr);
   j["collisions_while_moving"] = m.collisions_while_moving;
   j["contacts_at_rest"] = m.contacts_at_rest;
+  j["joint_limit_violations"] = m.limit_violations;
   j["clearance_samples"] = m.samples_with_hand;
   j["max_tracking_error_rad"] = m.max_tracking_error_rad;
   j["max_speed_after_plan_end_rad_s"] = m.max_speed_after_plan_end;
@@ -293,6 +180,10 @@ std::string writeRunReport(const std::string& path, const RunReport& r) {
                     {"deadline_misses", r.host_deadline_misses},
                     {"max_lateness_us", r.host_max_lateness_us}};
   j["feedback_frames"] = r.feedback_frames;
+  j["frame_to_plan_ms"] = {{"p50", r.frame_to_plan_p50_ms},
+                           {"p99", r.frame_to_plan_p99_ms},
+                           {"max", r.frame_to_plan_max_ms},
+                           {"frames", r.frame_to_plan_frames}};
   j["passed"] = r.passed();
   std::ofstream f(path);
   if (!f) return "cannot write report '" + path + "'";
@@ -331,6 +222,9 @@ void printRunReport(const RunReport& r) {
               static_cast<unsigned>(r.executor_fault_flags));
   std::printf("%-38s %.2f / %.2f / %.2f ms\n", "MPC cycle median / p99 / max", r.mpc_median_ms,
               r.mpc_p99_ms, r.mpc_max_ms);
+  std::printf("%-38s %.1f / %.1f / %.1f ms over %d frames\n", "frame -> acked plan p50 / p99 / max",
+              r.frame_to_plan_p50_ms, r.frame_to_plan_p99_ms, r.frame_to_plan_max_ms,
+              r.frame_to_plan_frames);
   std::printf("%-38s %llu cycles, %llu misses, max lateness %llu us\n", "host loop",
               static_cast<unsigned long long>(r.host_cycles),
               static_cast<unsigned long long>(r.host_deadline_misses),

@@ -2,40 +2,19 @@
 // The real host loop of `hri run`: MpcPlanSource plans every Δt on an absolute deadline, plans go
 // over CAN (HostPlanLink, plan codec), the executor's status frames say which plan it plays, and
 // the next plan continues that acknowledged plan. The arm state for the safety figures comes from
-// the drives' TPDOs on the arm bus. Two transports:
-//   loopback: executor + simulated drives in this process (harness::ClosedLoop), in real time or
-//             in test time (as fast as possible, deterministic);
-//   SocketCAN: a separate hri-executor and drives (hri-armsim or real ones) on interfaces.
+// the drives' TPDOs on the arm bus. runHost() is the SocketCAN transport: a separate hri-executor
+// and drives (hri-armsim or real ones) on interfaces. The in-process loopback transport (executor
+// + simulated drives of hil/, real or test time) is composed in host/app (app::runLoopback) from
+// the same HostSession (link/host_session.hpp).
 // The host and the executor share CLOCK_MONOTONIC (plans carry start times in that time base),
 // i.e. they run on the same machine (or VM).
 #include <cstdint>
 #include <string>
 
+#include "link/run_config.hpp"
 #include "link/run_metrics.hpp"
-#include "sim/closed_loop_sim.hpp"
 
 namespace hri::link {
-
-struct RunConfig {
-  sim::SimConfig sim;                       // behaviour, task, predictor, duration_s, seed, ...
-  std::string scenario = "intrusion";       // simulated hand
-  std::string bus = "loopback";             // "loopback" or a SocketCAN interface (plans, status)
-  std::string arm_bus;                      // SocketCAN: where the drive TPDOs are read ("" = bus)
-  bool real_time = true;                    // loopback: paced by the clock, or test time
-  std::uint32_t replan_us = 100000;         // Δt
-  std::uint32_t lead_us = 20000;            // a plan starts this long after its planning deadline
-  std::uint32_t tick_us = 10000;            // host loop: status / feedback poll and metrics period
-  std::uint32_t executor_period_us = 4000;  // loopback executor
-  double settle_s = 0.5;                    // after the last plan's end: watch the arm this long
-  double wait_executor_s = 5;  // SocketCAN: wait this long for drives enabled + feedback
-  double rest_speed = 5e-3;    // rad/s: "at rest"
-  std::string log_path;        // candump log of the frames (loopback: both buses)
-  std::string trace_path;      // per-cycle planner trace (CSV), written at the end
-  // Testing (loopback only): each plan is sent this long after its planning deadline, in loop
-  // time: plan_latency_ms + plan_latency_factor × the measured planning time (a slow host).
-  double plan_latency_ms = 0;
-  double plan_latency_factor = 0;
-};
 
 struct RunReport {
   std::string error;  // non-empty: did not run; error_code says why (2 bad input, 1 failure)
@@ -56,6 +35,10 @@ struct RunReport {
   double mpc_median_ms = 0, mpc_p99_ms = 0, mpc_max_ms = 0;
   std::uint64_t host_cycles = 0, host_deadline_misses = 0, host_max_lateness_us = 0;
   std::uint64_t feedback_frames = 0;
+  // Camera frame time stamp -> the host sees the executor acknowledge the first plan made with
+  // that frame (an upper bound of frame -> executor accepts: + status period and host tick).
+  double frame_to_plan_p50_ms = 0, frame_to_plan_p99_ms = 0, frame_to_plan_max_ms = 0;
+  int frame_to_plan_frames = 0;
   bool passed() const;
 };
 

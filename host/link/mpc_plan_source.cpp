@@ -5,8 +5,7 @@
 #include <cmath>
 #include <cstdio>
 
-#include "planning/behaviour.hpp"
-#include "prediction/predictor_factory.hpp"
+#include "planning/joint_trajectory.hpp"
 #include "robot/panda.hpp"
 
 namespace hri::link {
@@ -14,8 +13,7 @@ namespace hri::link {
 MpcPlanSource::MpcPlanSource() = default;
 MpcPlanSource::~MpcPlanSource() = default;
 
-bool MpcPlanSource::init(const sim::SimConfig& config, const std::string& scenario,
-                         std::string& error) {
+bool MpcPlanSource::init(const RunConfig& config, std::string& error) {
   cfg_ = config;
   robot::RobotDescription d;
   std::string why;
@@ -23,88 +21,42 @@ bool MpcPlanSource::init(const sim::SimConfig& config, const std::string& scenar
     error = "cannot load the Panda model: " + why;
     return false;
   }
-  if (cfg_.task.poses.size() < 2) {
-    error = "the task needs at least two poses";
+  if (!pipeline_.init(cfg_.pipeline, kin_, error)) return false;
+  const planning::TaskConfig& task = cfg_.pipeline.task;
+  // The camera starts with the scenario (the first plan): no warm-up on the real host loop.
+  hands::HandInputConfig hc = cfg_.hand;
+  hc.rate_hz = cfg_.pipeline.camera_rate_hz;
+  hc.first_frame_t = 0.0;
+  hands::HandInput in;
+  if (!hands::openHandInput(hc, hands::workspaceOf(kin_, task.poses[0], task.poses[1]), in,
+                            error)) {
     return false;
   }
-  if (!planning::validateBehaviour(cfg_.behaviour, why)) {
-    error = "behaviour " + cfg_.behaviour.id + ": " + why;
-    return false;
-  }
-  sim::Workspace ws;
-  ws.pick = kin_.endEffector(cfg_.task.poses[0]);
-  ws.place = kin_.endEffector(cfg_.task.poses[1]);
-  ws.middle = kin_.endEffector(0.5 * (cfg_.task.poses[0] + cfg_.task.poses[1]));
-  sim::ScenarioOptions so;
-  so.seed = cfg_.seed;
-  scenario_ = sim::makeScenario(scenario, ws, so, error);
-  if (!scenario_) return false;
-  // The model file carries every predictor's validated error bound, so it is always loaded.
-  const std::string path = cfg_.weights_path.empty() ? std::string(HRI_SOURCE_DIR) + "/" +
-                                                           prediction::kShippedWeightsRelativePath
-                                                     : cfg_.weights_path;
-  const prediction::lstm::LoadResult lr = prediction::lstm::loadModelFile(path, &model_);
-  if (!lr.ok) {
-    error = lr.error;
-    return false;
-  }
-  predictor_ = prediction::makePredictor(cfg_.predictor, &model_, &why);
-  if (!predictor_) {
-    error = why;
-    return false;
-  }
-  planner_ = std::make_unique<planning::MotionPlanner>(kin_, cfg_.planner);
-  const planning::MpcBounds bounds = sim::mpcBoundsFor(cfg_, kin_.limits());
-  planner_->setBounds(bounds);
-  d_safe_ = bounds.d_safe;
-  {  // One throw-away cycle, so that the first real one is not slowed by cold caches and pages.
-    planning::TaskReference warm;
-    planning::JointState rest;
-    rest.q = cfg_.task.poses[0];
-    warm.init(cfg_.task, 0.0, rest.q);
-    planning::JointTrajectory traj;
-    planner_->plan(0.0, rest, warm, planning::HandForecast{}, traj);
-    planner_->reset();
-  }
-  rng_.seed(cfg_.seed * 7919u + 17u);
-  noise_ = std::normal_distribution<double>(0.0, cfg_.observation_noise_m);
+  truth_ = std::move(in.truth);
+  camera_ = std::move(in.source);
+  pipeline_.warmUp();
   cycles_.reserve(static_cast<std::size_t>(cfg_.duration_s * 10 + 64));
+  frame_us_.reserve(static_cast<std::size_t>(cfg_.duration_s * cfg_.pipeline.camera_rate_hz + 64));
   return true;
 }
 
-void MpcPlanSource::observeUntil(double t) {
-  const double period = 1.0 / cfg_.camera_rate_hz;
-  while (next_obs_ <= t + 1e-9) {
-    Eigen::Vector3d p;
-    const bool present = scenario_->position(next_obs_, p);
-    if (present) p += Eigen::Vector3d(noise_(rng_), noise_(rng_), noise_(rng_));
-    predictor_->observe(next_obs_, p, present);
-    last_valid_ = present;
-    if (present) last_obs_ = p;
-    next_obs_ += period;
-  }
-}
-
-planning::HandForecast MpcPlanSource::forecast() {
-  // The same inflation as hri sim.
-  if (!last_valid_) return {};
-  return sim::inflatedHandForecast(*predictor_, last_obs_, cfg_.hand_radius_m,
-                                   1.0 / cfg_.camera_rate_hz, planner_->settings().mpc.dt,
-                                   planner_->settings().mpc.horizon, pred_.data());
-}
-
 bool MpcPlanSource::nextPlan(const transport::PlanRequest& req, JointPlan& out) {
-  if (!planner_) return false;
+  if (!camera_) return false;
   if (!started_) {
     if (!measured_valid_) return false;  // no feedback yet: nothing to plan from
     started_ = true;
     t0_us_ = req.now_us;
-    task_.init(cfg_.task, 0.0, measured_.q);
-    predictor_->reset();
+    task_.init(cfg_.pipeline.task, 0.0, measured_.q);
+    pipeline_.startRun();
   }
   const double t_now = scenarioTime(req.now_us);
   const double t_start = scenarioTime(req.start_us);
-  observeUntil(t_now);
+  perception::HandMeasurement frame;
+  while (camera_->poll(t_now, frame)) {  // every frame up to now
+    pipeline_.observe(frame);
+    frame_us_.push_back(t0_us_ +
+                        static_cast<std::uint64_t>(std::llround(std::max(0.0, frame.t) * 1e6)));
+  }
   planning::JointState start;
   if (req.base != nullptr) {  // the acknowledged plan, where it will be at the new start
     const JointReference r = req.base->sample(req.start_us);
@@ -132,21 +84,20 @@ bool MpcPlanSource::nextPlan(const transport::PlanRequest& req, JointPlan& out) 
   rec.base_id = req.base != nullptr ? req.base->plan.id : 0;
   rec.start_qd_norm = start.qd.norm();
   if (last_made_id_ != 0 && (req.base == nullptr || req.base->plan.id != last_made_id_)) {
-    planner_->reset();
+    pipeline_.planner().reset();
     ++resets_;
     rec.reset = true;
   }
-  planning::JointTrajectory traj;
+  PlanTrajectory traj;
   const auto c0 = std::chrono::steady_clock::now();
-  const planning::HandForecast hand = forecast();
-  const planning::PlanCycleStats st = planner_->plan(t_start, start, task_, hand, traj);
+  const planning::HandForecast hand = pipeline_.forecast();
+  const planning::PlanCycleStats st = pipeline_.plan(t_start, start, task_, hand, traj);
   const auto c1 = std::chrono::steady_clock::now();
-  const double dev = std::max((traj.q[0] - start.q).cwiseAbs().maxCoeff(),
-                              (traj.qd[0] - start.qd).cwiseAbs().maxCoeff());
+  const double dev = std::max((traj.q_k[0] - start.q).cwiseAbs().maxCoeff(),
+                              (traj.qd_k[0] - start.qd).cwiseAbs().maxCoeff());
   if (!(dev <= 1e-9)) {
-    traj =
-        planning::brakingTrajectory(start, planner_->bounds().qdd_brake,
-                                    planner_->settings().mpc.dt, planner_->settings().mpc.horizon);
+    traj = planning::brakingTrajectory(start, pipeline_.bounds().qdd_brake, pipeline_.dt(),
+                                       pipeline_.horizon());
     ++replaced_;
     rec.replaced = true;
   }
@@ -154,15 +105,16 @@ bool MpcPlanSource::nextPlan(const transport::PlanRequest& req, JointPlan& out) 
   rec.stats = st;
   rec.hand_present = hand.present;
   rec.hand_radius_first = hand.radius[0];
-  rec.hand_radius_last = hand.radius[planner_->settings().mpc.horizon];
+  rec.hand_radius_last = hand.radius[pipeline_.horizon()];
   rec.ms = std::chrono::duration<double, std::milli>(c1 - c0).count();
   rec.from_ack = req.base != nullptr;
+  rec.frames_used = frame_us_.size();
   cycles_.push_back(rec);
   from_ack_ += rec.from_ack;
-  if (!traj.endsAtRest(1e-6)) ++not_at_rest_;
+  if (!planning::endsAtRest(traj, 1e-6)) ++not_at_rest_;
   if (st.source != planning::PlanSource::kOptimal) ++infeasible_;
 
-  JointPlan p;
+  JointPlan p = traj.plan;  // the planner's plan is already the contract type
   p.id = next_id_++;
   last_made_id_ = p.id;
   cycles_.back().plan_id = p.id;
@@ -170,14 +122,16 @@ bool MpcPlanSource::nextPlan(const transport::PlanRequest& req, JointPlan& out) 
   last_lead_us_ = req.start_us > req.now_us ? req.start_us - req.now_us : 0;
   last_from_rest_ = req.base == nullptr;
   p.start_time_us = req.start_us;
-  p.dt_us = static_cast<std::uint32_t>(std::llround(traj.dt * 1e6));
-  p.steps = static_cast<std::uint8_t>(std::clamp(traj.steps, 1, kMaxPlanSteps));
-  p.q0 = traj.q[0];
-  p.qd0 = traj.qd[0];
-  for (int k = 0; k < p.steps; ++k) p.u[k] = traj.u[k];
   last_end_us_ = p.endTimeUs();
   out = p;
   return true;
+}
+
+std::size_t MpcPlanSource::framesUsedBy(std::uint32_t plan_id) const {
+  for (auto it = cycles_.rbegin(); it != cycles_.rend(); ++it) {
+    if (it->plan_id == plan_id) return it->frames_used;
+  }
+  return 0;
 }
 
 std::uint64_t MpcPlanSource::planningLatencyUs() const {

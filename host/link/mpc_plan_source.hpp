@@ -1,24 +1,24 @@
 #pragma once
-// MpcPlanSource: the host's Algorithm-1 planner as a transport::PlanSource, so the same object
-// plans over the in-process loopback buses (harness::ClosedLoop) and over SocketCAN (HostRunLoop).
+// MpcPlanSource: the host's planning pipeline as a transport::PlanSource, so the same object
+// plans over the in-process loopback buses (hil's ClosedLoop) and over SocketCAN (host_run.cpp).
 // Each plan starts from the plan the executor ACKNOWLEDGED, evaluated at the new plan's start
 // (never from an unacknowledged one); before the first acknowledgement, from the arm's measured
-// pose at rest. The human is a simulated hand scenario, seen only through noisy camera-rate
-// observations and forecast by the predictor (as in `hri sim`).
+// pose at rest. The human is seen only through the hand source (a simulated camera on a scenario,
+// a recording or a live camera through perception) and forecast by the planning pipeline (as in
+// `hri sim`).
 #include <array>
 #include <cstdint>
 #include <memory>
-#include <random>
 #include <string>
 #include <vector>
 
 #include <hri/transport/plan_source.hpp>
-#include "planning/motion_planner.hpp"
-#include "prediction/hand_predictor.hpp"
-#include "prediction/lstm_weights_file.hpp"
+
+#include "hands/hand_input.hpp"
+#include "link/run_config.hpp"
+#include "pipeline/planning_pipeline.hpp"
+#include "planning/task_reference.hpp"
 #include "robot/robot_kinematics.hpp"
-#include "sim/closed_loop_sim.hpp"
-#include "sim/hand_scenario.hpp"
 
 namespace hri::link {
 
@@ -32,11 +32,12 @@ struct PlanCycleRecord {
   double ms = 0;  // planning time
   bool from_ack = false;
   std::uint32_t plan_id = 0;
-  std::uint32_t base_id = 0;  // the acknowledged plan it starts from (0: measured state)
-  bool reset = false;         // planner reset: the acknowledged plan was not the last one made
-  bool replaced = false;      // the planner's plan did not continue the base: braking instead
-  double start_qd_norm = 0;   // |q̇| of the state planned from, rad/s
-  bool hand_present = false;  // the forecast the MPC saw: first and last sphere radius, m
+  std::uint32_t base_id = 0;    // the acknowledged plan it starts from (0: measured state)
+  bool reset = false;           // planner reset: the acknowledged plan was not the last one made
+  bool replaced = false;        // the planner's plan did not continue the base: braking instead
+  std::size_t frames_used = 0;  // camera frames seen when it was planned (frameTimesUs prefix)
+  double start_qd_norm = 0;     // |q̇| of the state planned from, rad/s
+  bool hand_present = false;    // the forecast the MPC saw: first and last sphere radius, m
   double hand_radius_first = 0, hand_radius_last = 0;
   planning::PlanCycleStats stats;
 };
@@ -45,8 +46,9 @@ class MpcPlanSource : public transport::PlanSource {
  public:
   MpcPlanSource();
   ~MpcPlanSource() override;
-  // Loads the robot, predictor and scenario; false + error (naming what is wrong) otherwise.
-  bool init(const sim::SimConfig& config, const std::string& scenario, std::string& error);
+  // Loads the robot, the planning pipeline and the scenario; false + error (naming what is
+  // wrong) otherwise.
+  bool init(const RunConfig& config, std::string& error);
   // The latest measured arm state (drive TPDOs): task progress and the very first plan use it.
   void setMeasured(const planning::JointState& s, bool valid) {
     measured_ = s;
@@ -71,10 +73,10 @@ class MpcPlanSource : public transport::PlanSource {
   double scenarioTime(std::uint64_t t_us) const {
     return started_ && t_us > t0_us_ ? (t_us - t0_us_) * 1e-6 : 0.0;
   }
-  const sim::HandScenario& scenario() const { return *scenario_; }
+  // The hand's truth for the safety figures; null when it is not known (a live camera).
+  const hands::HandScenario* truth() const { return truth_.get(); }
   const robot::RobotKinematics& kinematics() const { return kin_; }
-  const sim::SimConfig& config() const { return cfg_; }
-  double dSafe() const { return d_safe_; }
+  double dSafe() const { return pipeline_.bounds().d_safe; }
   int movesCompleted() const { return task_.movesCompleted(); }
   int plansMade() const { return static_cast<int>(cycles_.size()); }
   int plansFromAck() const { return from_ack_; }
@@ -87,34 +89,27 @@ class MpcPlanSource : public transport::PlanSource {
   // fallback after a reset or a skipped cycle), replaced by braking from the right state.
   int plansReplacedByBraking() const { return replaced_; }
   const std::vector<PlanCycleRecord>& cycles() const { return cycles_; }
+  // Executor-clock time stamps of the camera frames seen so far, and how many of them the plan
+  // `id` was made with (0 if unknown): the reaction latency figures (frame -> acknowledged plan).
+  const std::vector<std::uint64_t>& frameTimesUs() const { return frame_us_; }
+  std::size_t framesUsedBy(std::uint32_t plan_id) const;
   // End (executor clock) of the last plan made: no plan the executor may play lasts longer.
   std::uint64_t lastPlanEndUs() const { return last_end_us_; }
 
  private:
-  void observeUntil(double t);
-  planning::HandForecast forecast();
-
-  sim::SimConfig cfg_;
+  RunConfig cfg_;
   robot::RobotKinematics kin_;
-  std::unique_ptr<planning::MotionPlanner> planner_;
-  prediction::lstm::ModelFile model_;  // the predictor may refer to it
-  std::unique_ptr<prediction::HandPredictor> predictor_;
-  std::unique_ptr<sim::HandScenario> scenario_;
+  pipeline::PlanningPipeline pipeline_;
+  std::unique_ptr<hands::HandScenario> truth_;
+  std::unique_ptr<hands::HandSource> camera_;
   planning::TaskReference task_;
-  double d_safe_ = 0;
   std::uint32_t next_id_ = 1;
   std::uint64_t t0_us_ = 0;
   bool started_ = false;
   planning::JointState measured_;
   bool measured_valid_ = false;
-  // Observations: the camera sees the true hand plus noise at camera rate.
-  std::mt19937 rng_;
-  std::normal_distribution<double> noise_;
-  double next_obs_ = 0;
-  bool last_valid_ = false;
-  Eigen::Vector3d last_obs_ = Eigen::Vector3d::Zero();
-  std::array<Eigen::Vector3d, prediction::kMaxPredictionSteps> pred_{};
   std::vector<PlanCycleRecord> cycles_;
+  std::vector<std::uint64_t> frame_us_;
   std::uint64_t last_end_us_ = 0;
   std::uint32_t last_made_id_ = 0;
   int resets_ = 0, replaced_ = 0;

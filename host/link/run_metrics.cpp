@@ -6,26 +6,23 @@ namespace hri::link {
 
 void RunMetrics::sample(double t, const robot::JointVector& q, const robot::JointVector& qd,
                         bool after_plan_end) {
-  ++d_.samples;
-  const double speed = qd.cwiseAbs().maxCoeff();
   if (after_plan_end) {
     ++d_.samples_after_plan_end;
-    d_.max_speed_after_plan_end = std::max(d_.max_speed_after_plan_end, speed);
+    d_.max_speed_after_plan_end = std::max(d_.max_speed_after_plan_end, qd.cwiseAbs().maxCoeff());
   }
-  Eigen::Vector3d hand;
-  if (!hand_.position(t, hand)) return;
-  ++d_.samples_with_hand;
-  kin_.computeCapsules(q, caps_);
-  const robot::Clearance cl = robot::robotClearance(caps_, robot::HandShape::sphere(hand, radius_));
-  if (!cl.ok()) return;
-  d_.min_clearance_m = std::min(d_.min_clearance_m, cl.distance);
-  if (cl.inContact()) {
-    if (speed > 1e-3) {
-      ++d_.collisions_while_moving;
-    } else {
-      ++d_.contacts_at_rest;
-    }
-  }
+  safety_.sample(t, q, qd);  // the drives report no acceleration
+}
+
+RunMetricsData RunMetrics::data() const {
+  RunMetricsData d = d_;
+  const pipeline::SafetyFigures& f = safety_.figures();
+  d.min_clearance_m = f.min_clearance_m;
+  d.collisions_while_moving = f.collisions_while_moving;
+  d.contacts_at_rest = f.contacts_at_rest;
+  d.limit_violations = f.limit_violations;
+  d.samples = f.samples;
+  d.samples_with_hand = f.samples_with_hand;
+  return d;
 }
 
 }  // namespace hri::link

@@ -1,13 +1,14 @@
 #pragma once
-// RunMetrics: the safety figures of `hri run`, from the arm's MEASURED joint state (drive TPDOs)
-// and the true simulated hand: robot-hand clearance (capsules vs the hand sphere, libccd),
-// collisions while moving, and whether the arm came to rest after the last plan ended.
+// RunMetrics: the figures of `hri run`, from the arm's MEASURED joint state (drive TPDOs): the
+// safety figures every arm port has (pipeline::SafetyMetrics: clearance against the hand's truth,
+// collisions while moving, contacts at rest, limit violations), whether the arm came to rest after
+// the last plan ended, and how far the measured arm lags the acknowledged plan.
 #include <cstdint>
 #include <limits>
 
-#include "robot/capsule_clearance.hpp"
+#include "hands/hand_scenario.hpp"
+#include "pipeline/safety_metrics.hpp"
 #include "robot/robot_kinematics.hpp"
-#include "sim/hand_scenario.hpp"
 
 namespace hri::link {
 
@@ -15,6 +16,7 @@ struct RunMetricsData {
   double min_clearance_m = std::numeric_limits<double>::infinity();
   int collisions_while_moving = 0;  // samples in contact while some joint moves > 1e-3 rad/s
   int contacts_at_rest = 0;
+  int limit_violations = 0;  // measured q, q̇ outside the arm's limits
   int samples = 0, samples_with_hand = 0;
   double max_speed_after_plan_end = 0;  // rad/s, measured, once the last plan has ended
   int samples_after_plan_end = 0;
@@ -23,8 +25,10 @@ struct RunMetricsData {
 
 class RunMetrics {
  public:
-  RunMetrics(const robot::RobotKinematics& kin, const sim::HandScenario& hand, double hand_radius)
-      : kin_(kin), hand_(hand), radius_(hand_radius) {}
+  // `truth` may be null (no clearance figures); it and `kin` must outlive the metrics.
+  RunMetrics(const robot::RobotKinematics& kin, const hands::HandScenario* truth,
+             double hand_radius)
+      : safety_(kin, truth, hand_radius) {}
   // One sample: scenario time t, measured q, qd. after_plan_end: the host stopped and the last
   // acknowledged plan has ended (plus the drives' settling time).
   void sample(double t, const robot::JointVector& q, const robot::JointVector& qd,
@@ -32,13 +36,10 @@ class RunMetrics {
   void trackingError(double e) {
     if (e > d_.max_tracking_error_rad) d_.max_tracking_error_rad = e;
   }
-  const RunMetricsData& data() const { return d_; }
+  RunMetricsData data() const;
 
  private:
-  const robot::RobotKinematics& kin_;
-  const sim::HandScenario& hand_;
-  double radius_;
-  robot::CapsuleSet caps_;
+  pipeline::SafetyMetrics safety_;
   RunMetricsData d_;
 };
 

@@ -24,5 +24,5 @@ add_library(hri_planning STATIC
   separating_plane_solver.cpp
   safety_mpc.cpp
   motion_planner.cpp)
-target_link_libraries(hri_planning PUBLIC hri_qp hri_robot tomlplusplus::tomlplusplus
+target_link_libraries(hri_planning PUBLIC hri_qp hri_robot hri_protocol tomlplusplus::tomlplusplus
                                    PRIVATE hri_warnings)

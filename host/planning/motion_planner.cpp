@@ -36,11 +36,11 @@ void MotionPlanner::reset() {
   for (auto& p : previous_planes_) p.valid = false;
 }
 
-void MotionPlanner::linearise(const JointTrajectory& traj) {
+void MotionPlanner::linearise(const PlanTrajectory& traj) {
   for (int k = 0; k <= N_; ++k) {
     LinearisationPoint& lp = lin_[k];
-    lp.q = traj.q[k];
-    lp.qd = traj.qd[k];
+    lp.q = traj.q_k[k];
+    lp.qd = traj.qd_k[k];
     kin_.computeVerticesAndJacobians(lp.q, lp.vertices, lp.jacobians);
     kin_.endEffectorJacobian(lp.q, lp.ee_jacobian);
   }
@@ -112,15 +112,15 @@ double closestApproach(const Eigen::Vector3d& p0, const Eigen::Vector3d& p1,
 
 }  // namespace
 
-bool MotionPlanner::conflictsWithForecast(const JointTrajectory& traj,
+bool MotionPlanner::conflictsWithForecast(const PlanTrajectory& traj,
                                           const HandForecast& hand) const {
   if (!hand.present) return false;
   // Swept check over every step from now, not only at the knots: a hand at 1.5 m/s covers
   // 0.15 m in one step, more than the margins it would slip through between samples.
   robot::VertexSet v0, v1;
-  kin_.computeVertices(traj.q[0], v0);
-  for (int k = 0; k < traj.steps && k < N_; ++k) {
-    kin_.computeVertices(traj.q[k + 1], v1);
+  kin_.computeVertices(traj.q_k[0], v0);
+  for (int k = 0; k < traj.plan.steps && k < N_; ++k) {
+    kin_.computeVertices(traj.q_k[k + 1], v1);
     const double hand_radius = std::max(hand.radius[k], hand.radius[k + 1]);
     for (int i = 0; i < v1.count; ++i) {
       const double keep = hand_radius + v1.radius[i] + mpc_.bounds().d_safe;
@@ -135,7 +135,7 @@ bool MotionPlanner::conflictsWithForecast(const JointTrajectory& traj,
 }
 
 PlanCycleStats MotionPlanner::plan(double t, const JointState& start, const TaskReference& task,
-                                   const HandForecast& hand, JointTrajectory& out) {
+                                   const HandForecast& hand, PlanTrajectory& out) {
   PlanCycleStats stats;
   const double dt = s_.mpc.dt;
   // Reference over the horizon.
@@ -147,25 +147,23 @@ PlanCycleStats MotionPlanner::plan(double t, const JointState& start, const Task
     if (k < N_) input_.u_ref[k] = r.qdd;
   }
   // Linearisation trajectory: the previous plan shifted to now, from the measured state.
-  JointTrajectory traj;
+  PlanTrajectory traj;
   if (has_previous_) {
-    traj = previous_.shifted();
+    traj = shiftedByOneStep(previous_);
   } else {
-    traj.steps = N_;
-    traj.dt = dt;
-    for (int k = 0; k < N_; ++k) traj.u[k].setZero();
+    for (int k = 0; k < N_; ++k) traj.plan.u[k].setZero();
   }
-  traj.steps = N_;
-  traj.dt = dt;
-  traj.q[0] = start.q;
-  traj.qd[0] = start.qd;
-  traj.rollout();
+  traj.plan.steps = static_cast<std::uint8_t>(N_);
+  traj.plan.dt_us = planStepUs(dt);
+  traj.plan.q0 = start.q;
+  traj.plan.qd0 = start.qd;
+  traj.rebuild();
   for (int k = 0; k < N_; ++k) {  // planes of the last cycle, one step on
     previous_planes_[k] = k + 1 < N_ ? planes_[k + 1] : planes_[k];
     planes_[k].valid = false;
   }
 
-  JointTrajectory candidate;
+  PlanTrajectory candidate;
   bool solved = false;
   for (int it = 0; it < s_.max_iterations; ++it) {
     ++stats.iterations;
@@ -186,7 +184,7 @@ PlanCycleStats MotionPlanner::plan(double t, const JointState& start, const Task
     }
     solved = true;
     double change = 0.0;
-    for (int k = 0; k < N_; ++k) change += (candidate.u[k] - traj.u[k]).squaredNorm();
+    for (int k = 0; k < N_; ++k) change += (candidate.plan.u[k] - traj.plan.u[k]).squaredNorm();
     traj = candidate;
     if (change < s_.convergence_tol) break;
   }
@@ -196,8 +194,8 @@ PlanCycleStats MotionPlanner::plan(double t, const JointState& start, const Task
     out = traj;
     stats.source = PlanSource::kOptimal;
     mpc_warm_ = true;
-  } else if (has_previous_ && !conflictsWithForecast(previous_.shifted(), hand)) {
-    out = previous_.shifted();  // ends at rest: the previous plan did
+  } else if (has_previous_ && !conflictsWithForecast(shiftedByOneStep(previous_), hand)) {
+    out = shiftedByOneStep(previous_);  // ends at rest: the previous plan did
     stats.source = PlanSource::kShiftedPrevious;
     mpc_warm_ = false;
   } else {

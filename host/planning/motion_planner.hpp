@@ -61,7 +61,7 @@ class MotionPlanner {
 
   // One planning cycle from the measured state; reference sampled from `task` at t + kΔt.
   PlanCycleStats plan(double t, const JointState& start, const TaskReference& task,
-                      const HandForecast& hand, JointTrajectory& out);
+                      const HandForecast& hand, PlanTrajectory& out);
 
   const SafetyMpc& mpc() const { return mpc_; }
   const std::array<SeparatingPlane, kMaxHorizon>& planes() const { return planes_; }
@@ -69,10 +69,10 @@ class MotionPlanner {
   // True if some robot vertex of `traj` comes within d_safe of the forecast hand sphere during
   // any step, both moving linearly from knot to knot (a swept check, not only at the knots). The
   // fallback uses it to choose between the previous plan and braking.
-  bool conflictsWithForecast(const JointTrajectory& traj, const HandForecast& hand) const;
+  bool conflictsWithForecast(const PlanTrajectory& traj, const HandForecast& hand) const;
 
  private:
-  void linearise(const JointTrajectory& traj);
+  void linearise(const PlanTrajectory& traj);
   void solvePlanes(const HandForecast& hand, PlanCycleStats& stats);
 
   const robot::RobotKinematics& kin_;
@@ -83,7 +83,7 @@ class MotionPlanner {
   std::array<SeparatingPlane, kMaxHorizon> planes_{};
   std::array<SeparatingPlane, kMaxHorizon> previous_planes_{};  // last cycle's, for warm start
   std::array<LinearisationPoint, kMaxHorizon + 1> lin_{};
-  JointTrajectory previous_;
+  PlanTrajectory previous_;
   bool has_previous_ = false;
   bool mpc_warm_ = false;
   MpcInput input_;

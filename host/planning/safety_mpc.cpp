@@ -202,7 +202,7 @@ void SafetyMpc::shiftActiveSet() {
   shifted_count_ = count;
 }
 
-MpcResult SafetyMpc::solve(const MpcInput& in, Warm warm, JointTrajectory& out) {
+MpcResult SafetyMpc::solve(const MpcInput& in, Warm warm, PlanTrajectory& out) {
   MpcResult res;
   if (in.linearisation == nullptr || in.planes == nullptr) return res;
   if (warm == Warm::kShifted) shiftActiveSet();
@@ -227,13 +227,13 @@ MpcResult SafetyMpc::solve(const MpcInput& in, Warm warm, JointTrajectory& out) 
   for (const qp::ActiveConstraint& c : solver_.activeSet()) {
     res.avoidance_rows_active += c.index >= n_ + avoid1_;
   }
-  out.steps = N_;
-  out.dt = s_.dt;
-  out.q[0] = in.start.q;
-  out.qd[0] = in.start.qd;
+  out.plan.steps = static_cast<std::uint8_t>(N_);
+  out.plan.dt_us = planStepUs(s_.dt);
+  out.plan.q0 = in.start.q;
+  out.plan.qd0 = in.start.qd;
   const auto x = solver_.x();
-  for (int k = 0; k < N_; ++k) out.u[k] = x.segment<J>(k * J);
-  out.rollout();
+  for (int k = 0; k < N_; ++k) out.plan.u[k] = x.segment<J>(k * J);
+  out.rebuild();
   return res;
 }
 

@@ -81,7 +81,7 @@ class SafetyMpc {
 
   enum class Warm { kCold, kPrevious, kShifted };
   // Builds the QP for `in` and solves it. On kOptimal `out` holds the plan (steps = N).
-  MpcResult solve(const MpcInput& in, Warm warm, JointTrajectory& out);
+  MpcResult solve(const MpcInput& in, Warm warm, PlanTrajectory& out);
 
   // The QP of the last solve (for --dump-qp); its H is hessian() (n × n, constant).
   qp::QpView lastProblem() const;

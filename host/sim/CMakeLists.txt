@@ -1,9 +1,8 @@
 # sim/: the built-in closed loop (simulated hand, perception noise, predictor, planner, arm).
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
 find_package(nlohmann_json 3 REQUIRED)
-add_library(hri_sim STATIC hand_scenario.cpp closed_loop_sim.cpp sim_output.cpp)
-target_link_libraries(hri_sim PUBLIC hri_planning hri_prediction hri_robot hri_perception
+add_library(hri_sim STATIC closed_loop_sim.cpp sim_output.cpp)
+target_link_libraries(hri_sim PUBLIC hri_pipeline hri_hands hri_planning hri_prediction hri_robot hri_perception
                               nlohmann_json::nlohmann_json
                               PRIVATE ${OpenCV_LIBS} hri_warnings)
 target_include_directories(hri_sim SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
-target_compile_definitions(hri_sim PRIVATE HRI_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -8,11 +8,12 @@
 #include <string>
 #include <vector>
 
-#include "planning/behaviour.hpp"
-#include "planning/motion_planner.hpp"
-#include "prediction/hand_predictor.hpp"
+#include <hri/common/joint_plan.hpp>
+
+#include "hands/hand_scenario.hpp"
+#include "pipeline/pipeline_config.hpp"
+#include "planning/joint_trajectory.hpp"
 #include "robot/robot_kinematics.hpp"
-#include "sim/hand_scenario.hpp"
 
 namespace hri::sim {
 
@@ -22,64 +23,50 @@ class SimulatedArm {
  public:
   virtual ~SimulatedArm() = default;
   virtual void reset(const planning::JointState& s) = 0;
-  virtual void command(const planning::JointTrajectory& plan) = 0;  // takes effect now
-  virtual planning::JointState advance(double dt) = 0;              // state dt later
+  virtual void command(const PlanTrajectory& plan) = 0;  // takes effect now
+  virtual planning::JointState advance(double dt) = 0;   // state dt later
 };
 
 class IdealArm : public SimulatedArm {
  public:
   void reset(const planning::JointState& s) override;
-  void command(const planning::JointTrajectory& plan) override;
+  void command(const PlanTrajectory& plan) override;
   planning::JointState advance(double dt) override;
 
  private:
-  planning::JointTrajectory plan_;
+  PlanTrajectory plan_;
   double t_in_plan_ = 0.0;
 };
 
-struct SimConfig {
-  planning::Behaviour behaviour;
-  planning::BehaviourMapping mapping;
-  planning::PlannerSettings planner;
-  planning::TaskConfig task;
+// The names hri sim, hri campaign and hri experiment1 use (the pipeline and hands modules own
+// them).
+using hands::kExperiment1Scenario;
+using pipeline::kDefaultPredictor;
+inline constexpr const char* kExperiment1Predictor = kDefaultPredictor;
+
+// The planning pipeline's configuration (behaviour, planner, task, predictor, camera rate, hand
+// radius) and what only the simulator has: its clock, the simulated camera, the log.
+struct SimConfig : pipeline::PipelineConfig {
   double duration_s = 20.0;
-  double substep_s = 0.01;       // metrics and logging resolution
-  double camera_rate_hz = 30.0;  // hand observations
+  double substep_s = 0.01;  // metrics and logging resolution
   // The camera runs this long before the arm's first plan (as on a real cell, where perception
   // is up before motion starts): a hand already in the scene at t = 0 has a history to forecast
   // from, instead of being "anywhere" for the first cycles.
   double camera_warmup_s = 1.0;
   double observation_noise_m = 0.003;
-  double hand_radius_m = 0.06;                // the true hand: a sphere (docs/simulation.md)
-  double acceleration_scale = 0.5;            // of the arm's acceleration limits, for the MPC
-  std::string predictor = kDefaultPredictor;  // prediction::makePredictor name
   // "ideal": the true hand centre + Gaussian noise; "synthetic": every camera frame is rendered
   // (RGB-D, L515-like noise, marker on the hand) and goes through the perception pipeline.
   std::string perception = "ideal";
-  std::string weights_path;  // LSTM weights file ("" = shipped)
+  // Instead of the simulated camera: "tum:DIR" (a recording through perception, its ground truth
+  // as the hand) or "openni2[:URI]"; calib: the camera's calibration (hands/hand_input.hpp).
+  std::string camera, calib;
   unsigned seed = 0;
   bool collect_log = false;
   std::string dump_qp_dir;  // write every MPC QP here (QP file format)
 };
 
-// Built-in defaults: Panda, pick-and-place between two poses on the table, N = 10, Δt = 0.1 s.
+// Built-in defaults: pipeline::defaultPipelineConfig() and the simulator's own.
 SimConfig defaultSimConfig();
-
-// The MPC bounds of a configuration: the behaviour's joint-velocity, EE-speed and d_safe bounds,
-// joint positions 0.01 rad inside the arm's range, accelerations scaled for planning and the
-// arm's full limits for braking.
-planning::MpcBounds mpcBoundsFor(const SimConfig& config, const robot::JointLimitVectors& limits);
-
-// The hand the planner avoids, from the latest observation and the predictor (allocation-free;
-// `scratch` holds kMaxPredictionSteps positions). Step 0 is the observation; every step is inflated
-// by the hand radius and by the hand's travel during one reaction (one camera frame and one
-// planning period) at the predictor's first-step speed, and steps 1..N by the predictor's
-// validated error radius. Without enough history the hand may be anywhere a 2 m/s reach takes
-// it, bounded at 0.4 m so that the robot is not frozen forever.
-planning::HandForecast inflatedHandForecast(prediction::HandPredictor& predictor,
-                                            const Eigen::Vector3d& last_obs, double hand_radius_m,
-                                            double camera_period_s, double dt, int horizon,
-                                            Eigen::Vector3d* scratch);
 
 // Peak end-effector speed of the task reference (its first segment), m/s.
 double referenceEeSpeed(const robot::RobotKinematics& kin, const planning::TaskConfig& task);

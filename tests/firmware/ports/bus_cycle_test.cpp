@@ -7,9 +7,9 @@
 
 #include <hri/protocol/plan_codec.hpp>
 
+#include "firmware/core/test_plans.hpp"
 #include "hil/armsim/simulated_arm.hpp"
 #include "hil/bus/loopback_bus.hpp"
-#include "firmware/core/test_plans.hpp"
 #include "support/allocation_counter.hpp"
 
 namespace hri::firmware::linux_port {

@@ -4,9 +4,9 @@
 
 #include <cstdlib>
 
+#include "firmware/ports/linux/periodic_loop.hpp"
 #include "hil/harness/closed_loop.hpp"
 #include "hil/harness/scripted_planner.hpp"
-#include "firmware/ports/linux/periodic_loop.hpp"
 
 namespace {
 

@@ -5,9 +5,9 @@
 
 #include <gtest/gtest.h>
 
+#include <hri/transport/host_plan_link.hpp>
 #include "hil/armsim/simulated_arm.hpp"
 #include "hil/bus/loopback_bus.hpp"
-#include <hri/transport/host_plan_link.hpp>
 #include "hil/harness/scripted_planner.hpp"
 #include "support/allocation_counter.hpp"
 

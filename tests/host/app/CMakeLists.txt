@@ -5,3 +5,7 @@ add_dependencies(cli_test hri)
 hri_add_test(run_cli_test SOURCES run_cli_test.cpp LIBS nlohmann_json::nlohmann_json)
 target_compile_definitions(run_cli_test PRIVATE HRI_CLI="$<TARGET_FILE:hri>")
 add_dependencies(run_cli_test hri)
+# Camera to drives on a rendered recording (hri render-scene + hri run --camera tum:).
+hri_add_test(camera_run_test SOURCES camera_run_test.cpp LIBS nlohmann_json::nlohmann_json)
+target_compile_definitions(camera_run_test PRIVATE HRI_CLI="$<TARGET_FILE:hri>")
+add_dependencies(camera_run_test hri)

@@ -1,7 +1,7 @@
 // hri run's host loop on the in-process loopback bus, in test time: the MPC's plans go over the
 // plan codec to the executor, are acknowledged, the task progresses, the measured arm keeps clear
 // of the simulated hand, and the arm is at rest once the host stops.
-#include "link/host_run.hpp"
+#include "app/loopback_run.hpp"
 
 #include <cmath>
 #include <cstdio>
@@ -17,16 +17,16 @@ namespace {
 
 RunConfig loopbackConfig(const std::string& scenario, double duration_s) {
   RunConfig c;
-  c.sim = sim::defaultSimConfig();
-  c.sim.duration_s = duration_s;
-  c.scenario = scenario;
+  c.pipeline = pipeline::defaultPipelineConfig();
+  c.duration_s = duration_s;
+  c.hand.scenario = scenario;
   c.bus = "loopback";
   c.real_time = false;
   return c;
 }
 
 TEST(HostRun, LoopbackWithoutHandPlansAreAcknowledgedAndTasksProgress) {
-  const RunReport r = runHost(loopbackConfig("none", 8.0));
+  const RunReport r = app::runLoopback(loopbackConfig("none", 8.0));
   ASSERT_TRUE(r.error.empty()) << r.error;
   EXPECT_GE(r.plans_sent, 75);
   // Every plan but the first continues an acknowledged one, and the executor takes them all.
@@ -44,9 +44,15 @@ TEST(HostRun, LoopbackWithoutHandPlansAreAcknowledgedAndTasksProgress) {
 }
 
 TEST(HostRun, LoopbackIntrusionNoCollisionWhileMoving) {
-  const RunReport r = runHost(loopbackConfig("intrusion", 12.0));
+  const RunReport r = app::runLoopback(loopbackConfig("intrusion", 12.0));
   ASSERT_TRUE(r.error.empty()) << r.error;
   EXPECT_GT(r.metrics.samples_with_hand, 100);
+  // Reaction latency, in test time: every frame waits for the next 0.1 s planning tick, the
+  // plan starts a lead (20 ms) later and its acknowledgement comes with the next status frame.
+  EXPECT_GT(r.frame_to_plan_frames, 300);
+  EXPECT_GT(r.frame_to_plan_p50_ms, 20.0);
+  EXPECT_LT(r.frame_to_plan_max_ms, 100.0 + 20.0 + 10.0 + 10.0);
+  EXPECT_LE(r.frame_to_plan_p50_ms, r.frame_to_plan_p99_ms);
   EXPECT_TRUE(std::isfinite(r.metrics.min_clearance_m));
   EXPECT_EQ(r.metrics.collisions_while_moving, 0);
   EXPECT_GE(r.moves_completed, 1);
@@ -66,7 +72,7 @@ TEST(HostRun, LoopbackSlowHostLatePlansStillProgressWithoutCollision) {
   RunConfig c = loopbackConfig("intrusion", 12.0);
   c.plan_latency_ms = 300;
   c.trace_path = std::string(HRI_BINARY_DIR) + "/host_run_slow_trace.csv";
-  const RunReport r = runHost(c);
+  const RunReport r = app::runLoopback(c);
   ASSERT_TRUE(r.error.empty()) << r.error;
   EXPECT_GE(r.moves_completed, 2);
   EXPECT_EQ(r.metrics.collisions_while_moving, 0);
@@ -103,13 +109,13 @@ TEST(HostRun, LoopbackSlowHostLatePlansStillProgressWithoutCollision) {
 TEST(HostRun, MissingInterfaceIsBadInputNamingIt) {
   RunConfig c = loopbackConfig("none", 1.0);
   c.bus = "hri-none0";
-  const RunReport r = runHost(c);
+  const RunReport r = app::runLoopback(c);
   EXPECT_EQ(r.error_code, 2);
   EXPECT_NE(r.error.find("'hri-none0'"), std::string::npos) << r.error;
 }
 
 TEST(HostRun, UnknownScenarioIsBadInput) {
-  const RunReport r = runHost(loopbackConfig("nowhere", 1.0));
+  const RunReport r = app::runLoopback(loopbackConfig("nowhere", 1.0));
   EXPECT_EQ(r.error_code, 2);
   EXPECT_NE(r.error.find("nowhere"), std::string::npos) << r.error;
 }

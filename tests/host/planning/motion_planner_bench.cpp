@@ -52,7 +52,7 @@ void BM_PlannerCycle(benchmark::State& state) {
   us.reserve(1 << 20);
   long iterations = 0, cycles = 0, fallbacks = 0, avoiding = 0;
   int c = 0;
-  planning::JointTrajectory plan;
+  PlanTrajectory plan;
   for (auto _ : state) {
     const double t = 0.1 * c;
     // Hand: sweeps y ∈ [-0.5, 0.5] m in front of the path at 0.4 m/s, 0.2-0.35 m from it.
@@ -79,7 +79,7 @@ void BM_PlannerCycle(benchmark::State& state) {
     fallbacks += st.source != planning::PlanSource::kOptimal;
     avoiding += st.avoidance_active > 0;
     ++cycles;
-    s = plan.sample(0.1);
+    s = planning::stateAt(plan, 0.1);
     ++c;
   }
   std::sort(us.begin(), us.end());

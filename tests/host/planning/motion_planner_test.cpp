@@ -43,24 +43,24 @@ class MotionPlannerTest : public ::testing::Test {
     for (int c = 0; c < cycles; ++c) {
       const double t = 0.1 * c;
       task.update(t, s);
-      JointTrajectory plan;
+      PlanTrajectory plan;
       const PlanCycleStats st = planner.plan(t, s, task, hand, plan);
       *optimal += st.source == PlanSource::kOptimal;
-      ASSERT_EQ(plan.steps, 10);
-      EXPECT_TRUE(plan.endsAtRest(1e-6)) << "cycle " << c << " " << toString(st.source);
-      EXPECT_LE((plan.q[0] - s.q).norm(), 1e-9) << "a plan starts where the arm is";
-      for (int k = 0; k < plan.steps; ++k) {
-        EXPECT_TRUE((plan.u[k].cwiseAbs().array() <= bounds_.qdd_max.array() + 1e-6).all());
+      ASSERT_EQ(plan.plan.steps, 10);
+      EXPECT_TRUE(planning::endsAtRest(plan, 1e-6)) << "cycle " << c << " " << toString(st.source);
+      EXPECT_LE((plan.q_k[0] - s.q).norm(), 1e-9) << "a plan starts where the arm is";
+      for (int k = 0; k < plan.plan.steps; ++k) {
+        EXPECT_TRUE((plan.plan.u[k].cwiseAbs().array() <= bounds_.qdd_max.array() + 1e-6).all());
       }
-      for (int k = 1; k <= plan.steps; ++k) {
-        EXPECT_TRUE((plan.q[k].array() >= bounds_.q_min.array() - 1e-6).all());
-        EXPECT_TRUE((plan.q[k].array() <= bounds_.q_max.array() + 1e-6).all());
+      for (int k = 1; k <= plan.plan.steps; ++k) {
+        EXPECT_TRUE((plan.q_k[k].array() >= bounds_.q_min.array() - 1e-6).all());
+        EXPECT_TRUE((plan.q_k[k].array() <= bounds_.q_max.array() + 1e-6).all());
         if (st.source == PlanSource::kOptimal) {
-          EXPECT_TRUE((plan.qd[k].cwiseAbs().array() <= bounds_.qd_max.array() + 1e-6).all())
+          EXPECT_TRUE((plan.qd_k[k].cwiseAbs().array() <= bounds_.qd_max.array() + 1e-6).all())
               << "cycle " << c << " step " << k;
         }
       }
-      s = plan.sample(0.1);
+      s = planning::stateAt(plan, 0.1);
     }
     moves_ = task.movesCompleted();
   }
@@ -121,17 +121,17 @@ TEST_F(MotionPlannerTest, PlansKeepRobotVerticesBeyondThePlanesByDsafe) {
   int checked = 0;
   for (int c = 0; c < 60; ++c) {
     task.update(0.1 * c, s);
-    JointTrajectory plan;
+    PlanTrajectory plan;
     const PlanCycleStats st = planner.plan(0.1 * c, s, task, hand, plan);
-    ASSERT_TRUE(plan.endsAtRest(1e-6));
+    ASSERT_TRUE(planning::endsAtRest(plan, 1e-6));
     if (st.source == PlanSource::kOptimal) {
       // The true (nonlinear) vertices of the plan at each step against that step's plane: the
       // linearisation error after Algorithm 1 is a few mm at most.
-      for (int k = 1; k < plan.steps; ++k) {
+      for (int k = 1; k < plan.plan.steps; ++k) {
         const SeparatingPlane& pl = planner.planes()[k];
         if (!pl.valid) continue;
         robot::VertexSet v;
-        kin_.computeVertices(plan.q[k], v);
+        kin_.computeVertices(plan.q_k[k], v);
         for (int i = 0; i < v.count; ++i) {
           // At least the relaxed floor (3 cm); the linearisation error of Algorithm 1 is a few mm
           // on the first steps (what is executed before the next plan) and grows along the horizon.
@@ -143,7 +143,7 @@ TEST_F(MotionPlannerTest, PlansKeepRobotVerticesBeyondThePlanesByDsafe) {
         }
       }
     }
-    s = plan.sample(0.1);
+    s = planning::stateAt(plan, 0.1);
   }
   EXPECT_GT(checked, 1000);
 }
@@ -170,7 +170,7 @@ TEST_F(MotionPlannerTest, PlanesRecoverWhenTheHandMovesToTheOtherSide) {
     }
     return f;
   };
-  JointTrajectory plan;
+  PlanTrajectory plan;
   for (int c = 0; c < 5; ++c) {  // the arm held at rest; the hand on one side
     const PlanCycleStats st = planner.plan(0.0, s, task, handAt(ee + 0.3 * side), plan);
     ASSERT_EQ(st.source, PlanSource::kOptimal) << "cycle " << c;
@@ -196,12 +196,12 @@ TEST_F(MotionPlannerTest, InfeasibleMpcKeepsThePreviousPlanShifted) {
   s.q = pick_;
   TaskReference task;
   task.init(task_cfg_, 0.0, s.q);
-  JointTrajectory plan;
+  PlanTrajectory plan;
   HandForecast none;
   for (int c = 0; c < 8; ++c) {  // get moving
     task.update(0.1 * c, s);
     ASSERT_EQ(planner.plan(0.1 * c, s, task, none, plan).source, PlanSource::kOptimal);
-    s = plan.sample(0.1);
+    s = planning::stateAt(plan, 0.1);
   }
   ASSERT_GT(s.qd.lpNorm<Eigen::Infinity>(), 0.5);
   // A velocity bound the arm cannot meet within one step makes the MPC infeasible; the hand is
@@ -209,21 +209,21 @@ TEST_F(MotionPlannerTest, InfeasibleMpcKeepsThePreviousPlanShifted) {
   MpcBounds tight = bounds_;
   tight.qd_max = JointVector::Constant(1e-3);
   planner.setBounds(tight);
-  const JointTrajectory before = plan;
-  JointTrajectory fallback;
+  const PlanTrajectory before = plan;
+  PlanTrajectory fallback;
   PlanCycleStats st = planner.plan(0.8, s, task, none, fallback);
   EXPECT_EQ(st.source, PlanSource::kShiftedPrevious);
   EXPECT_EQ(st.mpc_status, qp::QpStatus::kInfeasible);
-  const JointTrajectory expected = before.shifted();
-  for (int k = 0; k < 10; ++k) EXPECT_EQ(fallback.u[k], expected.u[k]);
-  EXPECT_TRUE(fallback.endsAtRest(1e-6));
+  const PlanTrajectory expected = planning::shiftedByOneStep(before);
+  for (int k = 0; k < 10; ++k) EXPECT_EQ(fallback.plan.u[k], expected.plan.u[k]);
+  EXPECT_TRUE(planning::endsAtRest(fallback, 1e-6));
   // The arm slows down along its last plans until the tight bound can be met again.
   for (int c = 0; c < 12; ++c) {
-    s = fallback.sample(0.1);
+    s = planning::stateAt(fallback, 0.1);
     st = planner.plan(0.9 + 0.1 * c, s, task, none, fallback);
   }
   EXPECT_EQ(st.source, PlanSource::kOptimal);
-  EXPECT_LE(fallback.sample(0.0).qd.lpNorm<Eigen::Infinity>(), 1e-3 + 1e-9);
+  EXPECT_LE(planning::stateAt(fallback, 0.0).qd.lpNorm<Eigen::Infinity>(), 1e-3 + 1e-9);
 }
 
 TEST_F(MotionPlannerTest, BrakesWhenTheHandIsPredictedOnThePreviousPath) {
@@ -233,26 +233,26 @@ TEST_F(MotionPlannerTest, BrakesWhenTheHandIsPredictedOnThePreviousPath) {
   s.q = pick_;
   TaskReference task;
   task.init(task_cfg_, 0.0, s.q);
-  JointTrajectory plan;
+  PlanTrajectory plan;
   HandForecast none;
   for (int c = 0; c < 8; ++c) {
     task.update(0.1 * c, s);
     ASSERT_EQ(planner.plan(0.1 * c, s, task, none, plan).source, PlanSource::kOptimal);
-    s = plan.sample(0.1);
+    s = planning::stateAt(plan, 0.1);
   }
   // The hand engulfs the end effector: infeasible, and the old plan would move into the hand.
   const HandForecast engulf = engulfing(s.q);
-  JointTrajectory stop;
+  PlanTrajectory stop;
   const PlanCycleStats st = planner.plan(0.8, s, task, engulf, stop);
   EXPECT_EQ(st.source, PlanSource::kBraking);
-  EXPECT_TRUE(stop.endsAtRest(1e-9));
+  EXPECT_TRUE(planning::endsAtRest(stop, 1e-9));
   EXPECT_LT(stop.duration(), 1.01);
-  for (int k = 0; k < stop.steps; ++k) {
-    EXPECT_TRUE((stop.u[k].cwiseAbs().array() <= bounds_.qdd_max.array() + 1e-12).all());
+  for (int k = 0; k < stop.plan.steps; ++k) {
+    EXPECT_TRUE((stop.plan.u[k].cwiseAbs().array() <= bounds_.qdd_max.array() + 1e-12).all());
   }
   // Braking stops sooner than the old plan would have.
   int rest_step = 0;
-  while (rest_step < stop.steps && stop.qd[rest_step].norm() > 1e-9) ++rest_step;
+  while (rest_step < stop.plan.steps && stop.qd_k[rest_step].norm() > 1e-9) ++rest_step;
   EXPECT_LE(rest_step, 4);
 }
 
@@ -265,12 +265,12 @@ TEST_F(MotionPlannerTest, BrakesWhenTheFirstPlanIsInfeasible) {
   TaskReference task;
   task.init(task_cfg_, 0.0, s.q);
   const HandForecast engulf = engulfing(s.q);
-  JointTrajectory plan;
+  PlanTrajectory plan;
   const PlanCycleStats st = planner.plan(0.0, s, task, engulf, plan);
   EXPECT_EQ(st.source, PlanSource::kBraking);
-  EXPECT_TRUE(plan.endsAtRest(1e-9));
-  for (int k = 0; k < plan.steps; ++k) {
-    EXPECT_TRUE((plan.u[k].cwiseAbs().array() <= bounds_.qdd_max.array() + 1e-12).all());
+  EXPECT_TRUE(planning::endsAtRest(plan, 1e-9));
+  for (int k = 0; k < plan.plan.steps; ++k) {
+    EXPECT_TRUE((plan.plan.u[k].cwiseAbs().array() <= bounds_.qdd_max.array() + 1e-12).all());
   }
 }
 
@@ -312,15 +312,15 @@ TEST_F(MotionPlannerTest, EndEffectorSpeedStaysBelowVmaxWhileAvoiding) {
         hand.radius[k] = 0.07;
       }
       task.update(0.1 * c, s);
-      JointTrajectory plan;
+      PlanTrajectory plan;
       planner.plan(0.1 * c, s, task, hand, plan);
       robot::PositionJacobian Je;
       for (int j = 0; j <= 20; ++j) {  // the executed first step, finely sampled
-        const JointState x = plan.sample(0.005 * j);
+        const JointState x = planning::stateAt(plan, 0.005 * j);
         kin_.endEffectorJacobian(x.q, Je);
         peak = std::max(peak, (Je * x.qd).norm());
       }
-      s = plan.sample(0.1);
+      s = planning::stateAt(plan, 0.1);
     }
     // Only the linearisation of J_ee over one step is left: 2% of v_max.
     EXPECT_LE(peak, 1.02 * vmax) << "v_max " << vmax;
@@ -331,13 +331,13 @@ TEST_F(MotionPlannerTest, EndEffectorSpeedStaysBelowVmaxWhileAvoiding) {
 TEST_F(MotionPlannerTest, ForecastConflictIsCheckedBetweenTheKnots) {
   MotionPlanner planner(kin_, PlannerSettings{});
   planner.setBounds(bounds_);
-  JointTrajectory still;
-  still.steps = 10;
-  still.dt = 0.1;
+  PlanTrajectory still;
+  still.plan.steps = 10;
+  still.plan.dt_us = 100000;
   for (int k = 0; k <= 10; ++k) {
-    still.q[k] = pick_;
-    still.qd[k].setZero();
-    if (k < 10) still.u[k].setZero();
+    still.q_k[k] = pick_;
+    still.qd_k[k].setZero();
+    if (k < 10) still.plan.u[k].setZero();
   }
   const Eigen::Vector3d ee = kin_.endEffector(pick_);
   // A fast hand (3 m/s) that is 0.15 m to one side of the end effector at step 4 and 0.15 m to
@@ -364,7 +364,7 @@ TEST_F(MotionPlannerTest, CycleAllocatesNothingAfterWarmUp) {
   JointState s;
   TaskReference task;
   startAtPick(s, task);
-  JointTrajectory plan;
+  PlanTrajectory plan;
   auto cycle = [&](int c) {
     for (int k = 0; k <= 10; ++k) {
       hand.center[k] = mid + Eigen::Vector3d(0.3 - 0.01 * c, 0.0, 0.1);
@@ -372,7 +372,7 @@ TEST_F(MotionPlannerTest, CycleAllocatesNothingAfterWarmUp) {
     }
     task.update(0.1 * c, s);
     planner.plan(0.1 * c, s, task, hand, plan);
-    s = plan.sample(0.1);
+    s = planning::stateAt(plan, 0.1);
   };
   for (int c = 0; c < 5; ++c) cycle(c);  // warm-up
   test::ScopedAllocationCounter counter;

@@ -1,1 +1,1 @@
-hri_add_test(sim_test SOURCES closed_loop_test.cpp hand_scenario_test.cpp LIBS hri_sim)
+hri_add_test(sim_test SOURCES closed_loop_test.cpp LIBS hri_sim)

@@ -1,12 +1,15 @@
 #pragma once
-// Simulated human hands for the closed loop: scripted scenarios and replays of recorded motion.
-// The planner never sees a scenario directly: only noisy observations through a predictor.
+// Simulated human hands: scripted scenarios and replays of recorded motion, the truth the safety
+// figures are measured against. The planner never sees a scenario directly: only camera frames
+// (hands/scenario_camera.hpp, hands/synthetic_camera.hpp) through the planning pipeline.
 #include <Eigen/Core>
 #include <memory>
 #include <string>
 #include <vector>
 
-namespace hri::sim {
+#include "robot/robot_kinematics.hpp"
+
+namespace hri::hands {
 
 // Where the task happens, in the robot's base frame (from the pick and place poses' FK).
 struct Workspace {
@@ -14,6 +17,8 @@ struct Workspace {
   Eigen::Vector3d place = Eigen::Vector3d::Zero();   // ... at the place pose
   Eigen::Vector3d middle = Eigen::Vector3d::Zero();  // ... halfway (joint space)
 };
+Workspace workspaceOf(const robot::RobotKinematics& kin, const robot::JointVector& pick_pose,
+                      const robot::JointVector& place_pose);
 
 class HandScenario {
  public:
@@ -62,12 +67,6 @@ class ReplayHand : public HandScenario {
 // Experiment 1's standard scenario: the hand passes in front of the moving arm, across its path
 // (docs/results.md says why not reach-across, whose hand parks on the path and blocks it).
 inline constexpr const char* kExperiment1Scenario = "pass-by";
-// The predictor of hri sim, hri campaign and hri experiment1: the LSTM forecast, each step enlarged
-// to the smallest sphere that also holds the constant-velocity forecast (CoveringPredictor). The
-// LSTM alone collided while moving in 11 of 4000 campaign runs, constant velocity and this pair in
-// none (docs/results.md, "Closed loop: which predictor is safe").
-inline constexpr const char* kDefaultPredictor = "lstm+cv";
-inline constexpr const char* kExperiment1Predictor = kDefaultPredictor;
 const std::vector<std::string>& scenarioNames();
 
 struct ScenarioOptions {
@@ -81,4 +80,4 @@ struct ScenarioOptions {
 std::unique_ptr<HandScenario> makeScenario(const std::string& name, const Workspace& ws,
                                            const ScenarioOptions& options, std::string& error);
 
-}  // namespace hri::sim
+}  // namespace hri::hands

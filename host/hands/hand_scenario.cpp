@@ -1,4 +1,4 @@
-#include "sim/hand_scenario.hpp"
+#include "hands/hand_scenario.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -7,7 +7,16 @@
 #include <random>
 #include <sstream>
 
-namespace hri::sim {
+namespace hri::hands {
+
+Workspace workspaceOf(const robot::RobotKinematics& kin, const robot::JointVector& pick_pose,
+                      const robot::JointVector& place_pose) {
+  Workspace ws;
+  ws.pick = kin.endEffector(pick_pose);
+  ws.place = kin.endEffector(place_pose);
+  ws.middle = kin.endEffector(0.5 * (pick_pose + place_pose));
+  return ws;
+}
 
 bool ScriptedHand::position(double t, Eigen::Vector3d& p) const {
   if (w_.empty() || t < appear_t_) return false;
@@ -223,4 +232,4 @@ std::unique_ptr<HandScenario> makeScenario(const std::string& name, const Worksp
   return std::make_unique<ReplayHand>(name, std::move(t), std::move(p));
 }
 
-}  // namespace hri::sim
+}  // namespace hri::hands

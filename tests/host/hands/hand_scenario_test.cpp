@@ -1,5 +1,5 @@
 // Replays of recorded hand motion: lost detections and the camera's single-frame depth jumps.
-#include "sim/hand_scenario.hpp"
+#include "hands/hand_scenario.hpp"
 
 #include <gtest/gtest.h>
 
@@ -7,7 +7,7 @@
 #include <fstream>
 #include <string>
 
-namespace hri::sim {
+namespace hri::hands {
 namespace {
 
 std::string writeRecording(const std::string& name, int frames, int spike_at, int nan_at) {
@@ -63,4 +63,4 @@ TEST(ReplayScenario, MalformedLinesAreNamed) {
 }
 
 }  // namespace
-}  // namespace hri::sim
+}  // namespace hri::hands

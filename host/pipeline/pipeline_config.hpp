@@ -1,0 +1,39 @@
+#pragma once
+// What the planning pipeline is made of, and what the behaviour means for the MPC: one place for
+// `hri sim`, `hri run`, `hri experiment1` and `hri campaign`.
+#include <string>
+
+#include "planning/behaviour.hpp"
+#include "planning/motion_planner.hpp"
+#include "planning/task_reference.hpp"
+#include "robot/robot_types.hpp"
+
+namespace hri::pipeline {
+
+// The LSTM forecast, each step enlarged to the smallest sphere that also holds the
+// constant-velocity forecast (CoveringPredictor). The LSTM alone collided while moving in 11 of
+// 4000 campaign runs, constant velocity and this pair in none (docs/results.md).
+inline constexpr const char* kDefaultPredictor = "lstm+cv";
+
+struct PipelineConfig {
+  planning::Behaviour behaviour;
+  planning::BehaviourMapping mapping;
+  planning::PlannerSettings planner;
+  planning::TaskConfig task;
+  double camera_rate_hz = 30.0;               // hand measurements; sets the reaction margin
+  double hand_radius_m = 0.06;                // the hand is a sphere (docs/simulation.md)
+  double acceleration_scale = 0.5;            // of the arm's acceleration limits, for the MPC
+  std::string predictor = kDefaultPredictor;  // prediction::makePredictor name
+  std::string weights_path;                   // LSTM weights / error bounds ("" = shipped)
+};
+
+// Built-in defaults: Panda, B4, pick-and-place between two poses on the table, N = 10, Δt = 0.1 s.
+PipelineConfig defaultPipelineConfig();
+
+// The MPC bounds of a configuration: the behaviour's joint-velocity, EE-speed and d_safe bounds,
+// joint positions 0.01 rad inside the arm's range, accelerations scaled for planning and the
+// arm's full limits for braking.
+planning::MpcBounds mpcBoundsFor(const PipelineConfig& config,
+                                 const robot::JointLimitVectors& limits);
+
+}  // namespace hri::pipeline

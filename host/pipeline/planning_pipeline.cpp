@@ -1,0 +1,77 @@
+#include "pipeline/planning_pipeline.hpp"
+
+#include "pipeline/hand_forecast.hpp"
+#include "prediction/predictor_factory.hpp"
+
+namespace hri::pipeline {
+
+PlanningPipeline::PlanningPipeline() = default;
+PlanningPipeline::~PlanningPipeline() = default;
+
+bool PlanningPipeline::init(const PipelineConfig& config, const robot::RobotKinematics& kin,
+                            std::string& error) {
+  cfg_ = config;
+  kin_ = &kin;
+  if (cfg_.task.poses.size() < 2) {
+    error = "the task needs at least two poses";
+    return false;
+  }
+  std::string why;
+  if (!planning::validateBehaviour(cfg_.behaviour, why)) {
+    error = "behaviour " + cfg_.behaviour.id + ": " + why;
+    return false;
+  }
+  // The model file carries every predictor's validated error bound, so it is always loaded.
+  const std::string path = cfg_.weights_path.empty() ? std::string(HRI_SOURCE_DIR) + "/" +
+                                                           prediction::kShippedWeightsRelativePath
+                                                     : cfg_.weights_path;
+  const prediction::lstm::LoadResult lr = prediction::lstm::loadModelFile(path, &model_);
+  if (!lr.ok) {
+    error = lr.error;
+    return false;
+  }
+  predictor_ = prediction::makePredictor(cfg_.predictor, &model_, &why);
+  if (!predictor_) {
+    error = why;
+    return false;
+  }
+  planner_ = std::make_unique<planning::MotionPlanner>(kin, cfg_.planner);
+  planner_->setBounds(mpcBoundsFor(cfg_, kin.limits()));
+  return true;
+}
+
+void PlanningPipeline::warmUp() {
+  planning::TaskReference warm;
+  planning::JointState rest;
+  rest.q = cfg_.task.poses[0];
+  warm.init(cfg_.task, 0.0, rest.q);
+  PlanTrajectory traj;
+  planner_->plan(0.0, rest, warm, planning::HandForecast{}, traj);
+  planner_->reset();
+}
+
+void PlanningPipeline::startRun() {
+  predictor_->reset();
+  last_valid_ = false;
+}
+
+void PlanningPipeline::observe(const perception::HandMeasurement& m) {
+  predictor_->observe(m.t, m.position, m.detected);
+  last_valid_ = m.detected;
+  if (m.detected) last_obs_ = m.position;
+}
+
+planning::HandForecast PlanningPipeline::forecast() {
+  if (!last_valid_) return {};
+  return inflatedHandForecast(*predictor_, last_obs_, cfg_.hand_radius_m, 1.0 / cfg_.camera_rate_hz,
+                              dt(), horizon(), pred_.data());
+}
+
+planning::PlanCycleStats PlanningPipeline::plan(double t, const planning::JointState& start,
+                                                const planning::TaskReference& task,
+                                                const planning::HandForecast& hand,
+                                                PlanTrajectory& out) {
+  return planner_->plan(t, start, task, hand, out);
+}
+
+}  // namespace hri::pipeline

@@ -1,0 +1,46 @@
+#pragma once
+// SafetyMetrics: the safety figures of a run, the same for every arm port (the simulator's ideal
+// arm, the drives' measured state over CAN): robot-hand clearance (capsules vs the true hand
+// sphere, libccd), samples in contact while some joint moves (collisions while moving) or with the
+// arm still (contacts at rest), and samples outside the arm's joint limits.
+#include <limits>
+
+#include "hands/hand_scenario.hpp"
+#include "robot/capsule_clearance.hpp"
+#include "robot/robot_kinematics.hpp"
+
+namespace hri::pipeline {
+
+struct SafetyFigures {
+  double min_clearance_m = std::numeric_limits<double>::infinity();  // +inf without hand
+  int collisions_while_moving = 0;  // samples in contact while some joint moves > 1e-3 rad/s
+  int contacts_at_rest = 0;
+  int limit_violations = 0;  // samples with q, q̇ (or q̈ when known) outside the limits, or NaN
+  int samples = 0, samples_with_hand = 0;
+};
+
+class SafetyMetrics {
+ public:
+  // `truth` may be null (a live camera: no clearance figures); both must outlive the metrics.
+  SafetyMetrics(const robot::RobotKinematics& kin, const hands::HandScenario* truth,
+                double hand_radius_m)
+      : kin_(kin), truth_(truth), radius_(hand_radius_m) {}
+  struct Sample {
+    bool hand_present = false;
+    Eigen::Vector3d hand = Eigen::Vector3d::Zero();
+    double clearance = std::numeric_limits<double>::quiet_NaN();  // NaN without hand
+  };
+  // The arm at run time t; qdd: the acceleration in force, if the port knows it.
+  Sample sample(double t, const robot::JointVector& q, const robot::JointVector& qd,
+                const robot::JointVector* qdd = nullptr);
+  const SafetyFigures& figures() const { return f_; }
+
+ private:
+  const robot::RobotKinematics& kin_;
+  const hands::HandScenario* truth_;
+  double radius_;
+  robot::CapsuleSet caps_;
+  SafetyFigures f_;
+};
+
+}  // namespace hri::pipeline

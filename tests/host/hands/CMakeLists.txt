@@ -1,0 +1,1 @@
+hri_add_test(hands_test SOURCES hand_scenario_test.cpp scenario_camera_test.cpp LIBS hri_hands)
