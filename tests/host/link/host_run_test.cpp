@@ -109,9 +109,16 @@ TEST(HostRun, LoopbackSlowHostLatePlansStillProgressWithoutCollision) {
 TEST(HostRun, MissingInterfaceIsBadInputNamingIt) {
   RunConfig c = loopbackConfig("none", 1.0);
   c.bus = "hri-none0";
-  const RunReport r = app::runLoopback(c);
+  const RunReport r = runHost(c);  // the SocketCAN transport of host/link
   EXPECT_EQ(r.error_code, 2);
   EXPECT_NE(r.error.find("'hri-none0'"), std::string::npos) << r.error;
+}
+
+TEST(HostRun, TheHostLoopDoesNotBuildTheLoopbackItself) {
+  // host/link has no hil/ test equipment in it: the loopback is composed in host/app.
+  const RunReport r = runHost(loopbackConfig("none", 1.0));
+  EXPECT_EQ(r.error_code, 2);
+  EXPECT_NE(r.error.find("app::runLoopback"), std::string::npos) << r.error;
 }
 
 TEST(HostRun, UnknownScenarioIsBadInput) {

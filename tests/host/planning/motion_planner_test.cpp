@@ -246,7 +246,7 @@ TEST_F(MotionPlannerTest, BrakesWhenTheHandIsPredictedOnThePreviousPath) {
   const PlanCycleStats st = planner.plan(0.8, s, task, engulf, stop);
   EXPECT_EQ(st.source, PlanSource::kBraking);
   EXPECT_TRUE(planning::endsAtRest(stop, 1e-9));
-  EXPECT_LT(stop.duration(), 1.01);
+  EXPECT_LT(stop.plan.steps * stepSeconds(stop), 1.01);
   for (int k = 0; k < stop.plan.steps; ++k) {
     EXPECT_TRUE((stop.plan.u[k].cwiseAbs().array() <= bounds_.qdd_max.array() + 1e-12).all());
   }
