@@ -1,4 +1,4 @@
-#include "core/emcy_producer.hpp"
+#include "firmware/core/emcy_producer.hpp"
 
 #include <hri/protocol/executor_messages.hpp>
 

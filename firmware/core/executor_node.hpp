@@ -9,10 +9,10 @@
 #include <hri/protocol/frame_queue.hpp>
 #include <hri/protocol/plan_codec.hpp>
 
-#include "core/drive_manager.hpp"
-#include "core/emcy_producer.hpp"
-#include "core/joint_velocity_executor.hpp"
-#include "core/plan_transfer_reporter.hpp"
+#include "firmware/core/drive_manager.hpp"
+#include "firmware/core/emcy_producer.hpp"
+#include "firmware/core/joint_velocity_executor.hpp"
+#include "firmware/core/plan_transfer_reporter.hpp"
 
 namespace hri::firmware {
 

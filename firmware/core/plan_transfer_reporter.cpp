@@ -1,4 +1,4 @@
-#include "core/plan_transfer_reporter.hpp"
+#include "firmware/core/plan_transfer_reporter.hpp"
 
 #include <hri/protocol/executor_messages.hpp>
 

@@ -1,4 +1,4 @@
-#include "armsim/armsim_app.hpp"
+#include "hil/armsim/armsim_app.hpp"
 #include "hri/cli/guarded_main.hpp"
 
 int main(int argc, char** argv) {

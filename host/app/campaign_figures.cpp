@@ -99,7 +99,7 @@ nlohmann::json sweepFigures(const std::string& dir, const nlohmann::json& report
           [](const nlohmann::json& c) { return c["timing"]["mpc_p99_ms_median_run"]; }, "cividis"),
   });
   nlohmann::json marks = nlohmann::json::array();
-  for (const planning::Behaviour& b : planning::builtinBehaviours().presets) {
+  for (const planning::Behaviour& b : planning::activeBehaviours().presets) {
     marks.push_back({{"id", b.id}, {"vmax", b.v_max}, {"dmax", b.d_max}});
   }
   char title[200];

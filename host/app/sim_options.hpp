@@ -19,6 +19,7 @@ struct SimOptions {
   std::string predictor = sim::kDefaultPredictor;  // lstm+cv (docs/results.md)
   std::string weights;
   std::string perception = "ideal";
+  std::string camera, calib;  // a recording or live camera instead of the simulated one
 };
 
 // Decimals of each kind of number, the same in the summary and in the Experiment 1 table.

@@ -6,3 +6,11 @@ hri_add_test(hri_protocol_test
 
 # The libFuzzer targets (this one's harness, protocol_fuzz.cpp, among them) are in tests/fuzz.
 target_include_directories(hri_protocol_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+if(TARGET hri_protocol_fuzz)
+  target_include_directories(hri_protocol_fuzz PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+endif()
+
+# common/transport (not on bare-metal targets)
+if(TARGET hri_transport AND TARGET hri_loopback_bus)
+  add_subdirectory(transport)
+endif()

@@ -6,7 +6,7 @@
 
 #include <hri/protocol/canopen.hpp>
 
-#include "core/drive_manager.hpp"
+#include "firmware/core/drive_manager.hpp"
 
 using namespace hri;
 using namespace hri::canopen;

@@ -10,7 +10,7 @@
 #include <hri/protocol/executor_messages.hpp>
 #include <hri/protocol/plan_codec.hpp>
 
-#include "core/executor_node.hpp"
+#include "firmware/core/executor_node.hpp"
 
 using namespace hri;
 using namespace hri::protocol;

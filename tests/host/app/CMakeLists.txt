@@ -27,3 +27,7 @@ target_compile_definitions(behaviours_file_test PRIVATE HRI_CLI="$<TARGET_FILE:h
 add_dependencies(behaviours_file_test hri)
 hri_add_test(text_table_test SOURCES text_table_test.cpp ${PROJECT_SOURCE_DIR}/host/app/text_table.cpp
              LIBS hri_host_includes)
+# Camera to drives on a rendered recording (hri render-scene + hri run --camera tum:).
+hri_add_test(camera_run_test SOURCES camera_run_test.cpp LIBS nlohmann_json::nlohmann_json)
+target_compile_definitions(camera_run_test PRIVATE HRI_CLI="$<TARGET_FILE:hri>")
+add_dependencies(camera_run_test hri)

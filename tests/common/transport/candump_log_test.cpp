@@ -1,4 +1,4 @@
-#include "bus/candump_log.hpp"
+#include <hri/transport/candump_log.hpp>
 
 #include <cstdio>
 #include <ctime>
@@ -6,7 +6,7 @@
 
 #include <gtest/gtest.h>
 
-#include "bus/loopback_bus.hpp"
+#include "hil/bus/loopback_bus.hpp"
 
 namespace hri::bus {
 namespace {

@@ -13,9 +13,9 @@
 #include <hri/protocol/executor_messages.hpp>
 #include <hri/protocol/plan_codec.hpp>
 
-#include "bus/can_bus.hpp"
+#include <hri/transport/can_bus.hpp>
 
-namespace hri::harness {
+namespace hri::transport {
 
 struct HostPlanLinkConfig {
   protocol::FrameFormat format = protocol::FrameFormat::kClassic;
@@ -74,4 +74,4 @@ class HostPlanLink {
   void resendMissing(const protocol::PlanTransferReport& r);
 };
 
-}  // namespace hri::harness
+}  // namespace hri::transport
