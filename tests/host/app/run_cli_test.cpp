@@ -37,7 +37,9 @@ TEST(HriRun, BadFlagsAreBadInput) {
   EXPECT_EQ(run("run --bus loopback --plan-latency-ms -1").code, 2);
   const auto trace = run("run --bus loopback --fast --duration 1 --trace /nonexistent-dir/t.csv");
   EXPECT_EQ(trace.code, 2);
-  EXPECT_NE(trace.out.find("cannot write trace '/nonexistent-dir/t.csv'"), std::string::npos)
+  EXPECT_NE(
+      trace.out.find("--trace /nonexistent-dir/t.csv: folder '/nonexistent-dir' does not exist"),
+      std::string::npos)
       << trace.out;
 }
 

@@ -79,7 +79,10 @@ TEST(LstmWeightsFile, BaselineGainMustBeOneNumberOnce) {
 
 // Writes the saved model with one textual substitution and returns the load error.
 std::string errorAfter(const std::string& from, const std::string& to) {
-  const std::string p = tempPath("hri_lstm_bad.txt");
+  // One file per test: ctest runs the tests of this file in parallel.
+  const std::string p =
+      tempPath(std::string("hri_lstm_bad_") +
+               testing::UnitTest::GetInstance()->current_test_info()->name() + ".txt");
   std::string err;
   EXPECT_TRUE(saveModelFile(p, someModel(), &err));
   std::string text = readAll(p);
