@@ -186,6 +186,16 @@ ActiveSetSolver::ActiveSetSolver(int max_variables, int max_rows, QpSettings set
       work_n2_(nmax_),
       g_prox_(nmax_),
       x_prev_(nmax_),
+      Hs_(nmax_, nmax_),
+      as_buf_(std::max(1, nmax_ * mmax_)),
+      gs_(nmax_),
+      lbs_(nmax_),
+      ubs_(nmax_),
+      lbAs_(std::max(1, mmax_)),
+      ubAs_(std::max(1, mmax_)),
+      D_(nmax_),
+      E_(std::max(1, mmax_)),
+      prox_mark_(nmax_ + mmax_, 0),
       lo_s_(std::max(1, mmax_)),
       hi_s_(std::max(1, mmax_)),
       blo_(nmax_),
@@ -206,6 +216,39 @@ ActiveSetSolver::ActiveSetSolver(int max_variables, int max_rows, QpSettings set
   y_.setZero();
 }
 
+bool ActiveSetSolver::choleskyInverse(const Eigen::MatrixXd& M, int n, double shift) {
+  // Cholesky M + shift·I = L Lᵀ into R_ (scratch), then L⁻¹ into Linv_. Plain loops: this runs
+  // once per Hessian, outside the solve, and keeps the workspace fixed.
+  double max_diag = 0.0;
+  for (int i = 0; i < n; ++i) max_diag = std::max(max_diag, std::abs(M(i, i)));
+  auto L = R_.topLeftCorner(n, n);
+  L.setZero();
+  const double pivot_floor = 1e-14 * std::max(1.0, max_diag) * n;
+  for (int j = 0; j < n; ++j) {
+    double d = M(j, j) + shift;
+    for (int k = 0; k < j; ++k) d -= L(j, k) * L(j, k);
+    if (!(d > pivot_floor)) return false;
+    const double ljj = std::sqrt(d);
+    L(j, j) = ljj;
+    for (int i = j + 1; i < n; ++i) {
+      double s = M(i, j);
+      for (int k = 0; k < j; ++k) s -= L(i, k) * L(j, k);
+      L(i, j) = s / ljj;
+    }
+  }
+  auto Li = Linv_.topLeftCorner(n, n);
+  Li.setZero();
+  for (int j = 0; j < n; ++j) {  // column j of L⁻¹ by forward substitution
+    Li(j, j) = 1.0 / L(j, j);
+    for (int i = j + 1; i < n; ++i) {
+      double s = 0.0;
+      for (int k = j; k < i; ++k) s -= L(i, k) * Li(k, j);
+      Li(i, j) = s / L(i, i);
+    }
+  }
+  return true;
+}
+
 QpStatus ActiveSetSolver::factorizeHessian(const double* H, int n) {
   factorized_ = false;
   if (H == nullptr || n <= 0 || n > nmax_) return QpStatus::kInvalidInput;
@@ -218,44 +261,16 @@ QpStatus ActiveSetSolver::factorizeHessian(const double* H, int n) {
     }
     max_diag = std::max(max_diag, std::abs(H_(i, i)));
   }
-  // Cholesky H = L Lᵀ into R_ (scratch), then L⁻¹ into Linv_. Plain loops: this runs once per
-  // Hessian, outside the solve, and keeps the workspace fixed.
-  auto cholesky = [&](double shift) {
-    auto L = R_.topLeftCorner(n, n);
-    L.setZero();
-    const double pivot_floor = 1e-14 * std::max(1.0, max_diag) * n;
-    for (int j = 0; j < n; ++j) {
-      double d = H_(j, j) + shift;
-      for (int k = 0; k < j; ++k) d -= L(j, k) * L(j, k);
-      if (!(d > pivot_floor)) return false;
-      const double ljj = std::sqrt(d);
-      L(j, j) = ljj;
-      for (int i = j + 1; i < n; ++i) {
-        double s = H_(i, j);
-        for (int k = 0; k < j; ++k) s -= L(i, k) * L(j, k);
-        L(i, j) = s / ljj;
-      }
-    }
-    return true;
-  };
   regularised_ = false;
   delta_ = 0.0;
-  if (!cholesky(0.0)) {
+  if (!choleskyInverse(H_, n, 0.0)) {
+    // Not positive definite to working precision. Convex to the tolerance (H + τ·s·I positive
+    // definite, s = max(1, max Hᵢᵢ)) is convex, as for the reference solvers: such problems take
+    // the robust path (scaling and proximal iterations, solveRegularised). Otherwise indefinite.
     if (settings_.regularisation <= 0.0) return QpStatus::kNotConvex;
-    delta_ = settings_.regularisation * std::max(1.0, max_diag);
-    if (!cholesky(delta_)) return QpStatus::kNotConvex;  // indefinite, not just semidefinite
-    regularised_ = true;
-  }
-  auto L = R_.topLeftCorner(n, n);
-  auto Li = Linv_.topLeftCorner(n, n);
-  Li.setZero();
-  for (int j = 0; j < n; ++j) {  // column j of L⁻¹ by forward substitution
-    Li(j, j) = 1.0 / L(j, j);
-    for (int i = j + 1; i < n; ++i) {
-      double s = 0.0;
-      for (int k = j; k < i; ++k) s -= L(i, k) * Li(k, j);
-      Li(i, j) = s / L(i, i);
-    }
+    const double tau = std::max(settings_.convexity_tolerance, settings_.regularisation);
+    if (!choleskyInverse(H_, n, tau * std::max(1.0, max_diag))) return QpStatus::kNotConvex;
+    regularised_ = true;  // Linv_ is rebuilt for the scaled problem in every solve
   }
   n_ = n;
   factorized_ = true;
@@ -893,25 +908,8 @@ QpResult ActiveSetSolver::solveFrom(const QpView& p, const ActiveConstraint* gue
   if (!regularised_) {
     r = solveOnce(p, p.g, guess, guess_count, reuse);
   } else {
-    // Proximal point iterations on H + δI: x_{k+1} = argmin f(x) + δ/2‖x - x_k‖², which converge
-    // to a solution of the semidefinite problem.
-    x_prev_.head(n).setZero();
-    int total = 0;
-    for (int k = 0; k < settings_.max_proximal_iterations; ++k) {
-      g_prox_.head(n) = VecMap(p.g, n) - delta_ * x_prev_.head(n);
-      r = solveOnce(p, g_prox_.data(), guess, guess_count, reuse);
-      total += r.iterations;
-      if (r.status != QpStatus::kOptimal) break;
-      const double step = (x_.head(n) - x_prev_.head(n)).lpNorm<Eigen::Infinity>();
-      x_prev_.head(n) = x_.head(n);
-      std::copy(active_.begin(), active_.begin() + q_, guess_copy_.begin());
-      guess = guess_copy_.data();
-      guess_count = q_;
-      if (step <= 1e-10 * (1.0 + x_.head(n).lpNorm<Eigen::Infinity>())) break;
-      if (k + 1 == settings_.max_proximal_iterations) r.status = QpStatus::kIterationLimit;
-    }
-    r.iterations = total;
-    r.regularised = true;
+    r = solveRegularised(p, guess, guess_count);
+    if (r.status == QpStatus::kNotConvex || r.status == QpStatus::kInvalidInput) return r;
   }
   // Objective with the caller's H and g (not the regularised ones).
   work_n2_.head(n).noalias() = H_.topLeftCorner(n, n) * x_.head(n);
@@ -922,6 +920,209 @@ QpResult ActiveSetSolver::solveFrom(const QpView& p, const ActiveConstraint* gue
     previous_count_ = q_;
   }
   return r;
+}
+
+QpResult ActiveSetSolver::solveRegularised(const QpView& p, const ActiveConstraint* guess,
+                                           int guess_count) {
+  // H only positive semidefinite (or convex to the tolerance): Ruiz-equilibrate variables and
+  // rows, then run the proximal point method on the scaled problem,
+  //   x_{k+1} = argmin ½xᵀHx + gᵀx + ρ/2‖x − x_k‖²   (same constraints),
+  // each round a strictly convex QP for our dual active-set method, warm-started from the last
+  // round's working set with its Q, R (only g changes between rounds). See docs/qp.md.
+  const int n = p.n;
+  const int m = p.m;
+  QpResult r;
+  RowMatrixMap As(as_buf_.data(), m, n);
+  auto Hs = Hs_.topLeftCorner(n, n);
+  auto D = D_.head(n);
+  auto E = E_.head(m);
+  // Degenerate rows: a row whose norm is below negligible_row times the largest is the constant
+  // 0 and stays a zero row (the scan then checks its bounds against 0); it is never scaled up.
+  double max_nr = 0.0;
+  for (int i = 0; i < m; ++i) {
+    const double* a = p.A + static_cast<std::ptrdiff_t>(i) * n;
+    const double nr = std::sqrt(dotN(a, a, n));
+    E[i] = nr;
+    if (std::isfinite(nr)) max_nr = std::max(max_nr, nr);
+  }
+  for (int i = 0; i < m; ++i) {
+    const double* a = p.A + static_cast<std::ptrdiff_t>(i) * n;
+    if (E[i] <= settings_.negligible_row * max_nr) {
+      As.row(i).setZero();
+    } else {
+      As.row(i) = RowMap(a, 1, n);
+    }
+  }
+  Hs = H_.topLeftCorner(n, n);
+  D.setOnes();
+  E.setOnes();
+  // Ruiz: divide every column of the KKT matrix [H Aᵀ; A 0] by the square root of its max norm,
+  // repeatedly; variables and rows end with comparable magnitudes.
+  auto cn = work_n_.head(n);
+  for (int it = 0; it < settings_.scaling_iterations; ++it) {
+    for (int j = 0; j < n; ++j) {
+      double c = Hs.col(j).cwiseAbs().maxCoeff();
+      if (m > 0) c = std::max(c, As.col(j).cwiseAbs().maxCoeff());
+      cn[j] = c > 0.0 ? std::clamp(1.0 / std::sqrt(c), 1e-4, 1e4) : 1.0;
+    }
+    for (int i = 0; i < m; ++i) {
+      const double c = As.row(i).cwiseAbs().maxCoeff();
+      const double e = c > 0.0 ? std::clamp(1.0 / std::sqrt(c), 1e-4, 1e4) : 1.0;
+      As.row(i) *= e;
+      E[i] *= e;
+    }
+    for (int j = 0; j < n; ++j) {
+      Hs.col(j) *= cn[j];
+      Hs.row(j) *= cn[j];
+      if (m > 0) As.col(j) *= cn[j];
+      D[j] *= cn[j];
+    }
+  }
+  auto gs = gs_.head(n);
+  gs = D.cwiseProduct(VecMap(p.g, n));
+  // Cost scaling: gradient and curvature of order one.
+  double hmean = 0.0;
+  for (int j = 0; j < n; ++j) hmean += Hs.col(j).cwiseAbs().maxCoeff();
+  hmean /= n;
+  const double cscale = std::max(hmean, gs.lpNorm<Eigen::Infinity>());
+  cost_scale_ = cscale > 0.0 ? std::clamp(1.0 / cscale, 1e-4, 1e4) : 1.0;
+  Hs *= cost_scale_;
+  gs *= cost_scale_;
+  for (int j = 0; j < n; ++j) {
+    const double lo = p.lb ? p.lb[j] : -kInfinity;
+    const double hi = p.ub ? p.ub[j] : kInfinity;
+    lbs_[j] = isFiniteBound(lo) ? lo / D[j] : -kInfinity;
+    ubs_[j] = isFiniteBound(hi) ? hi / D[j] : kInfinity;
+  }
+  for (int i = 0; i < m; ++i) {
+    lbAs_[i] = isFiniteBound(p.lbA[i]) ? p.lbA[i] * E[i] : -kInfinity;
+    ubAs_[i] = isFiniteBound(p.ubA[i]) ? p.ubA[i] * E[i] : kInfinity;
+  }
+  // ρ: the smallest of regularisation·10^k that makes H + ρI numerically positive definite.
+  double rho = settings_.regularisation;
+  while (!choleskyInverse(Hs_, n, rho)) {
+    rho *= 10.0;
+    if (rho > 1.0) {
+      r.status = QpStatus::kNotConvex;
+      factorized_ = false;
+      return r;
+    }
+  }
+  delta_ = rho;
+  reusable_ = false;
+  const QpView sv{
+      n,           m,          nullptr, gs_.data(), as_buf_.data(), lbAs_.data(), ubAs_.data(),
+      lbs_.data(), ubs_.data()};
+  // The scaled problem is solved to the caller's tolerance; in the caller's units a bound
+  // violation is then at most D_j times larger, a row's by ‖D a‖/‖a‖: kappa, used by the check.
+  double kappa = std::max(1.0, D.maxCoeff());
+  for (int i = 0; i < m; ++i) {
+    const double* a = p.A + static_cast<std::ptrdiff_t>(i) * n;
+    double nd = 0.0, na = 0.0;
+    for (int j = 0; j < n; ++j) {
+      nd += a[j] * a[j] * D[j] * D[j];
+      na += a[j] * a[j];
+    }
+    if (na > 0.0 && As.row(i).squaredNorm() > 0.0) kappa = std::max(kappa, std::sqrt(nd / na));
+  }
+  prepareBounds(sv);
+  rows_ready_ = false;
+  bad_row_ = -1;
+  x_prev_.head(n).setZero();
+  int total = 0;
+  const double stat_tol =
+      settings_.proximal_tolerance * std::max(1.0, gs.lpNorm<Eigen::Infinity>());
+  bool converged = false;
+  std::fill(prox_mark_.begin(), prox_mark_.begin() + n + m, 0);
+  int marked = 0;
+  int failed_rounds = 0;
+  for (int k = 0; k < settings_.max_proximal_iterations; ++k) {
+    g_prox_.head(n) = gs - rho * x_prev_.head(n);
+    r = solveOnce(sv, g_prox_.data(), guess, guess_count, k > 0);
+    guess_count = 0;  // later rounds keep their own working set
+    total += r.iterations;
+    // A round that failed its own check still gives a centre for the next one (rebuilt Q, R).
+    const bool inaccurate = r.status == QpStatus::kNumericalFailure && ++failed_rounds <= 3;
+    if (r.status != QpStatus::kOptimal && !inaccurate) break;
+    if (inaccurate) reusable_ = false;
+    // Hx + g + Aᵀy = −ρ(x_{k+1} − x_k): the stationarity residual of the unregularised problem.
+    auto d = work_n2_.head(n);
+    d = x_.head(n) - x_prev_.head(n);
+    const double step = d.lpNorm<Eigen::Infinity>();
+    bool same_set = marked == q_;
+    for (int i = 0; i < q_ && same_set; ++i) same_set = prox_mark_[active_[i].index] != 0;
+    std::fill(prox_mark_.begin(), prox_mark_.begin() + n + m, 0);
+    for (int i = 0; i < q_; ++i) prox_mark_[active_[i].index] = 1;
+    marked = q_;
+    x_prev_.head(n) = x_.head(n);
+    if (rho * step <= stat_tol && !inaccurate) {
+      converged = true;
+      break;
+    }
+    // Same working set twice: the rounds walk along d inside it, a step of ‖∇f‖/ρ each, which
+    // is slow where the remaining gradient is small. Jump along d to the first constraint it
+    // meets or to the minimum of f on the line, and continue the rounds from there.
+    if (same_set) {
+      const double t = extrapolationStep(sv, d);
+      if (t > 0.0 && std::isfinite(t)) x_prev_.head(n) += t * d;
+    }
+  }
+  if (r.status == QpStatus::kOptimal && !converged) r.status = QpStatus::kIterationLimit;
+  r.iterations = total;
+  r.regularised = true;
+  // Back to the caller's units: x = D x̃, bound multipliers ỹ/(c D), row multipliers E ỹ / c.
+  x_.head(n) = D.cwiseProduct(x_.head(n));
+  for (int k = 0; k < q_; ++k) {
+    const int idx = active_[k].index;
+    y_[k] = idx < n ? y_[k] / (cost_scale_ * D[idx]) : y_[k] * E[idx - n] / cost_scale_;
+  }
+  reusable_ = false;  // Q, R belong to the scaled problem
+  // Our own check, on the caller's problem.
+  prepareBounds(p);
+  rows_ready_ = false;
+  gaps_valid_ = false;
+  bad_row_ = -1;
+  int worst = -1;
+  r.max_violation = maxViolation(p, worst);
+  if (r.status == QpStatus::kOptimal &&
+      r.max_violation > 10.0 * settings_.primal_tolerance * kappa) {
+    r.status = QpStatus::kNumericalFailure;
+    r.violated_constraint = worst;
+  }
+  return r;
+}
+
+double ActiveSetSolver::extrapolationStep(const QpView& p, Eigen::Ref<const Eigen::VectorXd> d) {
+  // Largest t ≥ 0 with x + t·d feasible for every constraint outside the working set, and no
+  // larger than the minimiser of f(x + t·d). The working set holds along d (x and x − d both
+  // satisfy it with equality).
+  const int n = p.n;
+  auto hd = coef_.head(n);
+  hd.noalias() = Hs_.topLeftCorner(n, n) * d;
+  const double dhd = d.dot(hd);
+  auto grad = rhs_.head(n);
+  grad.noalias() = Hs_.topLeftCorner(n, n) * x_.head(n);
+  grad += VecMap(p.g, n);
+  const double gd = grad.dot(d);
+  if (!(gd < 0.0)) return 0.0;
+  double t = dhd > 0.0 ? -gd / dhd : kInf;
+  // Constraints that d hardly moves do not block: the centre of a proximal round need not be
+  // feasible, the jump only has to be a good guess.
+  const double tiny = 1e-6 * d.lpNorm<Eigen::Infinity>();
+  auto ratio = [&](double value, double rate, double lo, double hi) {
+    if (rate < -tiny && lo > -kInfinity) t = std::min(t, std::max(0.0, (lo - value) / rate));
+    if (rate > tiny && hi < kInfinity) t = std::min(t, std::max(0.0, (hi - value) / rate));
+  };
+  for (int j = 0; j < n; ++j) {
+    if (side_of_[j] != ConstraintSide::kInactive) continue;
+    ratio(x_[j], d[j], p.lb ? p.lb[j] : -kInfinity, p.ub ? p.ub[j] : kInfinity);
+  }
+  for (int i = 0; i < p.m; ++i) {
+    if (side_of_[n + i] != ConstraintSide::kInactive) continue;
+    const double* a = p.A + static_cast<std::ptrdiff_t>(i) * n;
+    ratio(dotN(a, x_.data(), n), dotN(a, d.data(), n), p.lbA[i], p.ubA[i]);
+  }
+  return t;
 }
 
 QpResult ActiveSetSolver::solveOnce(const QpView& p, const double* g, const ActiveConstraint* guess,

@@ -29,10 +29,18 @@ struct QpSettings {
   double primal_tolerance = 1e-9;       // on |aᵀx - b| / ‖a‖, relative to max(1, |b|/‖a‖)
   double dual_tolerance = 1e-12;        // sign tolerance on multipliers
   double dependency_tolerance = 1e-11;  // relative pivot below which a normal is dependent
-  // Semidefinite H: factorise H + δI with δ = regularisation·max(1, max Hᵢᵢ) and iterate the
-  // proximal point method to the solution of the original problem. 0 disables (kNotConvex).
+  // H not positive definite to working precision but convex to convexity_tolerance (H + τ·s·I
+  // positive definite, s = max(1, max Hᵢᵢ)): scale the problem (scaling_iterations of Ruiz) and
+  // iterate the proximal point method with ρ = regularisation (×10 until H + ρI factorises) until
+  // ρ‖x_{k+1} − x_k‖∞ ≤ proximal_tolerance·max(1, ‖g‖∞). regularisation = 0: kNotConvex.
   double regularisation = 1e-6;
-  int max_proximal_iterations = 50;
+  double convexity_tolerance = 1e-4;
+  int scaling_iterations = 10;
+  double proximal_tolerance = 1e-10;
+  int max_proximal_iterations = 500;
+  // A row whose norm is at most this times the largest row norm is the constant 0 (checked
+  // against its bounds), never normalised into a constraint.
+  double negligible_row = 1e-12;
   int stall_iterations = 20;  // zero-progress iterations before switching to Bland's rule
 };
 
@@ -78,6 +86,11 @@ class ActiveSetSolver {
  private:
   QpResult solveFrom(const QpView& p, const ActiveConstraint* guess, int guess_count,
                      bool reuse_factorization);
+  QpResult solveRegularised(const QpView& p, const ActiveConstraint* guess, int guess_count);
+  // Step along d for the proximal rounds' extrapolation (see solveRegularised).
+  double extrapolationStep(const QpView& p, Eigen::Ref<const Eigen::VectorXd> d);
+  // Cholesky of M + shift·I into L⁻¹ (Linv_); false when a pivot is not positive.
+  bool choleskyInverse(const Eigen::MatrixXd& M, int n, double shift);
   QpResult solveOnce(const QpView& p, const double* g, const ActiveConstraint* guess,
                      int guess_count, bool reuse_factorization);
   // Keeps the working set of the last solve and its Q, R for the entries whose normals are
@@ -124,6 +137,13 @@ class ActiveSetSolver {
   Eigen::VectorXd v_;     // L⁻¹ g
   Eigen::VectorXd x_, ax_, row_scale_, y_, ystar_, rhs_, coef_, mapped_, work_n_, work_n2_;
   Eigen::VectorXd g_prox_, x_prev_;
+  // Robust path (solveRegularised): the scaled problem, x = D x̃, rows scaled by E, cost by
+  // cost_scale_. as_buf_ is m×n row-major with stride n (a QpView's A).
+  using RowMatrixMap = Eigen::Map<RowMatrixXd>;
+  Eigen::MatrixXd Hs_;
+  Eigen::VectorXd as_buf_, gs_, lbs_, ubs_, lbAs_, ubAs_, D_, E_;
+  double cost_scale_ = 1.0;
+  std::vector<std::uint8_t> prox_mark_;  // working set of the last proximal round, per index
   // Row bounds in scaled units (lbA/‖a‖, ubA/‖a‖; ±inf where a side is absent), and the bound
   // thresholds on x (lb, ub moved out by the tolerance).
   Eigen::VectorXd lo_s_, hi_s_, blo_, bhi_;
