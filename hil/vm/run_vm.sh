@@ -54,6 +54,11 @@ copy_with_libs() {  # program -> dest dir, and every library ldd names at its ow
 for p in hri hri-executor hri-armsim; do copy_with_libs "$bin/$p" "$root/opt/hri/bin"; done
 for p in candump cansend cangen; do copy_with_libs "$(command -v $p)" "$root/bin"; done
 cp "$src/host/prediction/weights/lstm_hand_predictor.txt" "$root/data/"
+# The programs find their data at <bin>/../share/hri-motion (host/config/data_dir.hpp): the build
+# tree's copy, without the recordings the scenarios do not replay.
+mkdir -p "$root/opt/hri/share"
+cp -r "$bin/../share/hri-motion" "$root/opt/hri/share/"
+rm -rf "$root/opt/hri/share/hri-motion/human-assembly"
 cp "$here/hil_scenarios.sh" "$root/opt/hri/"
 cat > "$root/init" <<'INIT'
 #!/bin/busybox sh
@@ -80,8 +85,10 @@ t0=$SECONDS
 echo "run_vm.sh: kernel $kver, initramfs $(du -h "$out/initrd.gz" | cut -f1) in $((SECONDS - t0)) s"
 rm -rf "$root"
 
-accel=(-accel tcg)
-if [ -w /dev/kvm ]; then accel=(-accel kvm); fi
+# Software emulation by default: the rates and timeouts below are set for it, and on some hosts
+# /dev/kvm exists but a nested KVM guest hangs before its first console line (seen 2026-12-17:
+# 480 s of silence with -accel kvm, a normal boot with tcg). HIL_ACCEL=kvm opts in.
+accel=(-accel "${HIL_ACCEL:-tcg}")
 append="console=ttyS0 quiet panic=-1 no_timer_check"
 [ -n "$only" ] && append="$append ONLY=$only"
 # Rates for software emulation (docs/hil.md): the executor at 100 Hz, drives polled at 250 Hz, a

@@ -38,9 +38,6 @@ struct RunReport {
   double mpc_median_ms = 0, mpc_p99_ms = 0, mpc_max_ms = 0;
   std::uint64_t host_cycles = 0, host_deadline_misses = 0, host_max_lateness_us = 0;
   std::uint64_t feedback_frames = 0;
-  // Plans that never reached the executor whole, and the transport's repeat requests.
-  int plans_lost = 0, plan_frames_resent = 0, plan_transfer_reports = 0;
-  std::int64_t executor_plans_late = -1;  // loopback: plans complete only after their start
   bool plansLostBeyondLimit() const {
     return plans_sent > 0 && plans_lost > kMaxLostPlanFraction * plans_sent;
   }

@@ -15,7 +15,7 @@ if(TARGET hri)
   foreach(case "mesh|--urdf;${_data}/mesh_collision.urdf|link 'forearm' <collision> #1"
                 "xml|--urdf;${_data}/broken_xml.urdf|XML error at line 4"
                 "q_count|--q;1,2|--q has 2 values, the robot has 7 joints"
-                "q_nan|--q;0,nan,0,0,0,0,0|non-finite")
+                "q_nan|--q;0,nan,0,0,0,0,0|--q: value nan is not in")
     string(REPLACE "|" ";" parts "${case}")
     list(GET parts 0 name)
     list(GET parts 1 arg1)
