@@ -41,7 +41,7 @@ add_library(hri_fuzz_core OBJECT ${protocol_sources}
   ${src}/firmware/core/plan_transfer_reporter.cpp)
 target_compile_options(hri_fuzz_core PRIVATE -fsanitize=fuzzer-no-link,address,undefined
                                              -fno-sanitize-recover=undefined)
-target_include_directories(hri_fuzz_core PUBLIC ${src}/firmware)
+target_include_directories(hri_fuzz_core PUBLIC ${src} ${src}/firmware)
 target_link_libraries(hri_fuzz_core PUBLIC hri_common PRIVATE hri_warnings)
 
 # Frames into every CAN parser and the reassembler (the harness of tests/common/protocol).

@@ -5,7 +5,7 @@
 #include <string>
 
 #include "fuzz_input_file.hpp"
-#include "ports/linux/executor_config.hpp"
+#include "firmware/ports/linux/executor_config.hpp"
 
 using namespace hri::firmware::linux_port;
 
