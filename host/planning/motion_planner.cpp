@@ -32,6 +32,7 @@ MotionPlanner::MotionPlanner(const robot::RobotKinematics& kinematics,
 
 void MotionPlanner::reset() {
   has_previous_ = false;
+  previous_braking_ = false;
   mpc_warm_ = false;
   for (auto& p : planes_) p.valid = false;
   for (auto& p : previous_planes_) p.valid = false;
@@ -197,8 +198,18 @@ void MotionPlanner::fallBack(double t, const JointState& start, const HandForeca
     if (s_.any_start_time) behind = std::max(0.0, t - previous_t_ - steps * dt);
     if (behind < 1e-6) behind = 0.0;
   }
-  if (has_previous_ && !conflictsWithForecast(cont, hand) &&
-      (behind == 0.0 || !conflictsWithForecast(shiftedByOneStep(cont), hand))) {
+  // A stop in progress is continued, never restarted. A braking plan stops each joint at the end
+  // of the Δt step it reaches rest in (-q̇/Δt once below qdd·Δt): remade from the arm's state every
+  // frame (a third of Δt), it would take off only a third of the speed each time and the arm
+  // would creep on towards the hand, never at rest (issue 12: seed 1000 of the frame campaign).
+  // On the tick the continued stop is the new one, so only the per-frame trigger needs it.
+  const bool stopping = s_.any_start_time && has_previous_ && previous_braking_;
+  if (stopping) {
+    out = cont;
+    stats.source = PlanSource::kBraking;
+    stats.started_before_s = behind;
+  } else if (has_previous_ && !conflictsWithForecast(cont, hand) &&
+             (behind == 0.0 || !conflictsWithForecast(shiftedByOneStep(cont), hand))) {
     out = cont;  // ends at rest: the previous plan did
     stats.source = PlanSource::kShiftedPrevious;
     stats.started_before_s = behind;
@@ -208,9 +219,11 @@ void MotionPlanner::fallBack(double t, const JointState& start, const HandForeca
     const MpcBounds& b = mpc_.bounds();
     out = brakingTrajectory(start, b.qdd_brake.isZero() ? b.qdd_max : b.qdd_brake, dt, N_);
     stats.source = PlanSource::kBraking;
+    behind = 0.0;  // the new stop starts at t
   }
   previous_ = out;
   previous_t_ = t - behind;
+  previous_braking_ = stats.source == PlanSource::kBraking;
   has_previous_ = true;
 }
 
@@ -279,6 +292,7 @@ PlanCycleStats MotionPlanner::plan(double t, const JointState& start, const Task
     mpc_warm_ = true;
     previous_ = out;
     previous_t_ = t;
+    previous_braking_ = false;
     has_previous_ = true;
   } else {
     fallBack(t, start, hand, stats, out);

@@ -45,7 +45,8 @@ struct PlannerSettings {
   // false: plans come one Δt apart (the paper's tick) and the fallback is the previous plan
   // shifted by one step. true (the per-frame trigger): a plan may start at any time t; the
   // fallback continues the previous plan from where it is at t, on its own grid
-  // (PlanCycleStats::started_before_s), so the arm's motion does not change.
+  // (PlanCycleStats::started_before_s), so the arm's motion does not change; a stop in progress
+  // (kBraking) is continued the same way, never remade from the arm's state.
   bool any_start_time = false;
 };
 
@@ -105,6 +106,7 @@ class MotionPlanner {
   PlanTrajectory previous_;
   double previous_t_ = 0.0;  // start time of previous_
   bool has_previous_ = false;
+  bool previous_braking_ = false;  // previous_ is a stop (kBraking)
   bool mpc_warm_ = false;
   MpcInput input_;
 };

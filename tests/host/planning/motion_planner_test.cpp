@@ -273,6 +273,58 @@ TEST_F(MotionPlannerTest, AnyStartTimeFallbackContinuesThePreviousPlan) {
   EXPECT_TRUE(planning::endsAtRest(fallback, 1e-6));
 }
 
+// Per-frame planning with the hand on the arm: every plan 1/30 s apart is infeasible and the arm
+// brakes. The stop must be continued, not remade from the arm's state every frame: remade, its
+// last step (-q̇/Δt) restarts each time, the arm loses only a third of its speed per frame and
+// creeps on into the hand (issue 12, the frame campaign's collisions while moving).
+TEST_F(MotionPlannerTest, AnyStartTimeContinuesAStopInProgress) {
+  PlannerSettings ps;
+  ps.any_start_time = true;
+  MotionPlanner planner(kin_, ps);
+  planner.setBounds(bounds_);
+  JointState s;
+  s.q = pick_;
+  TaskReference task;
+  task.init(task_cfg_, 0.0, s.q);
+  PlanTrajectory plan;
+  HandForecast none;
+  double t = 0.0;
+  for (int c = 0; c < 20; ++c) {  // get moving, a plan every 40 ms
+    task.update(t, s);
+    ASSERT_EQ(planner.plan(t, s, task, none, plan).source, PlanSource::kOptimal);
+    s = planning::stateAt(plan, 0.04);
+    t += 0.04;
+  }
+  ASSERT_GT(s.qd.lpNorm<Eigen::Infinity>(), 0.3);
+  const HandForecast engulf = engulfing(s.q);
+  PlanTrajectory stop;
+  PlanCycleStats st = planner.plan(t, s, task, engulf, stop);
+  ASSERT_EQ(st.source, PlanSource::kBraking);
+  ASSERT_EQ(st.started_before_s, 0.0);
+  int rest_step = 0;  // the first knot at rest: the stop is complete there
+  const int steps = stop.plan.steps;
+  while (rest_step < steps && stop.qd_k[rest_step].lpNorm<Eigen::Infinity>() > 1e-12) ++rest_step;
+  ASSERT_LT(rest_step, steps);
+  const double rest_t = t + rest_step * stepSeconds(stop);
+  const double frame = 1.0 / 30.0;
+  double in_plan = 0.0;
+  for (int f = 0; f < 15; ++f) {  // half a second of frames
+    s = planning::stateAt(stop, in_plan + frame);
+    t += frame;
+    st = planner.plan(t, s, task, engulf, stop);
+    ASSERT_EQ(st.source, PlanSource::kBraking) << "frame " << f;
+    in_plan = st.started_before_s;
+    const JointState at = planning::stateAt(stop, in_plan);
+    EXPECT_LT((at.q - s.q).cwiseAbs().maxCoeff(), 1e-9) << "frame " << f;
+    EXPECT_LT((at.qd - s.qd).cwiseAbs().maxCoeff(), 1e-9) << "frame " << f;
+    EXPECT_TRUE(planning::endsAtRest(stop, 1e-9));
+    if (t >= rest_t + 1e-9) {
+      EXPECT_LE(s.qd.lpNorm<Eigen::Infinity>(), 1e-12)
+          << "still moving " << t - rest_t << " s after the stop";
+    }
+  }
+}
+
 TEST_F(MotionPlannerTest, BrakesWhenTheHandIsPredictedOnThePreviousPath) {
   MotionPlanner planner(kin_, PlannerSettings{});
   planner.setBounds(bounds_);

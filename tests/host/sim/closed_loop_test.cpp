@@ -77,6 +77,23 @@ TEST(ClosedLoop, PerFrameTriggerPlansAtTheCameraRate) {
   EXPECT_GT(frame.avoidance_cycles, 0);
 }
 
+// The frame campaign's first unsafe run (B1, reach-across, seed 1000): the hand reaches into the
+// arm's path at 1.4 s, the arm brakes at every frame and must be at rest before the contact at
+// 1.57 s (it crept on at 0.045 rad/s into the hand when each frame restarted the stop).
+TEST(ClosedLoop, PerFrameTriggerStopsBeforeTheHandArrives) {
+  SimConfig cfg = defaultSimConfig();
+  cfg.behaviour = *planning::builtinBehaviours().find("B1");
+  cfg.duration_s = 2.5;
+  cfg.seed = 1000;
+  cfg.trigger = pipeline::PlanTrigger::kFrame;
+  const SimReport r = runSimulation(cfg, "reach-across");
+  ASSERT_TRUE(r.error.empty()) << r.error;
+  EXPECT_LT(r.min_distance_m, 0.0) << "the hand must reach the arm for this test to mean anything";
+  EXPECT_GT(r.contacts_at_rest, 0);
+  EXPECT_EQ(r.collisions_while_moving, 0);
+  EXPECT_EQ(r.plans_not_at_rest, 0);
+}
+
 TEST(ClosedLoop, DeterministicForASeed) {
   SimConfig cfg = defaultSimConfig();
   cfg.duration_s = 4.0;
