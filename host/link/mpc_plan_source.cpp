@@ -58,27 +58,8 @@ bool MpcPlanSource::nextPlan(const transport::PlanRequest& req, JointPlan& out) 
   const double t_start = scenarioTime(req.start_us);
   readFrames(req.now_us);  // every frame up to now
   last_request_us_ = req.now_us;
-  planning::JointState start;
-  if (req.base != nullptr) {  // the acknowledged plan, where it will be at the new start
-    const JointReference r = req.base->sample(req.start_us);
-    start.q = r.q;
-    start.qd = req.start_us >= req.base->plan.endTimeUs() ? JointVector::Zero() : r.qd;
-  } else {
-    start.q = measured_.q;  // at rest: the executor accepts a first plan near the measured pose
-    start.qd.setZero();
-  }
-  // Task progress follows the acknowledged plan (what the planner commands and plans from); the
-  // executor plays velocities open loop, so the measured pose may lag it (RunMetrics reports by
-  // how much). Before any acknowledgement: the measured state.
-  if (req.base != nullptr) {
-    const JointReference r = req.base->sample(req.now_us);
-    planning::JointState now_state;
-    now_state.q = r.q;
-    now_state.qd = req.now_us >= req.base->plan.endTimeUs() ? JointVector::Zero() : r.qd;
-    task_.update(t_now, now_state);
-  } else if (measured_valid_) {
-    task_.update(t_now, measured_);
-  }
+  const planning::JointState start = startState(req);
+  updateTask(req, t_now);
   PlanCycleRecord rec;
   rec.t = t_start;
   rec.t_now = t_now;
@@ -94,6 +75,45 @@ bool MpcPlanSource::nextPlan(const transport::PlanRequest& req, JointPlan& out) 
   const planning::HandForecast hand = pipeline_.forecast();
   const planning::PlanCycleStats st = pipeline_.plan(t_start, start, task_, hand, traj);
   const auto c1 = std::chrono::steady_clock::now();
+  const std::uint64_t plan_start_us = continuousStart(req, start, st, traj, rec);
+  rec.ms = std::chrono::duration<double, std::milli>(c1 - c0).count();
+  recordCycle(req, st, hand, traj, rec);
+  out = contractPlan(req, traj, plan_start_us);
+  return true;
+}
+
+planning::JointState MpcPlanSource::startState(const transport::PlanRequest& req) const {
+  planning::JointState start;
+  if (req.base != nullptr) {  // the acknowledged plan, where it will be at the new start
+    const JointReference r = req.base->sample(req.start_us);
+    start.q = r.q;
+    start.qd = req.start_us >= req.base->plan.endTimeUs() ? JointVector::Zero() : r.qd;
+  } else {
+    start.q = measured_.q;  // at rest: the executor accepts a first plan near the measured pose
+    start.qd.setZero();
+  }
+  return start;
+}
+
+void MpcPlanSource::updateTask(const transport::PlanRequest& req, double t_now) {
+  // Task progress follows the acknowledged plan (what the planner commands and plans from); the
+  // executor plays velocities open loop, so the measured pose may lag it (RunMetrics reports by
+  // how much). Before any acknowledgement: the measured state.
+  if (req.base != nullptr) {
+    const JointReference r = req.base->sample(req.now_us);
+    planning::JointState now_state;
+    now_state.q = r.q;
+    now_state.qd = req.now_us >= req.base->plan.endTimeUs() ? JointVector::Zero() : r.qd;
+    task_.update(t_now, now_state);
+  } else if (measured_valid_) {
+    task_.update(t_now, measured_);
+  }
+}
+
+std::uint64_t MpcPlanSource::continuousStart(const transport::PlanRequest& req,
+                                             const planning::JointState& start,
+                                             const planning::PlanCycleStats& st,
+                                             PlanTrajectory& traj, PlanCycleRecord& rec) {
   // A continued previous plan (per-frame trigger) began before this start: it is sent with its
   // own start time, and the executor, playing it already, finds it continuous there.
   const std::uint64_t before_us =
@@ -110,6 +130,13 @@ bool MpcPlanSource::nextPlan(const transport::PlanRequest& req, JointPlan& out) 
   const std::uint64_t plan_start_us =
       rec.replaced || before_us > req.start_us ? req.start_us : req.start_us - before_us;
   rec.started_before_ms = (req.start_us - plan_start_us) * 1e-3;
+  return plan_start_us;
+}
+
+void MpcPlanSource::recordCycle(const transport::PlanRequest& req,
+                                const planning::PlanCycleStats& st,
+                                const planning::HandForecast& hand, const PlanTrajectory& traj,
+                                PlanCycleRecord& rec) {
   rec.detect_ms = pending_detect_ms_;
   pending_detect_ms_ = 0;
   rec.source = st.source;
@@ -117,14 +144,16 @@ bool MpcPlanSource::nextPlan(const transport::PlanRequest& req, JointPlan& out) 
   rec.hand_present = hand.present;
   rec.hand_radius_first = hand.radius[0];
   rec.hand_radius_last = hand.radius[pipeline_.horizon()];
-  rec.ms = std::chrono::duration<double, std::milli>(c1 - c0).count();
   rec.from_ack = req.base != nullptr;
   rec.frames_used = frame_us_.size();
   cycles_.push_back(rec);
   from_ack_ += rec.from_ack;
   if (!planning::endsAtRest(traj, 1e-6)) ++not_at_rest_;
   if (st.source != planning::PlanSource::kOptimal) ++infeasible_;
+}
 
+JointPlan MpcPlanSource::contractPlan(const transport::PlanRequest& req, const PlanTrajectory& traj,
+                                      std::uint64_t plan_start_us) {
   JointPlan p = traj.plan;  // the planner's plan is already the contract type
   p.id = next_id_++;
   last_made_id_ = p.id;
@@ -134,8 +163,7 @@ bool MpcPlanSource::nextPlan(const transport::PlanRequest& req, JointPlan& out) 
   last_from_rest_ = req.base == nullptr;
   p.start_time_us = plan_start_us;
   last_end_us_ = p.endTimeUs();
-  out = p;
-  return true;
+  return p;
 }
 
 int MpcPlanSource::readFrames(std::uint64_t now_us) {

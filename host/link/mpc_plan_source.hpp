@@ -126,6 +126,20 @@ class MpcPlanSource : public transport::PlanSource {
   std::uint64_t last_request_us_ = 0;
   // Reads every camera frame up to now_us; the number read.
   int readFrames(std::uint64_t now_us);
+  // The steps of nextPlan: the state to plan from (the acknowledged plan at the new start, or
+  // the measured pose at rest); task progress; the plan kept continuous with that state (else
+  // braking from it), its start time returned; the cycle's record; the plan in contract form.
+  planning::JointState startState(const transport::PlanRequest& req) const;
+  void updateTask(const transport::PlanRequest& req, double t_now);
+  std::uint64_t continuousStart(const transport::PlanRequest& req,
+                                const planning::JointState& start,
+                                const planning::PlanCycleStats& st, PlanTrajectory& traj,
+                                PlanCycleRecord& rec);
+  void recordCycle(const transport::PlanRequest& req, const planning::PlanCycleStats& st,
+                   const planning::HandForecast& hand, const PlanTrajectory& traj,
+                   PlanCycleRecord& rec);
+  JointPlan contractPlan(const transport::PlanRequest& req, const PlanTrajectory& traj,
+                         std::uint64_t plan_start_us);
   std::uint64_t last_end_us_ = 0;
   std::uint32_t last_made_id_ = 0;
   int resets_ = 0, replaced_ = 0;

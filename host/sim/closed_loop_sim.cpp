@@ -7,6 +7,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <limits>
+#include <optional>
 
 #include "arm/ideal_arm.hpp"
 #include "hands/hand_input.hpp"
@@ -173,6 +174,208 @@ bool openArm(const SimConfig& cfg, const hands::HandScenario* truth,
   return true;
 }
 
+// The report's header: what is run.
+SimReport reportHeader(const SimConfig& cfg, const std::string& scenario_name,
+                       double free_run_peak) {
+  SimReport rep;
+  rep.behaviour = cfg.behaviour.id;
+  rep.vmax = cfg.behaviour.v_max;
+  rep.dmax = cfg.behaviour.d_max;
+  rep.scenario = cfg.camera.empty() ? scenario_name : cfg.camera;
+  rep.predictor = cfg.predictor;
+  rep.seed = cfg.seed;
+  rep.duration_s = cfg.duration_s;
+  rep.free_run_ee_speed_mps = free_run_peak;
+  return rep;
+}
+
+// One closed-loop run, step by step: open (the pipeline, the hand, the arm port), then planning
+// cycles and arm substeps on the tick or per frame, then the figures.
+struct SimRun {
+  SimRun(const SimConfig& c, SimReport& r) : cfg(c), rep(r) {}
+  const SimConfig& cfg;
+  SimReport& rep;
+  pipeline::PlanningPipeline pipe;
+  hands::HandInput hand;
+  hands::HandSource* camera = nullptr;
+  double dt = 0.0;
+  ArmSide arm;
+  JointState state;
+  // The host plans from the plan it sent, evaluated now (as the CAN host does from the
+  // acknowledged plan); the measured state drives task progress and the safety figures. For the
+  // ideal arm both are the same numbers.
+  PlanTrajectory sent;
+  bool have_sent = false;
+  double t_in_sent = 0.0;
+  planning::TaskReference task;
+  int cycles = 0;
+  int substeps = 0;
+  double sub_dt = 0.0;
+  std::vector<double> cycle_ms;
+  long iterations = 0, qp_iterations = 0;
+  std::optional<Substepper> sub;
+  bool debug = false;
+  perception::HandMeasurement frame;
+  std::chrono::steady_clock::duration in_arm{};
+  bool avoiding = false;
+
+  // The kinematics, the pipeline, the hand, the arm port at the task's first pose and the QP
+  // dump folder; false: rep.error says what is wrong.
+  bool open(const std::string& scenario_name, const std::vector<Eigen::Vector3d>* nominal_ee) {
+    const robot::RobotKinematics* kin = pandaKinematics(rep.error);
+    if (kin == nullptr) return false;
+    if (!pipe.init(cfg, *kin, rep.error)) return false;
+    if (!openHands(cfg, scenario_name, *kin, hand, rep.error)) return false;
+    camera = hand.source.get();
+    rep.d_safe = pipe.bounds().d_safe;
+    rep.nominal_ee_speed_mps = referenceEeSpeed(*kin, cfg.task);
+
+    dt = pipe.dt();
+    rep.plant = cfg.plant;
+    if (!openArm(cfg, hand.truth.get(), *kin, arm, rep.error)) return false;
+    state.q = cfg.task.poses[0];
+    if (!arm.port->reset(state, rep.error)) return false;
+    task.init(cfg.task, 0.0, state.q);
+    pipe.startRun();
+
+    cycles = static_cast<int>(std::round(cfg.duration_s / dt));
+    substeps = std::max(1, static_cast<int>(std::round(dt / cfg.substep_s)));
+    sub_dt = dt / substeps;
+    cycle_ms.reserve(cycles);
+    sub.emplace(
+        Substepper{cfg, *kin, nominal_ee, rep, {*kin, hand.truth.get(), cfg.hand_radius_m}, {}, 0});
+    if (!cfg.dump_qp_dir.empty()) {
+      std::error_code ec;  // an existing file of that name threw (uncaught) before
+      std::filesystem::create_directories(cfg.dump_qp_dir, ec);
+      if (ec || !std::filesystem::is_directory(cfg.dump_qp_dir)) {
+        rep.error = "cannot create the QP dump folder '" + cfg.dump_qp_dir + "'" +
+                    (ec ? ": " + ec.message() : std::string(" (a file of that name exists)"));
+        return false;
+      }
+    }
+    debug = std::getenv("HRI_DEBUG_PLANNER") != nullptr;
+    return true;
+  }
+
+  // One planning cycle at t; "" or an error. A host killed at host_stops_at_s sends nothing
+  // more: the executor plays the last plan out.
+  std::string planAt(double t) {
+    const planning::HandForecast forecast = pipe.forecast();
+    state = arm.port->read(t);
+    task.update(t, state);
+    if (cfg.host_stops_at_s >= 0 && t >= cfg.host_stops_at_s) return {};
+    const JointState start = have_sent ? planning::stateAt(sent, t_in_sent) : state;
+    PlanTrajectory plan;
+    const auto t0 = std::chrono::steady_clock::now();
+    const planning::PlanCycleStats st = pipe.plan(t, start, task, forecast, plan);
+    const auto t1 = std::chrono::steady_clock::now();
+    recordCycle(t, st, std::chrono::duration<double, std::milli>(t1 - t0).count(), plan,
+                forecast.present);
+    send(t, st, plan);
+    return cfg.dump_qp_dir.empty() ? std::string()
+                                   : dumpQp(pipe.planner(), cfg.dump_qp_dir, rep.plans);
+  }
+
+  // The cycle's figures: MPC time and iterations, plans, fallbacks, avoidance.
+  void recordCycle(double t, const planning::PlanCycleStats& st, double ms,
+                   const PlanTrajectory& plan, bool hand_present) {
+    cycle_ms.push_back(ms);
+    iterations += st.iterations;
+    qp_iterations += st.qp_iterations;
+    ++rep.plans;
+    if (!planning::endsAtRest(plan, 1e-6)) ++rep.plans_not_at_rest;
+    if (st.source != planning::PlanSource::kOptimal) ++rep.infeasible_steps;
+    if (debug) debugCycle(t, st, cycle_ms.back(), hand_present);
+    avoiding = st.avoidance_active > 0;
+    rep.avoidance_cycles += avoiding;
+  }
+
+  // The plan to the arm port, played from where the arm is on it.
+  void send(double t, const planning::PlanCycleStats& st, const PlanTrajectory& plan) {
+    arm.port->write(plan, t);
+    sent = plan;
+    have_sent = true;
+    // A continued previous plan (per-frame trigger) started earlier: the ideal arm is already
+    // that far into it (the physics plant refuses this trigger, see openArm).
+    t_in_sent = std::max(0.0, st.started_before_s);
+    if (t_in_sent > 0.0) arm.port->update(t_in_sent);
+    rep.last_plan_end_s = t - t_in_sent + sent.plan.durationUs() * 1e-6;
+  }
+
+  // The arm one substep on, to run time ts, and its figures.
+  void substep(double ts) {
+    const auto a0 = std::chrono::steady_clock::now();
+    arm.port->update(sub_dt);
+    in_arm += std::chrono::steady_clock::now() - a0;
+    t_in_sent += sub_dt;  // summed as the ideal arm sums it: the same state to the last bit
+    state = arm.port->read(ts);
+    JointVector accel;
+    planning::stateAt(sent, t_in_sent, &accel);
+    sub->step(ts, state, arm.physics ? nullptr : &accel, avoiding);
+    if (ts >= rep.last_plan_end_s - 1e-9) {
+      const double speed = state.qd.cwiseAbs().maxCoeff();
+      rep.max_speed_after_last_plan_end = std::max(rep.max_speed_after_last_plan_end, speed);
+      if (speed >= 0.01) {
+        rep.settle_after_last_plan_end_s = std::max(0.0, ts - rep.last_plan_end_s);
+      }
+    }
+  }
+
+  // The paper's trigger: a plan every Δt from every frame up to then; "" or an error.
+  std::string onTheTick() {
+    for (int c = 0; c < cycles; ++c) {
+      const double t = c * dt;
+      while (camera->poll(t, frame)) pipe.observe(frame);  // every frame up to now
+      const std::string error = planAt(t);
+      if (!error.empty()) return error;
+      for (int s = 0; s < substeps; ++s) substep(t + (s + 1) * sub_dt);
+    }
+    return {};
+  }
+
+  // Per frame: plan at the first substep a new frame is seen at, or Δt after the last plan
+  // when no frame came (a camera that stopped must not freeze the plan); "" or an error.
+  std::string perFrame() {
+    const long steps = std::lround(cfg.duration_s / sub_dt);
+    double in_plan = 0.0;
+    for (long i = 0; i < steps; ++i) {
+      const double t = i * sub_dt;
+      bool fresh = i == 0;
+      while (camera->poll(t, frame)) {
+        pipe.observe(frame);
+        fresh = true;
+      }
+      if (fresh || in_plan >= dt - 1e-9) {
+        const std::string error = planAt(t);
+        if (!error.empty()) return error;
+        in_plan = 0.0;
+      }
+      in_plan += sub_dt;
+      substep(t + sub_dt);
+    }
+    return {};
+  }
+
+  // The run's figures into rep.
+  void finish() {
+    rep.arm_wall_time_s = std::chrono::duration<double>(in_arm).count();
+    sub->finish();
+    if (arm.physics != nullptr) {
+      rep.plant_figures = arm.physics->figures();
+      rep.iso_ts_15066_violations = rep.plant_figures->iso_ts_15066_violations;
+    }
+    rep.frames = camera->framesWithHand();
+    rep.frames_detected = camera->framesDetected();
+    rep.tasks_completed = task.movesCompleted();
+    rep.task_time_s = task.meanMoveTime();
+    rep.mpc_median_ms = pipeline::percentile(cycle_ms, 0.5);
+    rep.mpc_p99_ms = pipeline::percentile(cycle_ms, 0.99);
+    rep.mpc_max_ms = cycle_ms.empty() ? 0.0 : *std::max_element(cycle_ms.begin(), cycle_ms.end());
+    rep.mpc_iterations_mean = rep.plans ? double(iterations) / rep.plans : 0.0;
+    rep.qp_iterations_mean = rep.plans ? double(qp_iterations) / rep.plans : 0.0;
+  }
+};
+
 }  // namespace
 
 double referenceEeSpeed(const robot::RobotKinematics& kin, const planning::TaskConfig& task) {
@@ -198,159 +401,15 @@ SimConfig defaultSimConfig() {
 
 SimReport runSimulation(const SimConfig& cfg, const std::string& scenario_name,
                         const std::vector<Eigen::Vector3d>* nominal_ee, double free_run_peak) {
-  SimReport rep;
-  rep.behaviour = cfg.behaviour.id;
-  rep.vmax = cfg.behaviour.v_max;
-  rep.dmax = cfg.behaviour.d_max;
-  rep.scenario = cfg.camera.empty() ? scenario_name : cfg.camera;
-  rep.predictor = cfg.predictor;
-  rep.seed = cfg.seed;
-  rep.duration_s = cfg.duration_s;
-  rep.free_run_ee_speed_mps = free_run_peak;
-  const robot::RobotKinematics* kin = pandaKinematics(rep.error);
-  if (kin == nullptr) return rep;
-  pipeline::PlanningPipeline pipe;
-  if (!pipe.init(cfg, *kin, rep.error)) return rep;
-  hands::HandInput hand;
-  if (!openHands(cfg, scenario_name, *kin, hand, rep.error)) return rep;
-  hands::HandSource* camera = hand.source.get();
-  rep.d_safe = pipe.bounds().d_safe;
-  rep.nominal_ee_speed_mps = referenceEeSpeed(*kin, cfg.task);
-
-  const double dt = pipe.dt();
-  rep.plant = cfg.plant;
-  ArmSide arm;
-  if (!openArm(cfg, hand.truth.get(), *kin, arm, rep.error)) return rep;
-  JointState state;
-  state.q = cfg.task.poses[0];
-  if (!arm.port->reset(state, rep.error)) return rep;
-  // The host plans from the plan it sent, evaluated now (as the CAN host does from the
-  // acknowledged plan); the measured state drives task progress and the safety figures. For the
-  // ideal arm both are the same numbers.
-  PlanTrajectory sent;
-  bool have_sent = false;
-  double t_in_sent = 0.0;
-  planning::TaskReference task;
-  task.init(cfg.task, 0.0, state.q);
-  pipe.startRun();
-
-  const int cycles = static_cast<int>(std::round(cfg.duration_s / dt));
-  const int substeps = std::max(1, static_cast<int>(std::round(dt / cfg.substep_s)));
-  const double sub_dt = dt / substeps;
-  std::vector<double> cycle_ms;
-  cycle_ms.reserve(cycles);
-  long iterations = 0, qp_iterations = 0;
-  Substepper sub{cfg, *kin, nominal_ee, rep, {*kin, hand.truth.get(), cfg.hand_radius_m}, {}, 0};
-  if (!cfg.dump_qp_dir.empty()) {
-    std::error_code ec;  // an existing file of that name threw (uncaught) before
-    std::filesystem::create_directories(cfg.dump_qp_dir, ec);
-    if (ec || !std::filesystem::is_directory(cfg.dump_qp_dir)) {
-      rep.error = "cannot create the QP dump folder '" + cfg.dump_qp_dir + "'" +
-                  (ec ? ": " + ec.message() : std::string(" (a file of that name exists)"));
-      return rep;
-    }
-  }
-  const bool debug = std::getenv("HRI_DEBUG_PLANNER") != nullptr;
-  perception::HandMeasurement frame;
-
+  SimReport rep = reportHeader(cfg, scenario_name, free_run_peak);
+  SimRun run(cfg, rep);
+  if (!run.open(scenario_name, nominal_ee)) return rep;
   const auto run_t0 = std::chrono::steady_clock::now();
-  std::chrono::steady_clock::duration in_arm{};
-  bool avoiding = false;
-  // One planning cycle at t; "" or an error. A host killed at host_stops_at_s sends nothing
-  // more: the executor plays the last plan out.
-  auto planAt = [&](double t) -> std::string {
-    const planning::HandForecast forecast = pipe.forecast();
-    state = arm.port->read(t);
-    task.update(t, state);
-    if (cfg.host_stops_at_s >= 0 && t >= cfg.host_stops_at_s) return {};
-    const JointState start = have_sent ? planning::stateAt(sent, t_in_sent) : state;
-    PlanTrajectory plan;
-    const auto t0 = std::chrono::steady_clock::now();
-    const planning::PlanCycleStats st = pipe.plan(t, start, task, forecast, plan);
-    const auto t1 = std::chrono::steady_clock::now();
-    cycle_ms.push_back(std::chrono::duration<double, std::milli>(t1 - t0).count());
-    iterations += st.iterations;
-    qp_iterations += st.qp_iterations;
-    ++rep.plans;
-    if (!planning::endsAtRest(plan, 1e-6)) ++rep.plans_not_at_rest;
-    if (st.source != planning::PlanSource::kOptimal) ++rep.infeasible_steps;
-    if (debug) debugCycle(t, st, cycle_ms.back(), forecast.present);
-    avoiding = st.avoidance_active > 0;
-    rep.avoidance_cycles += avoiding;
-    arm.port->write(plan, t);
-    sent = plan;
-    have_sent = true;
-    // A continued previous plan (per-frame trigger) started earlier: the ideal arm is already
-    // that far into it (the physics plant refuses this trigger, see openArm).
-    t_in_sent = std::max(0.0, st.started_before_s);
-    if (t_in_sent > 0.0) arm.port->update(t_in_sent);
-    rep.last_plan_end_s = t - t_in_sent + sent.plan.durationUs() * 1e-6;
-    return cfg.dump_qp_dir.empty() ? std::string()
-                                   : dumpQp(pipe.planner(), cfg.dump_qp_dir, rep.plans);
-  };
-  auto substep = [&](double ts) {  // the arm one substep on, to run time ts
-    const auto a0 = std::chrono::steady_clock::now();
-    arm.port->update(sub_dt);
-    in_arm += std::chrono::steady_clock::now() - a0;
-    t_in_sent += sub_dt;  // summed as the ideal arm sums it: the same state to the last bit
-    state = arm.port->read(ts);
-    JointVector accel;
-    planning::stateAt(sent, t_in_sent, &accel);
-    sub.step(ts, state, arm.physics ? nullptr : &accel, avoiding);
-    if (ts >= rep.last_plan_end_s - 1e-9) {
-      const double speed = state.qd.cwiseAbs().maxCoeff();
-      rep.max_speed_after_last_plan_end = std::max(rep.max_speed_after_last_plan_end, speed);
-      if (speed >= 0.01) {
-        rep.settle_after_last_plan_end_s = std::max(0.0, ts - rep.last_plan_end_s);
-      }
-    }
-  };
-  if (cfg.trigger == pipeline::PlanTrigger::kTick) {
-    for (int c = 0; c < cycles; ++c) {
-      const double t = c * dt;
-      while (camera->poll(t, frame)) pipe.observe(frame);  // every frame up to now
-      rep.error = planAt(t);
-      if (!rep.error.empty()) return rep;
-      for (int s = 0; s < substeps; ++s) substep(t + (s + 1) * sub_dt);
-    }
-  } else {
-    // Per frame: plan at the first substep a new frame is seen at, or Δt after the last plan
-    // when no frame came (a camera that stopped must not freeze the plan).
-    const long steps = std::lround(cfg.duration_s / sub_dt);
-    double in_plan = 0.0;
-    for (long i = 0; i < steps; ++i) {
-      const double t = i * sub_dt;
-      bool fresh = i == 0;
-      while (camera->poll(t, frame)) {
-        pipe.observe(frame);
-        fresh = true;
-      }
-      if (fresh || in_plan >= dt - 1e-9) {
-        rep.error = planAt(t);
-        if (!rep.error.empty()) return rep;
-        in_plan = 0.0;
-      }
-      in_plan += sub_dt;
-      substep(t + sub_dt);
-    }
-  }
+  rep.error = cfg.trigger == pipeline::PlanTrigger::kTick ? run.onTheTick() : run.perFrame();
+  if (!rep.error.empty()) return rep;
   rep.wall_time_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - run_t0).count();
-  rep.arm_wall_time_s = std::chrono::duration<double>(in_arm).count();
-  sub.finish();
-  if (arm.physics != nullptr) {
-    rep.plant_figures = arm.physics->figures();
-    rep.iso_ts_15066_violations = rep.plant_figures->iso_ts_15066_violations;
-  }
-  rep.frames = camera->framesWithHand();
-  rep.frames_detected = camera->framesDetected();
-  rep.tasks_completed = task.movesCompleted();
-  rep.task_time_s = task.meanMoveTime();
-  rep.mpc_median_ms = pipeline::percentile(cycle_ms, 0.5);
-  rep.mpc_p99_ms = pipeline::percentile(cycle_ms, 0.99);
-  rep.mpc_max_ms = cycle_ms.empty() ? 0.0 : *std::max_element(cycle_ms.begin(), cycle_ms.end());
-  rep.mpc_iterations_mean = rep.plans ? double(iterations) / rep.plans : 0.0;
-  rep.qp_iterations_mean = rep.plans ? double(qp_iterations) / rep.plans : 0.0;
+  run.finish();
   return rep;
 }
 

@@ -65,6 +65,24 @@ class MotionPlannerTest : public ::testing::Test {
     moves_ = task.movesCompleted();
   }
 
+  // Per-frame planning (any_start_time) from rest at the pick pose without a hand, a plan every
+  // 40 ms for 0.8 s: the arm is then moving; s, task, plan and t are where it is.
+  void getMovingEvery40ms(MotionPlanner& planner, JointState& s, TaskReference& task,
+                          PlanTrajectory& plan, double& t) {
+    startAtPick(s, task);
+    const HandForecast none;
+    t = 0.0;
+    for (int c = 0; c < 20; ++c) {
+      task.update(t, s);
+      const PlanCycleStats st = planner.plan(t, s, task, none, plan);
+      ASSERT_EQ(st.source, PlanSource::kOptimal);
+      EXPECT_EQ(st.started_before_s, 0.0);
+      s = planning::stateAt(plan, 0.04);
+      t += 0.04;
+    }
+    ASSERT_GT(s.qd.lpNorm<Eigen::Infinity>(), 0.3);
+  }
+
   // A 0.3 m hand forecast on the end effector at q for the whole horizon: no plan can keep
   // d_safe from it.
   HandForecast engulfing(const JointVector& q) const {
@@ -235,21 +253,11 @@ TEST_F(MotionPlannerTest, AnyStartTimeFallbackContinuesThePreviousPlan) {
   MotionPlanner planner(kin_, ps);
   planner.setBounds(bounds_);
   JointState s;
-  s.q = pick_;
   TaskReference task;
-  task.init(task_cfg_, 0.0, s.q);
   PlanTrajectory plan;
-  HandForecast none;
   double t = 0.0;
-  for (int c = 0; c < 20; ++c) {  // get moving, a plan every 40 ms
-    task.update(t, s);
-    const PlanCycleStats st = planner.plan(t, s, task, none, plan);
-    ASSERT_EQ(st.source, PlanSource::kOptimal);
-    EXPECT_EQ(st.started_before_s, 0.0);
-    s = planning::stateAt(plan, 0.04);
-    t += 0.04;
-  }
-  ASSERT_GT(s.qd.lpNorm<Eigen::Infinity>(), 0.3);
+  ASSERT_NO_FATAL_FAILURE(getMovingEvery40ms(planner, s, task, plan, t));
+  HandForecast none;
   MpcBounds tight = bounds_;
   tight.qd_max = JointVector::Constant(1e-3);
   planner.setBounds(tight);
@@ -283,19 +291,10 @@ TEST_F(MotionPlannerTest, AnyStartTimeContinuesAStopInProgress) {
   MotionPlanner planner(kin_, ps);
   planner.setBounds(bounds_);
   JointState s;
-  s.q = pick_;
   TaskReference task;
-  task.init(task_cfg_, 0.0, s.q);
   PlanTrajectory plan;
-  HandForecast none;
   double t = 0.0;
-  for (int c = 0; c < 20; ++c) {  // get moving, a plan every 40 ms
-    task.update(t, s);
-    ASSERT_EQ(planner.plan(t, s, task, none, plan).source, PlanSource::kOptimal);
-    s = planning::stateAt(plan, 0.04);
-    t += 0.04;
-  }
-  ASSERT_GT(s.qd.lpNorm<Eigen::Infinity>(), 0.3);
+  ASSERT_NO_FATAL_FAILURE(getMovingEvery40ms(planner, s, task, plan, t));
   const HandForecast engulf = engulfing(s.q);
   PlanTrajectory stop;
   PlanCycleStats st = planner.plan(t, s, task, engulf, stop);
