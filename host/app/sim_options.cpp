@@ -58,8 +58,9 @@ void addTriggerOption(CLI::App& cli, pipeline::PlanTrigger& trigger) {
   cli.add_option_function<std::string>(
          "--trigger", [&trigger](const std::string& s) { pipeline::parsePlanTrigger(s, trigger); },
          "when to plan: tick (every MPC step Δt, the paper; the default) or frame (as soon as "
-         "a new camera frame arrives; Δt unchanged, each plan starts at its own time; "
-         "EXPERIMENTAL: collisions while moving in 12-14 % of campaign runs, docs/benchmarks.md)")
+         "a new camera frame arrives; Δt unchanged, each plan starts at its own time; as safe "
+         "as tick in an 800-run campaign, same task time, ~3x the CPU; "
+         "docs/benchmarks.md)")
       ->check(CLI::IsMember({"tick", "frame"}))
       ->default_str(pipeline::toString(trigger));
 }

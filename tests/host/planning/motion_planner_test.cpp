@@ -65,22 +65,36 @@ class MotionPlannerTest : public ::testing::Test {
     moves_ = task.movesCompleted();
   }
 
-  // Per-frame planning (any_start_time) from rest at the pick pose without a hand, a plan every
-  // 40 ms for 0.8 s: the arm is then moving; s, task, plan and t are where it is.
-  void getMovingEvery40ms(MotionPlanner& planner, JointState& s, TaskReference& task,
-                          PlanTrajectory& plan, double& t) {
-    startAtPick(s, task);
+  // A per-frame planner (any_start_time) and the arm it plans for.
+  struct PerFrameRun {
+    PerFrameRun(const robot::RobotKinematics& kin, const MpcBounds& bounds)
+        : planner(kin, [] {
+            PlannerSettings ps;
+            ps.any_start_time = true;
+            return ps;
+          }()) {
+      planner.setBounds(bounds);
+    }
+    MotionPlanner planner;
+    JointState s;
+    TaskReference task;
+    PlanTrajectory plan;
+    double t = 0.0;
+  };
+  // From rest at the pick pose without a hand, a plan every 40 ms for 0.8 s: the arm is then
+  // moving; r's state, task, plan and time are where it is.
+  void getMovingEvery40ms(PerFrameRun& r) {
+    startAtPick(r.s, r.task);
     const HandForecast none;
-    t = 0.0;
     for (int c = 0; c < 20; ++c) {
-      task.update(t, s);
-      const PlanCycleStats st = planner.plan(t, s, task, none, plan);
+      r.task.update(r.t, r.s);
+      const PlanCycleStats st = r.planner.plan(r.t, r.s, r.task, none, r.plan);
       ASSERT_EQ(st.source, PlanSource::kOptimal);
       EXPECT_EQ(st.started_before_s, 0.0);
-      s = planning::stateAt(plan, 0.04);
-      t += 0.04;
+      r.s = planning::stateAt(r.plan, 0.04);
+      r.t += 0.04;
     }
-    ASSERT_GT(s.qd.lpNorm<Eigen::Infinity>(), 0.3);
+    ASSERT_GT(r.s.qd.lpNorm<Eigen::Infinity>(), 0.3);
   }
 
   // A 0.3 m hand forecast on the end effector at q for the whole horizon: no plan can keep
@@ -248,15 +262,9 @@ TEST_F(MotionPlannerTest, InfeasibleMpcKeepsThePreviousPlanShifted) {
 // the previous plan itself, continued from where the arm is on it (started_before_s = 40 ms),
 // not a plan one Δt on (which would start 60 ms ahead of the arm and jump).
 TEST_F(MotionPlannerTest, AnyStartTimeFallbackContinuesThePreviousPlan) {
-  PlannerSettings ps;
-  ps.any_start_time = true;
-  MotionPlanner planner(kin_, ps);
-  planner.setBounds(bounds_);
-  JointState s;
-  TaskReference task;
-  PlanTrajectory plan;
-  double t = 0.0;
-  ASSERT_NO_FATAL_FAILURE(getMovingEvery40ms(planner, s, task, plan, t));
+  PerFrameRun run(kin_, bounds_);
+  ASSERT_NO_FATAL_FAILURE(getMovingEvery40ms(run));
+  auto& [planner, s, task, plan, t] = run;
   HandForecast none;
   MpcBounds tight = bounds_;
   tight.qd_max = JointVector::Constant(1e-3);
@@ -286,15 +294,9 @@ TEST_F(MotionPlannerTest, AnyStartTimeFallbackContinuesThePreviousPlan) {
 // last step (-q̇/Δt) restarts each time, the arm loses only a third of its speed per frame and
 // creeps on into the hand (issue 12, the frame campaign's collisions while moving).
 TEST_F(MotionPlannerTest, AnyStartTimeContinuesAStopInProgress) {
-  PlannerSettings ps;
-  ps.any_start_time = true;
-  MotionPlanner planner(kin_, ps);
-  planner.setBounds(bounds_);
-  JointState s;
-  TaskReference task;
-  PlanTrajectory plan;
-  double t = 0.0;
-  ASSERT_NO_FATAL_FAILURE(getMovingEvery40ms(planner, s, task, plan, t));
+  PerFrameRun run(kin_, bounds_);
+  ASSERT_NO_FATAL_FAILURE(getMovingEvery40ms(run));
+  auto& [planner, s, task, plan, t] = run;
   const HandForecast engulf = engulfing(s.q);
   PlanTrajectory stop;
   PlanCycleStats st = planner.plan(t, s, task, engulf, stop);
