@@ -22,6 +22,7 @@ ONLY=${ONLY:-}              # run only this scenario (1..5)
 # Scenario 5: a recording made by `hri render-scene` (TUM layout, calibration.yml, ground truth)
 CAMERA=${CAMERA:-}
 CAMERA_S=${CAMERA_S:-12}    # host run length of scenario 5
+CAMERA_LEAD_MS=${CAMERA_LEAD_MS:-$LEAD_MS}  # scenario 5 perceives every frame on the host's CPU
 mkdir -p "$OUT"
 printf 'rate_hz = %s\nheartbeat_consumer_ms = %s\n' "$RATE" "$HB_MS" > "$OUT/executor.conf"
 passes=0
@@ -174,7 +175,7 @@ scenario_camera() {
   fi
   start_bus camera
   "$BIN/hri" run --bus "$IFACE" --camera "tum:$CAMERA" --calib "$CAMERA/calibration.yml" \
-    --duration "$CAMERA_S" --lead-ms "$LEAD_MS" --wait-executor "$WAIT_S" $W \
+    --duration "$CAMERA_S" --lead-ms "$CAMERA_LEAD_MS" --wait-executor "$WAIT_S" $W \
     --report "$OUT/camera.report.json" --trace "$OUT/camera.trace.csv" > "$OUT/camera.host.txt" 2>&1
   code=$?
   stop_bus

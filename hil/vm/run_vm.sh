@@ -65,11 +65,14 @@ cp "$here/hil_scenarios.sh" "$root/opt/hri/"
 # the initramfs 40-160 MB). Its ground truth is what the safety figures are measured against.
 camera_env=""
 if [ "${HIL_CAMERA:-0}" = 1 ]; then  # opt-in until it has passed in the VM (docs/hil.md)
-  cam_w=${HIL_CAMERA_WIDTH:-320}
-  cam_h=${HIL_CAMERA_HEIGHT:-240}
+  cam_w=${HIL_CAMERA_WIDTH:-160}
+  cam_h=${HIL_CAMERA_HEIGHT:-120}
+  cam_every=${HIL_CAMERA_EVERY:-3}  # every 3rd row of the 30 Hz path: a 10 Hz camera
   t0=$SECONDS
+  awk -v k="$cam_every" 'NR == 1 || (NR - 2) % k == 0' \
+    "$src/tests/data/camera-crossing/hand_path.csv" > "$out/camera_path.csv"
   "$bin/hri" render-scene --out "$root/data/camera" --width "$cam_w" --height "$cam_h" \
-    --trajectory "$src/tests/data/camera-crossing/hand_path.csv" > "$out/render-scene.txt" 2>&1 ||
+    --trajectory "$out/camera_path.csv" > "$out/render-scene.txt" 2>&1 ||
     { echo "run_vm.sh: hri render-scene failed (see $out/render-scene.txt)" >&2; exit 1; }
   echo "run_vm.sh: camera recording ${cam_w}x${cam_h}, $(du -sh "$root/data/camera" | cut -f1) in $((SECONDS - t0)) s"
   camera_env="CAMERA=/data/camera"
@@ -109,7 +112,7 @@ append="console=ttyS0 quiet panic=-1 no_timer_check"
 # 1 s heartbeat consumer time, 20 s host runs (the emulated CPU plans ~100x slower than this
 # machine). Override with HIL_RATE / HIL_ARMSIM_RATE / HIL_HB_MS / HIL_NOMINAL_S.
 append="$append RATE=${HIL_RATE:-100} ARMSIM_RATE=${HIL_ARMSIM_RATE:-250} HB_MS=${HIL_HB_MS:-1000}"
-append="$append NOMINAL_S=${HIL_NOMINAL_S:-20} LEAD_MS=${HIL_LEAD_MS:-80} CAMERA_S=${HIL_CAMERA_S:-12} $camera_env"
+append="$append NOMINAL_S=${HIL_NOMINAL_S:-20} LEAD_MS=${HIL_LEAD_MS:-80} CAMERA_S=${HIL_CAMERA_S:-12} CAMERA_LEAD_MS=${HIL_CAMERA_LEAD_MS:-90} $camera_env"
 t0=$SECONDS
 set +e
 timeout "$timeout_s" qemu-system-x86_64 "${accel[@]}" -cpu max -m 2048 -smp 2 -nographic \

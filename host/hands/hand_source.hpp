@@ -14,6 +14,8 @@ class HandSource {
   // Frames with a hand in the scene (when the source knows the truth) and frames detected.
   virtual int framesWithHand() const = 0;
   virtual int framesDetected() const = 0;
+  // Frames passed over unread because newer ones were due (a host slower than its camera).
+  virtual int framesDropped() const { return 0; }
 };
 
 }  // namespace hri::hands

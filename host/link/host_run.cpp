@@ -224,6 +224,7 @@ std::string writeRunReport(const std::string& path, const RunReport& r) {
   j["frame_to_accept_ms"] = latency(r.frame_to_accept);
   j["frame_to_ack_ms"] = latency(r.frame_to_ack);
   j["detect_ms"] = latency(r.detect);
+  j["camera_frames"] = {{"read", r.camera_frames_read}, {"dropped", r.camera_frames_dropped}};
   j["passed"] = r.passed();
   std::ofstream f(path);
   if (!f) return "cannot write report '" + path + "'";
@@ -276,6 +277,10 @@ void printRunReport(const RunReport& r) {
   std::printf("%-38s %.1f / %.1f / %.1f / %.1f ms\n",
               "p99 frame -> sent / accepted / acked, detect", r.frame_to_send.p99,
               r.frame_to_accept.p99, r.frame_to_ack.p99, r.detect.p99);
+  if (r.camera_frames_read + r.camera_frames_dropped > 0) {
+    std::printf("%-38s %d perceived, %d dropped unread (newer frames were due)\n", "camera frames",
+                r.camera_frames_read, r.camera_frames_dropped);
+  }
   std::printf("%-38s %llu cycles, %llu misses, max lateness %llu us\n", "host loop",
               static_cast<unsigned long long>(r.host_cycles),
               static_cast<unsigned long long>(r.host_deadline_misses),

@@ -57,6 +57,7 @@ struct RunReport {
   LatencyFigures frame_to_send, frame_to_accept, frame_to_ack, detect;
   double frame_to_plan_p50_ms = 0, frame_to_plan_p99_ms = 0, frame_to_plan_max_ms = 0;
   int frame_to_plan_frames = 0;
+  int camera_frames_read = 0, camera_frames_dropped = 0;  // dropped: superseded, never perceived
   bool passed() const;
 };
 

@@ -93,6 +93,8 @@ void HostSession::finish(const transport::HostPlanLink& link, RunReport& r) cons
   r.frame_to_accept = LatencyFigures::of(frame_to_accept_ms);
   r.frame_to_send = LatencyFigures::of(source.frameToSendMs());
   r.detect = LatencyFigures::of(source.detectMs());
+  r.camera_frames_read = source.cameraFramesRead();
+  r.camera_frames_dropped = source.cameraFramesDropped();
   // Frame -> the executor accepting: exact where known, else the host's view of the ack.
   const LatencyFigures& f = r.frame_to_accept.count > 0 ? r.frame_to_accept : r.frame_to_ack;
   r.frame_to_plan_p50_ms = f.p50;

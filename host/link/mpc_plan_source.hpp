@@ -102,6 +102,9 @@ class MpcPlanSource : public transport::PlanSource {
   // the wall time of reading + perceiving each frame (ms).
   const std::vector<double>& frameToSendMs() const { return frame_to_send_ms_; }
   const std::vector<double>& detectMs() const { return detect_ms_; }
+  // Camera frames perceived, and passed over unread because newer ones were due (host too slow).
+  int cameraFramesRead() const { return static_cast<int>(frame_us_.size()); }
+  int cameraFramesDropped() const { return camera_ ? camera_->framesDropped() : 0; }
   pipeline::PlanTrigger trigger() const { return cfg_.pipeline.trigger; }
   // End (executor clock) of the last plan made: no plan the executor may play lasts longer.
   std::uint64_t lastPlanEndUs() const { return last_end_us_; }

@@ -74,6 +74,16 @@ Status TumSequenceReader::open(const std::string& folder, double depth_scale,
   return Status::success();
 }
 
+bool TumSequenceReader::peekTime(int ahead, double& t) const {
+  if (ahead < 0 || index_ + static_cast<std::size_t>(ahead) >= pairs_.size()) return false;
+  t = pairs_[index_ + static_cast<std::size_t>(ahead)].colour.t;
+  return true;
+}
+
+void TumSequenceReader::skip() {
+  if (index_ < pairs_.size()) ++index_;
+}
+
 FrameRead TumSequenceReader::next(RgbdFrame& frame) {
   if (index_ >= pairs_.size()) return FrameRead::kEnd;
   const Pair& p = pairs_[index_++];

@@ -30,6 +30,8 @@ class TumSequenceReader : public FrameSource {
               double max_time_difference_s = 0.02);
   FrameRead next(RgbdFrame& frame) override;
   const std::string& error() const override { return error_; }
+  bool peekTime(int ahead, double& t) const override;
+  void skip() override;
 
   const std::vector<Pair>& pairs() const { return pairs_; }
   std::size_t skippedColourImages() const { return skipped_; }

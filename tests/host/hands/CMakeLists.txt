@@ -1,1 +1,2 @@
-hri_add_test(hands_test SOURCES hand_scenario_test.cpp scenario_camera_test.cpp LIBS hri_hands)
+hri_add_test(hands_test SOURCES hand_scenario_test.cpp scenario_camera_test.cpp camera_source_test.cpp
+             LIBS hri_hands)
