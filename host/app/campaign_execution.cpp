@@ -41,23 +41,24 @@ std::string fmt(const nlohmann::json& v, const char* f, double scale = 1.0) {
 
 void printTable(const nlohmann::json& report) {
   const bool sweep = report["kind"] == "sweep";
-  std::printf("%-13s %5s %5s %6s %6s %9s %9s %6s %7s %8s %8s %8s %7s %7s %7s %8s\n", "group",
+  std::printf("%-13s %5s %5s %6s %6s %9s %9s %6s %7s %8s %8s %8s %7s %7s %7s %7s %8s\n", "group",
               "vmax", "dmax", "runs", "unsafe", "ci95_hi", "up95_1s", "coll", "contact", "min_m",
-              "med_min", "s/move", "dev_m", "pk/nom", "infeas%", "p99_ms");
+              "med_min", "s/move", "dev_m", "pk/nom", "infeas%", "fixed%", "p99_ms");
   for (const nlohmann::json& g : report[sweep ? "cells" : "behaviours"]) {
     const nlohmann::json& u = g["unsafe_runs"];
-    std::printf("%-13s %5.2f %5.2f %6ld %6ld %9.2e %9.2e %6ld %7ld %8s %8s %8s %7s %7s %7s %8s\n",
-                g["id"].get<std::string>().c_str(), g["vmax"].get<double>(),
-                g["dmax"].get<double>(), g["runs"].get<long>(), u["count"].get<long>(),
-                u["ci95"][1].get<double>(), u["upper95_one_sided"].get<double>(),
-                g["collision_while_moving_runs"]["count"].get<long>(),
-                g["contact_runs"]["count"].get<long>(), fmt(g["min_clearance_m"], "%.3f").c_str(),
-                fmt(g["median_run_min_clearance_m"], "%.3f").c_str(),
-                fmt(g["task_time_per_move_s"], "%.2f").c_str(),
-                fmt(g["first_deviation_median_m"], "%.3f").c_str(),
-                fmt(g["peak_over_nominal_speed_median"], "%.2f").c_str(),
-                fmt(g["infeasible_share"], "%.1f", 100.0).c_str(),
-                fmt(g["timing"]["mpc_p99_ms_median_run"], "%.2f").c_str());
+    std::printf(
+        "%-13s %5.2f %5.2f %6ld %6ld %9.2e %9.2e %6ld %7ld %8s %8s %8s %7s %7s %7s %7s %8s\n",
+        g["id"].get<std::string>().c_str(), g["vmax"].get<double>(), g["dmax"].get<double>(),
+        g["runs"].get<long>(), u["count"].get<long>(), u["ci95"][1].get<double>(),
+        u["upper95_one_sided"].get<double>(), g["collision_while_moving_runs"]["count"].get<long>(),
+        g["contact_runs"]["count"].get<long>(), fmt(g["min_clearance_m"], "%.3f").c_str(),
+        fmt(g["median_run_min_clearance_m"], "%.3f").c_str(),
+        fmt(g["task_time_per_move_s"], "%.2f").c_str(),
+        fmt(g["first_deviation_median_m"], "%.3f").c_str(),
+        fmt(g["peak_over_nominal_speed_median"], "%.2f").c_str(),
+        fmt(g["infeasible_share"], "%.1f", 100.0).c_str(),
+        fmt(g["fixed_part_stop_share"], "%.1f", 100.0).c_str(),
+        fmt(g["timing"]["mpc_p99_ms_median_run"], "%.2f").c_str());
     char who[64];
     if (sweep) {
       std::snprintf(who, sizeof(who), "--vmax %g --dmax %g", g["vmax"].get<double>(),
@@ -74,7 +75,8 @@ void printTable(const nlohmann::json& report) {
   std::printf(
       "unsafe: runs with a collision while moving, a joint-limit violation or a plan not at rest; "
       "ci95_hi: upper end of the two-sided 95 %% Clopper-Pearson interval; up95_1s: one-sided "
-      "95 %% upper bound\n");
+      "95 %% upper bound; infeas%%: MPC cycles without a fresh optimal plan; fixed%%: of them, the "
+      "hand within the margin of a robot part no joint moves (docs/qp.md)\n");
   if (report.contains("target_bound")) {
     const nlohmann::json& t = report["target_bound"];
     std::printf(

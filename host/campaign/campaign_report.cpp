@@ -19,6 +19,7 @@ nlohmann::json summariseGroup(const planning::Behaviour& b, const std::vector<Ru
                               std::optional<long> runs_needed) {
   long unsafe = 0, collided = 0, contact = 0, coll_substeps = 0, contact_substeps = 0;
   long limits = 0, not_rest = 0, infeasible = 0, plans = 0, moves = 0;
+  long fixed_stops = 0, mpc_infeasible = 0, mpc_certified = 0;
   long contacts = 0, contacts_moving = 0, iso_violations = 0, saturated = 0;
   double max_force = 0.0, max_tracking = 0.0;
   double move_time = 0.0, min_clearance = INFINITY, mpc_max = 0.0;
@@ -33,6 +34,9 @@ nlohmann::json summariseGroup(const planning::Behaviour& b, const std::vector<Ru
     limits += r.joint_limit_violations;
     not_rest += r.plans_not_at_rest;
     infeasible += r.infeasible_steps;
+    fixed_stops += r.fixed_part_stops;
+    mpc_infeasible += r.mpc_infeasible;
+    mpc_certified += r.mpc_infeasible_certified;
     plans += r.plans;
     moves += r.moves;
     move_time += r.task_time_per_move_s * r.moves;
@@ -72,6 +76,9 @@ nlohmann::json summariseGroup(const planning::Behaviour& b, const std::vector<Ru
       {"runs_with_avoidance", speed_ratio.size()},
       {"peak_over_nominal_speed_median", median(speed_ratio)},
       {"infeasible_share", plans > 0 ? static_cast<double>(infeasible) / plans : 0.0},
+      {"fixed_part_stop_share", plans > 0 ? static_cast<double>(fixed_stops) / plans : 0.0},
+      {"mpc_infeasible",
+       {{"verdicts", mpc_infeasible}, {"with_certificate_that_checks", mpc_certified}}},
       {"contacts", contacts},
       {"contacts_while_moving", contacts_moving},
       {"iso_ts_15066_violations", iso_violations},

@@ -97,6 +97,9 @@ RunRecord recordFromReport(const sim::SimReport& r, int group, int run) {
   rec.plans = r.plans;
   rec.plans_not_at_rest = r.plans_not_at_rest;
   rec.infeasible_steps = r.infeasible_steps;
+  rec.fixed_part_stops = r.fixed_part_stops;
+  rec.mpc_infeasible = r.mpc_infeasible;
+  rec.mpc_infeasible_certified = r.mpc_infeasible_certified;
   rec.moves = r.tasks_completed;
   rec.task_time_per_move_s = r.task_time_s;
   rec.min_clearance_m = r.min_distance_m;
@@ -133,6 +136,9 @@ nlohmann::json recordJson(const RunRecord& rec) {
           {"plans", rec.plans},
           {"plans_not_at_rest", rec.plans_not_at_rest},
           {"infeasible_steps", rec.infeasible_steps},
+          {"fixed_part_stops", rec.fixed_part_stops},
+          {"mpc_infeasible", rec.mpc_infeasible},
+          {"mpc_infeasible_certified", rec.mpc_infeasible_certified},
           {"moves", rec.moves},
           {"task_time_per_move_s", rec.task_time_per_move_s},
           {"min_clearance_m", optional(rec.min_clearance_m, std::isfinite(rec.min_clearance_m))},
@@ -164,6 +170,9 @@ bool recordFromJson(const nlohmann::json& j, RunRecord& rec, std::string& error)
     rec.plans = j.at("plans").get<int>();
     rec.plans_not_at_rest = j.at("plans_not_at_rest").get<int>();
     rec.infeasible_steps = j.at("infeasible_steps").get<int>();
+    rec.fixed_part_stops = j.value("fixed_part_stops", 0);  // shards written before they existed
+    rec.mpc_infeasible = j.value("mpc_infeasible", 0);
+    rec.mpc_infeasible_certified = j.value("mpc_infeasible_certified", 0);
     rec.moves = j.at("moves").get<int>();
     rec.task_time_per_move_s = j.at("task_time_per_move_s").get<double>();
     rec.min_clearance_m = optional("min_clearance_m", INFINITY);

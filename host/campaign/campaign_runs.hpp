@@ -45,6 +45,7 @@ struct RunRecord {
   std::string scenario;
   int collision_substeps_while_moving = 0, contact_substeps_at_rest = 0;
   int joint_limit_violations = 0, plans = 0, plans_not_at_rest = 0, infeasible_steps = 0;
+  int fixed_part_stops = 0, mpc_infeasible = 0, mpc_infeasible_certified = 0;
   int moves = 0;
   double task_time_per_move_s = 0;        // mean over this run's moves
   double min_clearance_m = 0;             // +inf: the hand never came into the scene

@@ -260,6 +260,8 @@ PlanCycleStats MotionPlanner::plan(double t, const JointState& start, const Task
     const MpcResult r = mpc_.solve(input_, warm, candidate);
     stats.qp_iterations += r.iterations;
     stats.mpc_status = r.status;
+    stats.fixed_part_stop = r.fixed_part_row >= 0;
+    stats.infeasible_certified = r.fixed_part_row >= 0 || r.certificate_checked;
     stats.avoidance_active = r.avoidance_rows_active;
     if (r.status != qp::QpStatus::kOptimal) {
       solved = false;

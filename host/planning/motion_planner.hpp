@@ -62,6 +62,10 @@ struct PlanCycleStats {
   int avoidance_active = 0;       // avoidance rows active in the final MPC solution
   double min_plane_margin = 0.0;  // over the horizon, of the final planes (m)
   qp::QpStatus mpc_status = qp::QpStatus::kInvalidInput;
+  // kInfeasible because the hand is within the margin of a part no joint moves (not solved), or
+  // an infeasible solve whose certificate checks (MpcResult).
+  bool fixed_part_stop = false;
+  bool infeasible_certified = false;
   // A continued previous plan (any_start_time) began this long before t: play it from there.
   double started_before_s = 0.0;
 };

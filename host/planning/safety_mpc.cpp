@@ -1,5 +1,7 @@
 #include "planning/safety_mpc.hpp"
 
+#include "planning/qp/kkt_residuals.hpp"
+
 #include <algorithm>
 #include <cmath>
 
@@ -84,6 +86,9 @@ SafetyMpc::SafetyMpc(const MpcSettings& settings, int vertex_count)
   work_.resize(n_);
   A_ = qp::RowMatrixXd::Zero(m_, n_);
   shifted_.resize(n_);
+  z_bounds_.resize(n_);
+  z_rows_.resize(m_);
+  z_work_.resize(n_);
   buildConstantRows();
 }
 
@@ -177,9 +182,14 @@ void SafetyMpc::buildCycle(const MpcInput& in) {
     ubA_[r] = qp::kInfinity;
     if (negligible(c)) {  // U does not move this vertex: 0 ≥ lbA holds or cannot hold
       A_.row(r).setZero();
-      if (lbA_[r] <= kZeroRowBoundTolerance) lbA_[r] = -qp::kInfinity;
+      if (lbA_[r] <= kZeroRowBoundTolerance) {
+        lbA_[r] = -qp::kInfinity;
+      } else if (fixed_part_row_ < 0) {
+        fixed_part_row_ = r;
+      }
     }
   };
+  fixed_part_row_ = -1;
   for (int k = 1; k < N_; ++k) {
     for (int i = 0; i < V_; ++i) avoidanceRow(avoid1Row(k, i), k, k, i);
   }
@@ -221,6 +231,11 @@ MpcResult SafetyMpc::solve(const MpcInput& in, Warm warm, PlanTrajectory& out) {
   if (warm == Warm::kShifted) shiftActiveSet();
   buildCycle(in);
   const qp::QpView v = lastProblem();
+  if (fixed_part_row_ >= 0) {  // infeasible as built: nothing for the solver to find
+    res.status = qp::QpStatus::kInfeasible;
+    res.fixed_part_row = fixed_part_row_;
+    return res;
+  }
   qp::QpResult r;
   switch (warm) {
     case Warm::kCold:
@@ -236,6 +251,14 @@ MpcResult SafetyMpc::solve(const MpcInput& in, Warm warm, PlanTrajectory& out) {
   res.status = r.status;
   res.iterations = r.iterations;
   res.active_constraints = r.active_count;
+  if (r.status == qp::QpStatus::kInfeasible &&
+      solver_.infeasibilityCertificate(z_bounds_.head(n_), z_rows_.head(m_))) {
+    const qp::CertificateCheck c =
+        qp::checkInfeasibilityCertificate(v, z_bounds_, z_rows_, 1e-9, z_work_);
+    res.certificate_checked = c.valid;
+    res.certificate_residual = c.residual;
+    res.certificate_violation = c.violation_bound;
+  }
   if (r.status != qp::QpStatus::kOptimal) return res;
   for (const qp::ActiveConstraint& c : solver_.activeSet()) {
     res.avoidance_rows_active += c.index >= n_ + avoid1_;

@@ -60,6 +60,14 @@ struct MpcResult {
   int iterations = 0;
   int active_constraints = 0;
   int avoidance_rows_active = 0;
+  // >= 0: this avoidance row belongs to a vertex no joint moves (on the axis of joint 1) and asks
+  // for clearance that vertex does not have: the hand is at a part of the robot that cannot move
+  // away. The QP is infeasible by construction (the row is its own certificate); it is not solved
+  // and the planner stops the arm (its fallback), as it would for any infeasible cycle.
+  int fixed_part_row = -1;
+  // After a solved kInfeasible: the solver's dual ray, checked (qp::checkInfeasibilityCertificate).
+  bool certificate_checked = false;
+  double certificate_residual = 0.0, certificate_violation = 0.0;
 };
 
 // The end-effector speed limit |J_ee q̇| ≤ v_max as linear rows: |dᵢᵀ J_ee q̇| ≤ v_max / r for the
@@ -105,6 +113,8 @@ class SafetyMpc {
   qp::ActiveSetSolver solver_;
   std::vector<qp::ActiveConstraint> shifted_;
   int shifted_count_ = 0;
+  int fixed_part_row_ = -1;                     // see MpcResult::fixed_part_row
+  Eigen::VectorXd z_bounds_, z_rows_, z_work_;  // infeasibility certificate, preallocated
 };
 
 }  // namespace hri::planning

@@ -274,6 +274,11 @@ SimReport runSimulation(const SimConfig& cfg, const std::string& scenario_name,
     ++rep.plans;
     if (!planning::endsAtRest(plan, 1e-6)) ++rep.plans_not_at_rest;
     if (st.source != planning::PlanSource::kOptimal) ++rep.infeasible_steps;
+    rep.fixed_part_stops += st.fixed_part_stop;
+    const bool solved_infeasible =
+        st.mpc_status == qp::QpStatus::kInfeasible && !st.fixed_part_stop;
+    rep.mpc_infeasible += solved_infeasible;
+    rep.mpc_infeasible_certified += solved_infeasible && st.infeasible_certified;
     if (debug) debugCycle(t, st, cycle_ms.back(), forecast.present);
     avoiding = st.avoidance_active > 0;
     rep.avoidance_cycles += avoiding;

@@ -93,6 +93,9 @@ struct SimReport {
   double peak_ee_speed_during_avoidance_mps = 0;
   std::optional<double> first_deviation_distance_m;  // hand distance when the path first deviates
   int infeasible_steps = 0;  // cycles whose plan is not a fresh optimal MPC solution
+  // Of those: the hand within the margin of a part no joint moves (the MPC is not solved), and
+  // solver verdicts `infeasible`, with how many of them carry a certificate that checks.
+  int fixed_part_stops = 0, mpc_infeasible = 0, mpc_infeasible_certified = 0;
   int avoidance_cycles = 0;
   int frames = 0, frames_detected = 0;  // camera frames with the hand in the scene / detected
   double mpc_median_ms = 0, mpc_p99_ms = 0, mpc_max_ms = 0, mpc_iterations_mean = 0;

@@ -34,6 +34,9 @@ nlohmann::json reportJson(const SimReport& r) {
   j["first_deviation_distance_m"] =
       r.first_deviation_distance_m ? finite(*r.first_deviation_distance_m) : nlohmann::json();
   j["infeasible_steps"] = r.infeasible_steps;
+  j["fixed_part_stops"] = r.fixed_part_stops;
+  j["mpc_infeasible"] = {{"verdicts", r.mpc_infeasible},
+                         {"with_certificate_that_checks", r.mpc_infeasible_certified}};
   j["avoidance_cycles"] = r.avoidance_cycles;
   j["camera_frames_with_hand"] = r.frames;
   j["camera_frames_detected"] = r.frames_detected;

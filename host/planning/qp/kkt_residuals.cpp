@@ -55,6 +55,13 @@ KktResiduals computeKktResiduals(const QpView& p, const Eigen::VectorXd& x,
 
 CertificateCheck checkInfeasibilityCertificate(const QpView& p, const Eigen::VectorXd& z_bounds,
                                                const Eigen::VectorXd& z_rows, double tolerance) {
+  Eigen::VectorXd work(p.n);
+  return checkInfeasibilityCertificate(p, z_bounds, z_rows, tolerance, work);
+}
+
+CertificateCheck checkInfeasibilityCertificate(const QpView& p, const Eigen::VectorXd& z_bounds,
+                                               const Eigen::VectorXd& z_rows, double tolerance,
+                                               Eigen::VectorXd& work) {
   const int n = p.n;
   const int m = p.m;
   Eigen::Map<const RowMatrixXd> A(p.A, m, n);
@@ -71,8 +78,9 @@ CertificateCheck checkInfeasibilityCertificate(const QpView& p, const Eigen::Vec
     c.valid = true;
     return c;
   }
-  Eigen::VectorXd r = z_bounds;
-  if (m > 0) r += A.transpose() * z_rows;
+  auto r = work.head(n);
+  r = z_bounds.head(n);
+  if (m > 0) r.noalias() += A.transpose() * z_rows.head(m);
   const double zmax =
       std::max(z_bounds.lpNorm<Eigen::Infinity>(), m > 0 ? z_rows.lpNorm<Eigen::Infinity>() : 0.0);
   const double z1 = z_bounds.lpNorm<1>() + (m > 0 ? z_rows.lpNorm<1>() : 0.0);

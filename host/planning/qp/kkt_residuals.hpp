@@ -34,5 +34,9 @@ struct CertificateCheck {
 CertificateCheck checkInfeasibilityCertificate(const QpView& p, const Eigen::VectorXd& z_bounds,
                                                const Eigen::VectorXd& z_rows,
                                                double tolerance = 1e-9);
+// The same without allocating: `work` (at least n entries) holds r.
+CertificateCheck checkInfeasibilityCertificate(const QpView& p, const Eigen::VectorXd& z_bounds,
+                                               const Eigen::VectorXd& z_rows, double tolerance,
+                                               Eigen::VectorXd& work);
 
 }  // namespace hri::qp

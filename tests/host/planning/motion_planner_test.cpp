@@ -214,6 +214,8 @@ TEST_F(MotionPlannerTest, InfeasibleMpcKeepsThePreviousPlanShifted) {
   PlanCycleStats st = planner.plan(0.8, s, task, none, fallback);
   EXPECT_EQ(st.source, PlanSource::kShiftedPrevious);
   EXPECT_EQ(st.mpc_status, qp::QpStatus::kInfeasible);
+  EXPECT_FALSE(st.fixed_part_stop);
+  EXPECT_TRUE(st.infeasible_certified) << "a solver verdict comes with a certificate that checks";
   const PlanTrajectory expected = planning::shiftedByOneStep(before);
   for (int k = 0; k < 10; ++k) EXPECT_EQ(fallback.plan.u[k], expected.plan.u[k]);
   EXPECT_TRUE(planning::endsAtRest(fallback, 1e-6));
@@ -319,6 +321,41 @@ TEST_F(MotionPlannerTest, BrakesWhenTheFirstPlanIsInfeasible) {
   for (int k = 0; k < plan.plan.steps; ++k) {
     EXPECT_TRUE((plan.plan.u[k].cwiseAbs().array() <= bounds_.qdd_max.array() + 1e-12).all());
   }
+}
+
+// A hand at a vertex no joint moves (on joint 1's axis): no plan can give it clearance, so the
+// MPC is not solved at all (MpcResult::fixed_part_row) and the arm stops on its fallback. A hand
+// as close to a vertex the joints do move is a QP for the solver.
+TEST_F(MotionPlannerTest, HandAtAPartNoJointMovesStopsWithoutASolve) {
+  robot::VertexSet v;
+  robot::VertexJacobians jac;
+  kin_.computeVerticesAndJacobians(pick_, v, jac);
+  int fixed = -1;
+  for (int i = 0; i < v.count && fixed < 0; ++i) {
+    if (jac.jacobian[i].lpNorm<Eigen::Infinity>() <= 1e-12) fixed = i;
+  }
+  ASSERT_GE(fixed, 0) << "the Panda model has vertices on joint 1's axis";
+  MotionPlanner planner(kin_, PlannerSettings{});
+  planner.setBounds(bounds_);
+  JointState s;
+  TaskReference task;
+  startAtPick(s, task);
+  HandForecast at_fixed;
+  at_fixed.present = true;
+  const Eigen::Vector3d beside =
+      v.position[fixed] + Eigen::Vector3d(v.radius[fixed] + 0.06, 0.0, 0.0);  // 6 cm < d_safe
+  for (int k = 0; k <= 10; ++k) {
+    at_fixed.center[k] = beside;
+    at_fixed.radius[k] = 0.05;
+  }
+  PlanTrajectory plan;
+  const PlanCycleStats st = planner.plan(0.0, s, task, at_fixed, plan);
+  EXPECT_TRUE(st.fixed_part_stop);
+  EXPECT_TRUE(st.infeasible_certified);
+  EXPECT_EQ(st.mpc_status, qp::QpStatus::kInfeasible);
+  EXPECT_EQ(st.qp_iterations, 0) << "nothing for the solver to find";
+  EXPECT_NE(st.source, PlanSource::kOptimal);
+  EXPECT_TRUE(planning::endsAtRest(plan, 1e-9));
 }
 
 TEST(EeSpeedPolytope, IsInsideTheBallOfVmax) {
