@@ -58,8 +58,8 @@ if(HRI_BUILD_HIL AND HRI_BUILD_HOST AND HRI_BUILD_TESTS AND CMAKE_SYSTEM_NAME ST
                    ${HRI_HIL_RUN})
   set_tests_properties(hil_vm_run PROPERTIES LABELS hil FIXTURES_SETUP hil_vm TIMEOUT 600
                                              RUN_SERIAL ON)
-  # The fifth, camera (HIL_CAMERA=1), is opt-in until it has passed in the VM (docs/hil.md).
-  foreach(s nominal host-killed drive-silent injection)
+  # camera: `hri run --camera tum:` on a recording rendered by run_vm.sh (docs/hil.md).
+  foreach(s nominal host-killed drive-silent injection camera)
     add_test(NAME hil_${s} COMMAND grep "^HIL ${s} PASS" ${HRI_HIL_OUT}/results.txt)
     set_tests_properties(hil_${s} PROPERTIES LABELS hil FIXTURES_REQUIRED hil_vm)
   endforeach()

@@ -168,7 +168,7 @@ scenario_injection() {
 }
 
 scenario_camera() {
-  [ -z "$CAMERA" ] && return  # opt-in until it has passed in the VM (docs/hil.md)
+  [ -z "$CAMERA" ] && return  # run_vm.sh with HIL_CAMERA=0: no recording in the VM
   if [ ! -f "$CAMERA/calibration.yml" ]; then
     verdict camera 0 "no recording at $CAMERA (a folder made by hri render-scene)"
     return

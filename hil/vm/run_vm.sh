@@ -64,7 +64,7 @@ cp "$here/hil_scenarios.sh" "$root/opt/hri/"
 # CPU perceives every frame ~100x slower than this machine; a 640x480 recording would also make
 # the initramfs 40-160 MB). Its ground truth is what the safety figures are measured against.
 camera_env=""
-if [ "${HIL_CAMERA:-0}" = 1 ]; then  # opt-in until it has passed in the VM (docs/hil.md)
+if [ "${HIL_CAMERA:-1}" = 1 ]; then  # HIL_CAMERA=0 leaves scenario 5 out
   cam_w=${HIL_CAMERA_WIDTH:-160}
   cam_h=${HIL_CAMERA_HEIGHT:-120}
   cam_every=${HIL_CAMERA_EVERY:-3}  # every 3rd row of the 30 Hz path: a 10 Hz camera

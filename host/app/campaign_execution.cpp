@@ -75,7 +75,8 @@ void printTable(const nlohmann::json& report) {
   std::printf(
       "unsafe: runs with a collision while moving, a joint-limit violation or a plan not at rest; "
       "ci95_hi: upper end of the two-sided 95 %% Clopper-Pearson interval; up95_1s: one-sided "
-      "95 %% upper bound; infeas%%: MPC cycles without a fresh optimal plan; fixed%%: of them, the "
+      "95 %% upper bound; infeas%%: MPC cycles without a fresh optimal plan; fixed%%: the part of "
+      "infeas%% where the "
       "hand within the margin of a robot part no joint moves (docs/qp.md)\n");
   if (report.contains("target_bound")) {
     const nlohmann::json& t = report["target_bound"];
