@@ -41,6 +41,9 @@ host  libopencv-dev
 host  libopencv-contrib-dev
 host  libopenni2-dev
 host  libmujoco-dev
+host  libegl-dev
+host  libegl-mesa0
+host  libgl1-mesa-dri
 check clang
 check libclang-rt-14-dev
 check clang-format

@@ -1,5 +1,7 @@
 #include "plant/mujoco_plant.hpp"
 
+#include "plant/plant_video.hpp"
+
 #include <mujoco/mujoco.h>
 
 #include <Eigen/Geometry>
@@ -67,6 +69,7 @@ struct MujocoPlant::Impl {
   std::vector<HumanPartShape> parts;
   std::vector<Eigen::Vector3d> part_pos, part_vel;
   std::vector<double> jac;  // 3 x nv
+  std::string scene_xml;    // what was loaded (saveScene)
   // Open contact events, one slot per (robot body, human part).
   std::vector<ContactEvent> open;
   std::vector<char> is_open, touched;
@@ -128,6 +131,7 @@ bool MujocoPlant::init(const PlantConfig& config, const HumanGeometry* human, st
     error = path + ": " + err;
     return false;
   }
+  m_->scene_xml = xml;
   mjModel* m = m_->m;
   m->opt.timestep = cfg_.physics_dt_s;
   m_->d = mj_makeData(m);
@@ -242,7 +246,19 @@ void MujocoPlant::write(const PlanTrajectory& plan, double t) {
 
 void MujocoPlant::update(double dt) {
   const auto steps = static_cast<long>(std::llround(dt * 1e6 / double(dt_us_)));
-  for (long i = 0; i < steps; ++i) physicsStep();
+  for (long i = 0; i < steps; ++i) {
+    physicsStep();
+    if (video_ != nullptr && !video_->capture(m_->m, m_->d, time(), video_error_)) video_ = nullptr;
+  }
+}
+
+bool MujocoPlant::saveScene(const std::string& path, std::string& error) const {
+  std::ofstream out(path);
+  if (!m_ || !(out << m_->scene_xml) || !out.flush()) {
+    error = "cannot write the scene '" + path + "'";
+    return false;
+  }
+  return true;
 }
 
 void MujocoPlant::physicsStep() {

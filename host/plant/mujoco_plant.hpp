@@ -18,6 +18,8 @@
 
 namespace hri::plant {
 
+class PlantVideo;
+
 struct PlantConfig {
   std::string model_path;             // empty: the shipped model (config::kPandaMjcfFile)
   double physics_dt_s = 0.001;        // MuJoCo timestep, <= 1 ms
@@ -61,6 +63,12 @@ class MujocoPlant : public arm::ArmPort {
   // The executor's last velocity command and the torques of the last physics step.
   const JointVector& velocityCommand() const { return qd_command_; }
   const JointVector& torques() const { return tau_; }
+  // Pictures of the run (owned by the caller; null: none), rendered after physics steps when a
+  // frame is due. The first failure stops the pictures and is kept in videoError().
+  void attachVideo(PlantVideo* video) { video_ = video; }
+  const std::string& videoError() const { return video_error_; }
+  // The scene as loaded (robot, person, floor) as an MJCF file `mujoco-simulate` opens.
+  bool saveScene(const std::string& path, std::string& error) const;
 
  private:
   struct Impl;
@@ -81,6 +89,8 @@ class MujocoPlant : public arm::ArmPort {
   JointReference reference_{};
   bool reference_valid_ = false;
   PlantFigures fig_{};
+  PlantVideo* video_ = nullptr;
+  std::string video_error_;
 };
 
 }  // namespace hri::plant

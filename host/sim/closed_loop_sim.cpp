@@ -16,6 +16,7 @@
 #include "pipeline/safety_metrics.hpp"
 #include "planning/qp/qp_file.hpp"
 #include "plant/mujoco_plant.hpp"
+#include "plant/plant_video.hpp"
 #include "robot/panda.hpp"
 
 namespace hri::sim {
@@ -142,6 +143,7 @@ struct ArmSide {
   std::unique_ptr<plant::HumanGeometry> human;
   std::unique_ptr<arm::ArmPort> port;
   plant::MujocoPlant* physics = nullptr;
+  std::unique_ptr<plant::PlantVideo> video;
 };
 bool openArm(const SimConfig& cfg, const hands::HandScenario* truth,
              const robot::RobotKinematics& kin, ArmSide& arm, std::string& error) {
@@ -168,6 +170,12 @@ bool openArm(const SimConfig& cfg, const hands::HandScenario* truth,
   pc.physics_dt_s = cfg.plant_physics_dt_s;
   pc.executor_rate_hz = cfg.executor_rate_hz;
   if (!p->init(pc, arm.human.get(), error)) return false;
+  if (!cfg.scene_path.empty() && !p->saveScene(cfg.scene_path, error)) return false;
+  if (!cfg.video_path.empty()) {
+    arm.video = std::make_unique<plant::PlantVideo>();
+    if (!arm.video->open(cfg.video_path, plant::VideoConfig{}, error)) return false;
+    p->attachVideo(arm.video.get());
+  }
   arm.physics = p.get();
   arm.port = std::move(p);
   return true;
@@ -347,6 +355,11 @@ SimReport runSimulation(const SimConfig& cfg, const std::string& scenario_name,
     rep.plant_figures = arm.physics->figures();
     rep.iso_ts_15066_violations = rep.plant_figures->iso_ts_15066_violations;
   }
+  if (arm.video) {
+    arm.video->close();
+    rep.video_frames = arm.video->frames();
+    rep.video_error = arm.physics->videoError();
+  }
   rep.frames = camera->framesWithHand();
   rep.frames_detected = camera->framesDetected();
   rep.tasks_completed = task.movesCompleted();
@@ -364,6 +377,8 @@ NominalRun runNominal(const SimConfig& config) {
   c.collect_log = true;
   c.dump_qp_dir.clear();
   c.camera.clear();  // the nominal run has no hand
+  c.video_path.clear();
+  c.scene_path.clear();
   const SimReport r = runSimulation(c, "none");
   NominalRun n;
   for (const LogRow& row : r.log) {

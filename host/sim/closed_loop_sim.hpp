@@ -50,6 +50,9 @@ struct SimConfig : pipeline::PipelineConfig {
   double executor_rate_hz = 250;
   // The host is killed at this run time (< 0: never): no plan is sent from then on.
   double host_stops_at_s = -1;
+  // Physics plant only: pictures of the run (a folder of PNGs, or FILE.avi) and the scene as an
+  // MJCF file for mujoco-simulate (docs/physics.md).
+  std::string video_path, scene_path;
 };
 inline bool isPlantName(const std::string& s) {
   return s == "ideal" || s == "mujoco";
@@ -110,7 +113,9 @@ struct SimReport {
   // Last time after that end at which some joint still moved >= 0.01 rad/s (0: at rest from it).
   double settle_after_last_plan_end_s = 0;
   std::vector<LogRow> log;
-  std::string error;  // non-empty: the run could not start (bad scenario, predictor, ...)
+  std::string error;        // non-empty: the run could not start (bad scenario, predictor, ...)
+  int video_frames = 0;     // SimConfig::video_path: pictures written
+  std::string video_error;  // why the pictures stopped early ("" if they did not)
 };
 
 // Runs the closed loop. `nominal_ee` (EE positions per substep of the same behaviour without a
