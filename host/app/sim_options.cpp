@@ -18,8 +18,9 @@ void addSimOptions(CLI::App& cli, SimOptions& o) {
       ->check(hri::cli::inRange(0.0, 2.0));
   cli.add_option("--dmax", o.dmax, "custom behaviour: interaction distance, m")
       ->check(hri::cli::inRange(0.0, 1.0));
-  cli.add_option("--scenario", o.scenario,
-                 "none|reach-across|pass-by|hover|intrusion|replay|replay:FILE")
+  cli.add_option(
+         "--scenario", o.scenario,
+         "none|reach-across|pass-by|hover|intrusion|replay|replay:FILE|replay-vr:FILE[#TRIAL]")
       ->capture_default_str();
   cli.add_option("--seed", o.seed, "0: the nominal script; otherwise randomised")
       ->capture_default_str();

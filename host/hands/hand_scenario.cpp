@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "config/data_dir.hpp"
+#include "hands/vr_replay.hpp"
 
 namespace hri::hands {
 
@@ -228,6 +229,27 @@ std::unique_ptr<HandScenario> makeScenario(const std::string& name, const Worksp
     moveTo(w, w.front().p, 0.5, 0.0);
     return std::make_unique<ScriptedHand>("intrusion", w);
   }
+  if (name.rfind("replay-vr:", 0) == 0) {  // replay-vr:FILE or replay-vr:FILE#TRIAL
+    std::string path = name.substr(10);
+    int trial = 0;
+    const std::size_t hash = path.rfind('#');
+    if (hash != std::string::npos) {
+      char* end = nullptr;
+      const long n = std::strtol(path.c_str() + hash + 1, &end, 10);
+      if (end == path.c_str() + hash + 1 || *end != '\0' || n < 1 || n > 1000000) {
+        error = "scenario '" + name + "': the trial after '#' must be a positive integer";
+        return nullptr;
+      }
+      trial = static_cast<int>(n);
+      path.resize(hash);
+    }
+    std::vector<double> t;
+    std::vector<Eigen::Vector3d> p;
+    int chosen = 0;
+    if (!loadVrReplay(path, trial, o.seed, ws, t, p, chosen, error)) return nullptr;
+    return std::make_unique<ReplayHand>("replay-vr:" + path + "#" + std::to_string(chosen),
+                                        std::move(t), std::move(p));
+  }
   std::string path;
   if (name == "replay") {
     path = config::dataPath(config::kDefaultReplayFile);
@@ -236,7 +258,7 @@ std::unique_ptr<HandScenario> makeScenario(const std::string& name, const Worksp
   } else {
     error = "unknown scenario '" + name +
             "' (known: none, reach-across, pass-by, hover, intrusion, "
-            "replay, replay:<file>)";
+            "replay, replay:<file>, replay-vr:<file>[#trial])";
     return nullptr;
   }
   std::vector<double> t;

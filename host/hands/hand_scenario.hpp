@@ -75,8 +75,9 @@ struct ScenarioOptions {
 };
 
 // "none", "reach-across", "pass-by", "hover", "intrusion", "replay" (the shipped human-assembly
-// trial), "replay:<file>" (human-assembly text file or t,x,y,z CSV). nullptr + error if unknown or
-// unreadable.
+// trial), "replay:<file>" (human-assembly text file or t,x,y,z CSV), "replay-vr:<file>[#trial]"
+// (a VR pick-and-place file, hands/vr_replay.hpp; without #trial the seed picks one). nullptr +
+// error if unknown or unreadable.
 std::unique_ptr<HandScenario> makeScenario(const std::string& name, const Workspace& ws,
                                            const ScenarioOptions& options, std::string& error);
 
