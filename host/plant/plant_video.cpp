@@ -34,7 +34,10 @@ struct PlantVideo::Impl {
       eglMakeCurrent(display, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
       eglDestroyContext(display, context);
     }
-    if (display != EGL_NO_DISPLAY) eglTerminate(display);
+    // The display is not terminated: Mesa would unload its driver, and what the driver keeps
+    // for the process would show up as leaks without a module name. eglInitialize on the same
+    // display again (the next video) reuses it.
+    eglReleaseThread();
   }
 
   bool makeContext(std::string& error) {
