@@ -29,9 +29,11 @@ TEST(PeriodicLoop, RunsOnAbsoluteDeadlines) {
   });
   EXPECT_EQ(calls, 50);
   EXPECT_EQ(s.samples(), 50u);
-  // 49 periods of 2 ms: deadlines are absolute, so the loop never runs early; the upper bound is
-  // generous because the shared CI machine can stall a process for 100 ms.
-  EXPECT_GE(last - first, 49u * 2000u - 1000u);
+  // 49 periods of 2 ms: deadlines are absolute, so the loop never runs early. The first call
+  // may itself be late (a loaded machine: 1.04 ms once), which shortens last - first by as much;
+  // the largest lateness the loop measured bounds that. The upper bound is generous because the
+  // shared CI machine can stall a process for 100 ms.
+  EXPECT_GE(last - first + static_cast<std::uint64_t>(s.maxUs()) + 1u, 49u * 2000u);
   EXPECT_LT(last - first, 49u * 2000u + 2000000u);
 }
 
