@@ -55,6 +55,7 @@ add_subdirectory(common)
 add_subdirectory(firmware)
 # hil/ (CAN buses, simulated drives, loopback harness) needs an OS: not on bare-metal targets.
 if(NOT CMAKE_SYSTEM_NAME STREQUAL "Generic")
+  add_subdirectory(host/cli)  # the hosted programs' flag helpers, hil/'s included
   add_subdirectory(hil)
 endif()
 if(HRI_BUILD_HOST)

@@ -31,16 +31,15 @@ if(TARGET hri_executor_linux)
   target_link_libraries(hri_executor_loopback_app PUBLIC hri_executor_linux hri_loopback_harness
                         PRIVATE hri_warnings)
   add_executable(hri-executor-loopback loopback/main.cpp)
-  target_link_libraries(hri-executor-loopback PRIVATE hri_executor_loopback_app hri_warnings)
+  target_link_libraries(hri-executor-loopback PRIVATE hri_executor_loopback_app hri_cli hri_warnings)
 endif()
 
 # hri-armsim: the simulated drives on a SocketCAN interface.
 if(CMAKE_SYSTEM_NAME STREQUAL "Linux")
-  find_package(CLI11 REQUIRED)
   add_library(hri_armsim_app STATIC armsim/armsim_app.cpp)
-  target_link_libraries(hri_armsim_app PUBLIC hri_armsim PRIVATE CLI11::CLI11 hri_warnings)
+  target_link_libraries(hri_armsim_app PUBLIC hri_armsim PRIVATE hri_cli hri_warnings)
   add_executable(hri-armsim armsim/main.cpp)
-  target_link_libraries(hri-armsim PRIVATE hri_armsim_app hri_warnings)
+  target_link_libraries(hri-armsim PRIVATE hri_armsim_app hri_cli hri_warnings)
 endif()
 
 # vcan hardware-in-the-loop (docs/hil.md): the real programs on a real SocketCAN bus inside a qemu

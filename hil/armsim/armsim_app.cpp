@@ -13,8 +13,8 @@
 #include <hri/transport/socketcan_bus.hpp>
 
 #include "hil/armsim/simulated_arm.hpp"
-#include "hri/cli/parse_flags.hpp"
-#include "hri/cli/range_validator.hpp"
+#include "cli/parse_flags.hpp"
+#include "cli/range_validator.hpp"
 
 namespace hri::armsim {
 namespace {

@@ -27,7 +27,7 @@ add_executable(hri
   study_command.cpp)
 target_link_libraries(hri PRIVATE hri_host_includes hri_qp hri_sim hri_robot hri_protocol
                                   hri_perception hri_prediction hri_link hri_loopback_run hri_study
-                                  hri_campaign hri_plot CLI11::CLI11
+                                  hri_campaign hri_plot hri_cli
                                   nlohmann_json::nlohmann_json Threads::Threads hri_warnings)
 # predict-eval and sim default to the shipped weights in <exe dir>/../share/hri-motion.
 target_link_libraries(hri PRIVATE hri_data_dir)

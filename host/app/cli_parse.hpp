@@ -2,9 +2,9 @@
 // CLI11 glue shared by the subcommands: parse (every parse error is exit code 2), the NaN-proof
 // range validators and the output path checks (common/include/hri/cli/).
 #include "app/command.hpp"
-#include "hri/cli/output_paths.hpp"
-#include "hri/cli/parse_flags.hpp"
-#include "hri/cli/range_validator.hpp"
+#include "cli/output_paths.hpp"
+#include "cli/parse_flags.hpp"
+#include "cli/range_validator.hpp"
 
 namespace hri::app {
 

@@ -10,7 +10,7 @@
 #include "app/cli_parse.hpp"
 #include "app/sim_options.hpp"
 #include "app/text_table.hpp"
-#include "hri/cli/output_paths.hpp"
+#include "cli/output_paths.hpp"
 #include "planning/behaviour.hpp"
 #include "plot/figure_writer.hpp"
 #include "sim/sim_output.hpp"

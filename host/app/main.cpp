@@ -5,7 +5,7 @@
 
 #include "app/behaviours_option.hpp"
 #include "app/command.hpp"
-#include "hri/cli/guarded_main.hpp"
+#include "cli/guarded_main.hpp"
 
 namespace hri::app {
 // One line per subcommand, defined in <name>_command.cpp.

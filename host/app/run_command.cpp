@@ -8,7 +8,7 @@
 #include "app/cli_parse.hpp"
 #include "app/loopback_run.hpp"
 #include "app/sim_options.hpp"
-#include "hri/cli/output_paths.hpp"
+#include "cli/output_paths.hpp"
 #include "link/host_run.hpp"
 
 namespace hri::app {

@@ -5,7 +5,7 @@
 
 #include "app/cli_parse.hpp"
 #include "app/sim_options.hpp"
-#include "hri/cli/output_paths.hpp"
+#include "cli/output_paths.hpp"
 #include "plot/figure_writer.hpp"
 #include "sim/sim_output.hpp"
 

@@ -4,7 +4,7 @@
 
 #include <CLI/CLI.hpp>
 
-#include "hri/cli/range_validator.hpp"
+#include "cli/range_validator.hpp"
 
 #include "sim/closed_loop_sim.hpp"
 

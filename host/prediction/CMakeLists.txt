@@ -23,7 +23,7 @@ target_link_libraries(hri_prediction_training PUBLIC hri_prediction PRIVATE hri_
 
 find_package(CLI11 REQUIRED)
 add_executable(hri-train-predictor training/train_predictor_main.cpp)
-target_link_libraries(hri-train-predictor PRIVATE hri_prediction_training hri_common hri_data_dir CLI11::CLI11
+target_link_libraries(hri-train-predictor PRIVATE hri_prediction_training hri_common hri_data_dir hri_cli
                                           hri_warnings)
 
 # GCC 12 with -march=native (AVX-512) reports false '(maybe-)uninitialized' inside
@@ -37,6 +37,6 @@ endif()
 
 # Diagnostic: how much of the recorded motion is predictable at all (docs/prediction.md).
 add_executable(hri-predictability-bound analysis/predictability_bound_main.cpp)
-target_link_libraries(hri-predictability-bound PRIVATE hri_prediction hri_common hri_data_dir CLI11::CLI11
+target_link_libraries(hri-predictability-bound PRIVATE hri_prediction hri_common hri_data_dir hri_cli
                                                hri_warnings)
 

@@ -16,9 +16,9 @@
 #include <string>
 #include <vector>
 
-#include "hri/cli/guarded_main.hpp"
-#include "hri/cli/parse_flags.hpp"
-#include "hri/cli/range_validator.hpp"
+#include "cli/guarded_main.hpp"
+#include "cli/parse_flags.hpp"
+#include "cli/range_validator.hpp"
 #include "config/data_dir.hpp"
 #include "prediction/observation_history.hpp"
 #include "prediction/trajectory.hpp"

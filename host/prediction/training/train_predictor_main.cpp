@@ -11,10 +11,10 @@
 #include <sstream>
 
 #include "config/data_dir.hpp"
-#include "hri/cli/guarded_main.hpp"
-#include "hri/cli/output_paths.hpp"
-#include "hri/cli/parse_flags.hpp"
-#include "hri/cli/range_validator.hpp"
+#include "cli/guarded_main.hpp"
+#include "cli/output_paths.hpp"
+#include "cli/parse_flags.hpp"
+#include "cli/range_validator.hpp"
 #include "prediction/baseline_predictors.hpp"
 #include "prediction/lstm_predictor.hpp"
 #include "prediction/lstm_weights_file.hpp"
