@@ -13,8 +13,8 @@
 #include "app/campaign_figures.hpp"
 #include "app/cli_parse.hpp"
 #include "app/sim_options.hpp"
-#include "campaign/campaign_report.hpp"
-#include "campaign/shard_files.hpp"
+#include "sim/campaign/campaign_report.hpp"
+#include "sim/campaign/shard_files.hpp"
 #include "config/data_dir.hpp"
 
 namespace hri::app {
@@ -193,7 +193,7 @@ void addCampaignRunOptions(CLI::App& cli, CampaignRunOptions& o) {
                  "to --out; merge the folders with `merge`");
   cli.add_option("--out", o.out, "folder for this shard's results (with --shard or --slurm)");
   cli.add_option("--slurm", o.slurm,
-                 "submit as N Slurm array tasks (sbatch --wait, host/campaign/hri-array.sbatch), "
+                 "submit as N Slurm array tasks (sbatch --wait, host/sim/campaign/hri-array.sbatch), "
                  "then merge; needs --out on a file system the nodes share")
       ->check(CLI::Range(1, 100000));
   cli.add_option("--report", o.report, "write the JSON report here");

@@ -7,7 +7,7 @@
 
 #include <CLI/CLI.hpp>
 
-#include "campaign/campaign_runs.hpp"
+#include "sim/campaign/campaign_runs.hpp"
 
 namespace hri::app {
 

@@ -11,7 +11,7 @@ set(HRI_DATA_FILES
   ${CMAKE_CURRENT_SOURCE_DIR}/behaviours.toml behaviours.toml
   ${PROJECT_SOURCE_DIR}/host/study/study_analysis.py study/study_analysis.py
   ${PROJECT_SOURCE_DIR}/host/plot/hri_plot.py plot/hri_plot.py
-  ${PROJECT_SOURCE_DIR}/host/campaign/hri-array.sbatch campaign/hri-array.sbatch)
+  ${PROJECT_SOURCE_DIR}/host/sim/campaign/hri-array.sbatch campaign/hri-array.sbatch)
 set(_ha ${PROJECT_SOURCE_DIR}/tests/data/human-assembly)
 file(GLOB_RECURSE _ha_files RELATIVE ${_ha} CONFIGURE_DEPENDS ${_ha}/*)
 foreach(f IN LISTS _ha_files)

@@ -1,6 +1,6 @@
 // Clopper-Pearson intervals against published values (R binom.test, scipy.stats), the closed
 // forms for 0 failures, and the runs needed for a bound.
-#include "campaign/binomial_interval.hpp"
+#include "sim/campaign/binomial_interval.hpp"
 
 #include <gtest/gtest.h>
 

@@ -8,7 +8,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
-#include "campaign/campaign_report.hpp"
+#include "sim/campaign/campaign_report.hpp"
 #include "support/cli_run.hpp"
 
 namespace {

@@ -5,8 +5,8 @@
 #include <filesystem>
 #include <fstream>
 
-#include "campaign/campaign_report.hpp"
-#include "campaign/shard_files.hpp"
+#include "sim/campaign/campaign_report.hpp"
+#include "sim/campaign/shard_files.hpp"
 
 namespace hri::campaign {
 namespace {

@@ -1,4 +1,4 @@
-#include "campaign/binomial_interval.hpp"
+#include "sim/campaign/binomial_interval.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -1,9 +1,9 @@
-#include "campaign/campaign_report.hpp"
+#include "sim/campaign/campaign_report.hpp"
 
 #include <algorithm>
 #include <cmath>
 
-#include "campaign/binomial_interval.hpp"
+#include "sim/campaign/binomial_interval.hpp"
 
 namespace hri::campaign {
 

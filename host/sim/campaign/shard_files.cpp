@@ -1,4 +1,4 @@
-#include "campaign/shard_files.hpp"
+#include "sim/campaign/shard_files.hpp"
 
 #include <filesystem>
 #include <fstream>

@@ -1,4 +1,4 @@
-#include "campaign/campaign_runs.hpp"
+#include "sim/campaign/campaign_runs.hpp"
 
 #include <atomic>
 #include <charconv>

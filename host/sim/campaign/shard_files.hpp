@@ -7,7 +7,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "campaign/campaign_runs.hpp"
+#include "sim/campaign/campaign_runs.hpp"
 
 namespace hri::campaign {
 
