@@ -126,6 +126,10 @@ bool loadVrReplay(const std::string& path, int trial, unsigned seed, const Works
   const Eigen::Vector3d lift(std::max(0.0, kVrMinFrontM - low.x()), 0.0,
                              std::max(0.0, kVrMinHeightM - low.z()));
   for (Eigen::Vector3d& q : p) q += lift;
+  // The person was there before the trial's first sample: the hand holds it from kVrLeadInS
+  // before, so the camera (and its warm-up) sees it before the first plan, as a real one would.
+  t.insert(t.begin(), -kVrLeadInS);
+  p.insert(p.begin(), p.front());
   return true;
 }
 

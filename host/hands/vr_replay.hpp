@@ -9,6 +9,7 @@
 // then moved up so that no sample is below kVrMinHeightM over the table top (the robot's base
 // plane), and away from the robot so that none is nearer than kVrMinFrontM in front of the base
 // (a walking person's hand would otherwise pass through the table and the robot's base column).
+// The first sample is also held for kVrLeadInS before t = 0 (a hand does not appear from nowhere).
 
 #include <Eigen/Core>
 #include <string>
@@ -19,6 +20,7 @@
 namespace hri::hands {
 
 inline constexpr double kVrMinHeightM = 0.05;
+inline constexpr double kVrLeadInS = 2.0;     // the first sample held this long before t = 0
 inline constexpr double kVrMinFrontM = 0.30;  // clear of the base column and shoulder
 
 // Unity world -> robot base frame, before the placement.

@@ -44,13 +44,18 @@ TEST(VrReplay, TheTrialIsPlacedAroundTheWorkspaceAnchorWithItsMotionKept) {
   std::string error;
   ASSERT_TRUE(loadVrReplay(f, 1, 0, workspace(), t, p, chosen, error)) << error;
   EXPECT_EQ(chosen, 1);
-  ASSERT_EQ(p.size(), 3u);
+  ASSERT_EQ(p.size(), 4u);
+  EXPECT_DOUBLE_EQ(t[0], -kVrLeadInS) << "held before the trial starts";
+  EXPECT_EQ(p[0], p[1]);
+  t.erase(t.begin());
+  p.erase(p.begin());
   Eigen::Vector3d mean = (p[0] + p[1] + p[2]) / 3.0;
   EXPECT_TRUE(mean.isApprox(Eigen::Vector3d(0.75, 0.0, 0.35), 1e-12));
   // A trial reaching below the table and into the base column is moved up and away, as a whole.
   const std::string low =
       writeFile("hri_vr_low.csv", "trial,t,x,y,z\n1,0,0,1.0,0\n1,1,0,0.0,1.5\n1,2,0,2.0,-1.5\n");
   ASSERT_TRUE(loadVrReplay(low, 1, 0, workspace(), t, p, chosen, error)) << error;
+  p.erase(p.begin());
   double min_x = 1e9, min_z = 1e9;
   for (const Eigen::Vector3d& q : p) {
     min_x = std::min(min_x, q.x());
@@ -60,13 +65,13 @@ TEST(VrReplay, TheTrialIsPlacedAroundTheWorkspaceAnchorWithItsMotionKept) {
   EXPECT_NEAR(min_z, kVrMinHeightM, 1e-12);
   EXPECT_TRUE((p[2] - p[0]).isApprox(Eigen::Vector3d(1.5, 0.0, 1.0), 1e-12)) << "motion kept";
   ASSERT_TRUE(loadVrReplay(f, 1, 0, workspace(), t, p, chosen, error)) << error;
-  EXPECT_TRUE((p[1] - p[0]).isApprox(Eigen::Vector3d(0, 0.2, 0), 1e-12));
-  EXPECT_TRUE((p[2] - p[1]).isApprox(Eigen::Vector3d(-0.4, 0, 0.2), 1e-12));
+  EXPECT_TRUE((p[2] - p[1]).isApprox(Eigen::Vector3d(0, 0.2, 0), 1e-12));
+  EXPECT_TRUE((p[3] - p[2]).isApprox(Eigen::Vector3d(-0.4, 0, 0.2), 1e-12));
   EXPECT_DOUBLE_EQ(t.back(), 1.0);
   // Without '#N' the seed picks: seed 0 the first trial, seed 1 the second of two.
   ASSERT_TRUE(loadVrReplay(f, 0, 1, workspace(), t, p, chosen, error)) << error;
   EXPECT_EQ(chosen, 2);
-  EXPECT_EQ(p.size(), 2u);
+  EXPECT_EQ(p.size(), 3u);
 }
 
 TEST(VrReplay, BrokenFilesSayWhatAndWhere) {
