@@ -27,6 +27,10 @@ std::string ExpertSelectionPredictor::check(const ExpertSelectionConfig& c, int 
   if (!(c.softmax_beta >= 0.0 && c.softmax_beta <= 1000.0)) return "beta must be in [0, 1000]";
   if (c.min_updates < 0) return "min updates must be >= 0";
   if (!(c.max_target_gap_s > 0.0)) return "max target gap must be > 0";
+  if (!(c.hold_margin >= 0.0 && c.hold_margin < 1.0)) return "hold margin must be in [0, 1)";
+  if (!(c.prior_margin >= 0.0 && c.prior_margin < 1.0)) return "prior margin must be in [0, 1)";
+  if (!(c.min_dwell_s >= 0.0 && c.min_dwell_s <= 1000.0)) return "dwell must be in [0, 1000] s";
+  if (c.prior < 0 || c.prior >= experts) return "prior must be one of the experts";
   return {};
 }
 
@@ -36,6 +40,7 @@ ExpertSelectionPredictor::ExpertSelectionPredictor(
     : name_(std::move(name)), experts_(std::move(experts)), config_(config) {
   count_ = std::min(static_cast<int>(experts_.size()), kMaxExperts);
   config_.score_steps = std::clamp(config_.score_steps, 1, kMaxScoreSteps);
+  config_.prior = std::clamp(config_.prior, 0, std::max(count_ - 1, 0));
   reset();
 }
 
@@ -49,12 +54,33 @@ void ExpertSelectionPredictor::reset() {
   updates_.fill(0);
   have_t_ = have_prev_ = false;
   chosen_ = -1;
+  held_ = config_.prior;
+  held_since_t_ = 0.0;
   radius_steps_ = 0;
 }
 
 double ExpertSelectionPredictor::score(int e) const {
   const auto i = static_cast<size_t>(e);
   return weight_[i] > 0.0 ? sum_[i] / weight_[i] : 0.0;
+}
+
+double ExpertSelectionPredictor::comparedScore(int e) const {
+  double s = score(e);
+  if (e == held_) s *= 1.0 - config_.hold_margin;
+  if (e == config_.prior) s *= 1.0 - config_.prior_margin;
+  return s;
+}
+
+void ExpertSelectionPredictor::updateHeld(double t) {
+  int best = -1;
+  for (int e = 0; e < count_; ++e) {
+    if (scored(e) && (best < 0 || comparedScore(e) < comparedScore(best))) best = e;
+  }
+  if (best < 0 || best == held_) return;  // nothing scored yet: the prior stays
+  // An unscored held expert (it could not forecast yet) has nothing to hold on to.
+  if (scored(held_) && t - held_since_t_ < config_.min_dwell_s) return;
+  held_ = best;
+  held_since_t_ = t;
 }
 
 void ExpertSelectionPredictor::update(int e, double t, double err) {
@@ -112,7 +138,10 @@ void ExpertSelectionPredictor::observe(double t, const Eigen::Vector3d& p, bool 
   have_t_ = true;
   t_last_ = t;
   if (!valid || !p.allFinite()) return;  // a lost detection: nothing to score, nothing to issue
-  if (have_prev_) scoreTargets(t, p);
+  if (have_prev_) {
+    scoreTargets(t, p);
+    updateHeld(t);
+  }
   prev_t_ = t;
   prev_p_ = p;
   have_prev_ = true;
@@ -127,12 +156,16 @@ bool ExpertSelectionPredictor::predict(double dt, int steps, Eigen::Vector3d* ou
   radius_steps_ = 0;
   if (out == nullptr || !(dt > 0.0) || steps <= 0) return false;
   steps = std::min(steps, kMaxPredictionSteps);
-  // Experts by score (scored ones first, best first), then the rest in order of preference.
+  // Experts by compared score (scored ones first, best first), then the rest in order of
+  // preference (the prior first).
   std::array<int, kMaxExperts> order{};
   for (int e = 0; e < count_; ++e) order[static_cast<size_t>(e)] = e;
+  if (config_.prior > 0) {
+    std::rotate(order.begin(), order.begin() + config_.prior, order.begin() + config_.prior + 1);
+  }
   const auto before = [&](int a, int b) {
     if (scored(a) != scored(b)) return scored(a);
-    return scored(a) && score(a) < score(b);
+    return scored(a) && comparedScore(a) < comparedScore(b);
   };
   // Insertion sort: stable, and unlike std::stable_sort it never asks for a buffer.
   for (int i = 1; i < count_; ++i) {
@@ -144,6 +177,11 @@ bool ExpertSelectionPredictor::predict(double dt, int steps, Eigen::Vector3d* ou
     order[static_cast<size_t>(j)] = e;
   }
   if (config_.softmax_beta <= 0.0) {
+    // The held expert; if it cannot forecast now, the next by compared score.
+    if (experts_[static_cast<size_t>(held_)]->predict(dt, steps, out)) {
+      chosen_ = held_;
+      return true;
+    }
     for (int i = 0; i < count_; ++i) {
       const int e = order[static_cast<size_t>(i)];
       if (experts_[static_cast<size_t>(e)]->predict(dt, steps, out)) {
@@ -163,8 +201,8 @@ bool ExpertSelectionPredictor::predict(double dt, int steps, Eigen::Vector3d* ou
     if (!experts_[ei]->predict(dt, steps, mix_f_[ei].data())) continue;
     if (first < 0) first = e;
     if (!scored(e)) continue;
-    if (n == 0) best = std::max(score(e), 1e-9);  // order: the first scored is the best
-    mix_w_[ei] = std::exp(-config_.softmax_beta * (score(e) / best - 1.0));
+    if (n == 0) best = std::max(comparedScore(e), 1e-9);  // order: the first scored is the best
+    mix_w_[ei] = std::exp(-config_.softmax_beta * (comparedScore(e) / best - 1.0));
     total += mix_w_[ei];
     ++n;
   }

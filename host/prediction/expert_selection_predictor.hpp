@@ -25,6 +25,18 @@ struct ExpertSelectionConfig {
   double softmax_beta = 0.0;       // 0: the best expert; > 0: weights exp(-beta·(e/e_min - 1))
   int min_updates = 10;            // scored steps before an expert's score counts
   double max_target_gap_s = 0.25;  // targets between samples further apart are not scored
+  // Hysteresis (why: where the experts' recent errors differ by less than their noise, a
+  // selection that follows the lowest score switches on noise, and every switch away from the
+  // expert that is best on average costs). The held expert's score counts as
+  // (1 - hold_margin) · score when experts are compared, so another must be better by that
+  // relative margin to take over; the prior expert is held from the start and its score counts
+  // as (1 - prior_margin) · score at all times, so the selection falls back to it whenever no
+  // other is clearly better. After a switch the new expert is held for min_dwell_s (s of
+  // observation time; best-expert mode only). All 0: the plain lowest score.
+  double hold_margin = 0.0;
+  double prior_margin = 0.0;
+  double min_dwell_s = 0.0;
+  int prior = 0;  // index of the prior expert
 };
 
 class ExpertSelectionPredictor final : public HandPredictor {
@@ -54,6 +66,10 @@ class ExpertSelectionPredictor final : public HandPredictor {
   HandPredictor& expert(int e) { return *experts_[static_cast<size_t>(e)]; }
   // Expert used by the latest predict() (-1: a mix of several, or none).
   int chosen() const { return chosen_; }
+  // Expert the hysteresis holds now (updated as observations are scored, not by predict()).
+  int held() const { return held_; }
+  // The score experts are compared by: score(e) discounted by the hold and prior margins.
+  double comparedScore(int e) const;
   // Weighted mean error of expert e (m), and whether it counts yet.
   double score(int e) const;
   bool scored(int e) const { return updates_[static_cast<size_t>(e)] >= config_.min_updates; }
@@ -69,6 +85,7 @@ class ExpertSelectionPredictor final : public HandPredictor {
   void scoreTargets(double t, const Eigen::Vector3d& p);
   void issue(double t);
   void update(int e, double t, double err);
+  void updateHeld(double t);
 
   std::string name_;
   std::vector<std::unique_ptr<HandPredictor>> experts_;  // sized once in the constructor
@@ -82,6 +99,8 @@ class ExpertSelectionPredictor final : public HandPredictor {
   double t_last_ = 0.0, prev_t_ = 0.0, next_issue_t_ = 0.0;
   Eigen::Vector3d prev_p_ = Eigen::Vector3d::Zero();
   int chosen_ = -1;
+  int held_ = 0;
+  double held_since_t_ = 0.0;
   // Mix mode: every expert's latest forecast, the mix's radii and first steps.
   std::array<std::array<Eigen::Vector3d, kMaxPredictionSteps>, kMaxExperts> mix_f_{};
   std::array<double, kMaxExperts> mix_w_{};

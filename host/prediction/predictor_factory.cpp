@@ -46,15 +46,16 @@ KalmanNoise kalmanNoise(const PredictorOptions& o) {
   }
   return n;
 }
-// "select[:E1/E2/...][:tau=S][:beta=B]" (ExpertSelectionPredictor; default experts
-// kDefaultSelectionExperts, default parameters ExpertSelectionConfig's).
+// "select[:E1/E2/...][:tau=S][:beta=B][:hold=M][:prior=E][:prior_margin=M][:dwell=S]"
+// (ExpertSelectionPredictor; default experts kDefaultSelectionExperts, default parameters
+// ExpertSelectionConfig's; the prior is named by its entry in the expert list).
 std::unique_ptr<HandPredictor> makeSelection(const std::string& name, const lstm::ModelFile* model,
                                              std::string* error, const PredictorOptions& options) {
   const auto fail = [&](const std::string& what) -> std::unique_ptr<HandPredictor> {
     if (error) {
       *error = "predictor '" + name + "': " + what +
-               " (expected select[:EXPERT/EXPERT...][:tau=S][:beta=B], e.g. "
-               "select:zero/kcv/imm/lstm:tau=2)";
+               " (expected select[:EXPERT/EXPERT...][:tau=S][:beta=B][:hold=M][:prior=EXPERT]"
+               "[:prior_margin=M][:dwell=S], e.g. select:zero/kcv/imm/lstm:tau=2:hold=0.2)";
     }
     return nullptr;
   };
@@ -62,6 +63,7 @@ std::unique_ptr<HandPredictor> makeSelection(const std::string& name, const lstm
   ExpertSelectionConfig config;
   size_t pos = name.find(':');
   bool have_experts = false;
+  std::string prior;
   while (pos != std::string::npos) {
     const size_t end = name.find(':', pos + 1);
     const std::string token =
@@ -75,6 +77,11 @@ std::unique_ptr<HandPredictor> makeSelection(const std::string& name, const lstm
       continue;
     }
     const std::string key = token.substr(0, eq), value = token.substr(eq + 1);
+    if (key == "prior") {
+      if (value.empty() || !prior.empty()) return fail("one prior expert expected");
+      prior = value;
+      continue;
+    }
     char* stop = nullptr;
     const double v = std::strtod(value.c_str(), &stop);
     if (value.empty() || stop != value.c_str() + value.size() || !std::isfinite(v)) {
@@ -84,11 +91,18 @@ std::unique_ptr<HandPredictor> makeSelection(const std::string& name, const lstm
       config.memory_s = v;
     } else if (key == "beta") {
       config.softmax_beta = v;
+    } else if (key == "hold") {
+      config.hold_margin = v;
+    } else if (key == "prior_margin") {
+      config.prior_margin = v;
+    } else if (key == "dwell") {
+      config.min_dwell_s = v;
     } else {
       return fail("unknown parameter '" + key + "'");
     }
   }
   std::vector<std::unique_ptr<HandPredictor>> list;
+  int prior_index = -1;
   size_t start = 0;
   while (start <= experts.size()) {
     const size_t slash = experts.find('/', start);
@@ -96,10 +110,15 @@ std::unique_ptr<HandPredictor> makeSelection(const std::string& name, const lstm
         experts.substr(start, slash == std::string::npos ? std::string::npos : slash - start);
     start = slash == std::string::npos ? experts.size() + 1 : slash + 1;
     if (e.empty() || e.rfind("select", 0) == 0) return fail("expert '" + e + "'");
+    if (e == prior && prior_index < 0) prior_index = static_cast<int>(list.size());
     std::string sub_error;
     auto p = makePredictor(e, model, &sub_error, options);
     if (!p) return fail(sub_error);
     list.push_back(std::move(p));
+  }
+  if (!prior.empty()) {
+    if (prior_index < 0) return fail("prior '" + prior + "' is not in the expert list");
+    config.prior = prior_index;
   }
   const std::string bad = ExpertSelectionPredictor::check(config, static_cast<int>(list.size()));
   if (!bad.empty()) return fail(bad);
