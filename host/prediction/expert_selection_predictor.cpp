@@ -31,7 +31,6 @@ std::string ExpertSelectionPredictor::check(const ExpertSelectionConfig& c, int 
   if (!(c.prior_margin >= 0.0 && c.prior_margin < 1.0)) return "prior margin must be in [0, 1)";
   if (!(c.min_dwell_s >= 0.0 && c.min_dwell_s <= 1000.0)) return "dwell must be in [0, 1000] s";
   if (c.prior < 0 || c.prior >= experts) return "prior must be one of the experts";
-  if (!(c.significance_z >= 0.0 && c.significance_z <= 100.0)) return "z must be in [0, 100]";
   return {};
 }
 
@@ -53,8 +52,6 @@ void ExpertSelectionPredictor::reset() {
   weight_.fill(0.0);
   t_update_.fill(0.0);
   updates_.fill(0);
-  for (auto* a : {&d_sum_, &d2_sum_, &d_w_, &d_w2_, &d_t_}) a->fill(0.0);
-  d_updates_.fill(0);
   have_t_ = have_prev_ = false;
   chosen_ = -1;
   held_ = config_.prior;
@@ -74,41 +71,10 @@ double ExpertSelectionPredictor::comparedScore(int e) const {
   return s;
 }
 
-double ExpertSelectionPredictor::meanDifference(int e) const {
-  const auto i = static_cast<size_t>(e);
-  return d_w_[i] > 0.0 ? d_sum_[i] / d_w_[i] : 0.0;
-}
-
-double ExpertSelectionPredictor::differenceStandardError(int e) const {
-  const auto i = static_cast<size_t>(e);
-  if (!(d_w_[i] > 0.0)) return 0.0;
-  const double m = d_sum_[i] / d_w_[i];
-  const double var = std::max(d2_sum_[i] / d_w_[i] - m * m, 0.0);
-  // Effective number of samples of the exponentially weighted mean: (sum w)^2 / sum w^2.
-  return std::sqrt(var * d_w2_[i]) / d_w_[i];
-}
-
-bool ExpertSelectionPredictor::counts(int e) const {
-  if (!scored(e)) return false;
-  if (config_.significance_z <= 0.0 || e == config_.prior || !scored(config_.prior)) return true;
-  return meanDifference(e) < -config_.significance_z * differenceStandardError(e);
-}
-
-void ExpertSelectionPredictor::updateDifference(int e, double t, double d) {
-  const auto i = static_cast<size_t>(e);
-  const double decay = d_updates_[i] > 0 ? std::exp(-(t - d_t_[i]) / config_.memory_s) : 0.0;
-  d_sum_[i] = decay * d_sum_[i] + d;
-  d2_sum_[i] = decay * d2_sum_[i] + d * d;
-  d_w_[i] = decay * d_w_[i] + 1.0;
-  d_w2_[i] = decay * decay * d_w2_[i] + 1.0;
-  d_t_[i] = t;
-  ++d_updates_[i];
-}
-
 void ExpertSelectionPredictor::updateHeld(double t) {
   int best = -1;
   for (int e = 0; e < count_; ++e) {
-    if (counts(e) && (best < 0 || comparedScore(e) < comparedScore(best))) best = e;
+    if (scored(e) && (best < 0 || comparedScore(e) < comparedScore(best))) best = e;
   }
   if (best < 0 || best == held_) return;  // nothing scored yet: the prior stays
   // An unscored held expert (it could not forecast yet) has nothing to hold on to.
@@ -137,20 +103,11 @@ void ExpertSelectionPredictor::scoreTargets(double t, const Eigen::Vector3d& p) 
       if (near && target_t >= prev_t_) {
         const double a = (target_t - prev_t_) / (t - prev_t_);
         const Eigen::Vector3d target = prev_p_ + a * (p - prev_p_);
-        std::array<double, kMaxExperts> err{};
         for (int e = 0; e < count_; ++e) {
           if (is.valid & (1u << e)) {
-            err[static_cast<size_t>(e)] =
-                (is.f[static_cast<size_t>(e)][static_cast<size_t>(is.next_step)] - target).norm();
-            update(e, t, err[static_cast<size_t>(e)]);
-          }
-        }
-        const int pr = config_.prior;
-        if (config_.significance_z > 0.0 && (is.valid & (1u << pr))) {
-          for (int e = 0; e < count_; ++e) {
-            if (e != pr && (is.valid & (1u << e))) {
-              updateDifference(e, t, err[static_cast<size_t>(e)] - err[static_cast<size_t>(pr)]);
-            }
+            update(
+                e, t,
+                (is.f[static_cast<size_t>(e)][static_cast<size_t>(is.next_step)] - target).norm());
           }
         }
       }
@@ -207,8 +164,8 @@ bool ExpertSelectionPredictor::predict(double dt, int steps, Eigen::Vector3d* ou
     std::rotate(order.begin(), order.begin() + config_.prior, order.begin() + config_.prior + 1);
   }
   const auto before = [&](int a, int b) {
-    if (counts(a) != counts(b)) return counts(a);
-    return counts(a) && comparedScore(a) < comparedScore(b);
+    if (scored(a) != scored(b)) return scored(a);
+    return scored(a) && comparedScore(a) < comparedScore(b);
   };
   // Insertion sort: stable, and unlike std::stable_sort it never asks for a buffer.
   for (int i = 1; i < count_; ++i) {
@@ -243,7 +200,7 @@ bool ExpertSelectionPredictor::predict(double dt, int steps, Eigen::Vector3d* ou
     mix_w_[ei] = 0.0;
     if (!experts_[ei]->predict(dt, steps, mix_f_[ei].data())) continue;
     if (first < 0) first = e;
-    if (!counts(e)) continue;
+    if (!scored(e)) continue;
     if (n == 0) best = std::max(comparedScore(e), 1e-9);  // order: the first scored is the best
     mix_w_[ei] = std::exp(-config_.softmax_beta * (comparedScore(e) / best - 1.0));
     total += mix_w_[ei];

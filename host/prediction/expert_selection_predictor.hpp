@@ -37,12 +37,6 @@ struct ExpertSelectionConfig {
   double prior_margin = 0.0;
   double min_dwell_s = 0.0;
   int prior = 0;  // index of the prior expert
-  // Significance gate (> 0: on): an expert other than the prior counts only while its error,
-  // paired target by target with the prior's, is lower by more than significance_z standard
-  // errors of the weighted mean difference. Why: a fixed margin cannot tell noisy data, where
-  // the experts' errors differ by chance (the LEGO recordings), from clean data, where a small
-  // advantage is consistent (VR reaches); a paired test can.
-  double significance_z = 0.0;
 };
 
 class ExpertSelectionPredictor final : public HandPredictor {
@@ -79,12 +73,6 @@ class ExpertSelectionPredictor final : public HandPredictor {
   // Weighted mean error of expert e (m), and whether it counts yet.
   double score(int e) const;
   bool scored(int e) const { return updates_[static_cast<size_t>(e)] >= config_.min_updates; }
-  // Scored, and (with the significance gate) the prior or significantly better than it.
-  bool counts(int e) const;
-  // Weighted mean of error(e) - error(prior) over the targets both forecast (m), and its
-  // standard error.
-  double meanDifference(int e) const;
-  double differenceStandardError(int e) const;
 
  private:
   struct Issued {
@@ -98,7 +86,6 @@ class ExpertSelectionPredictor final : public HandPredictor {
   void issue(double t);
   void update(int e, double t, double err);
   void updateHeld(double t);
-  void updateDifference(int e, double t, double d);
 
   std::string name_;
   std::vector<std::unique_ptr<HandPredictor>> experts_;  // sized once in the constructor
@@ -108,9 +95,6 @@ class ExpertSelectionPredictor final : public HandPredictor {
   int ring_next_ = 0;
   std::array<double, kMaxExperts> sum_{}, weight_{}, t_update_{};
   std::array<int, kMaxExperts> updates_{};
-  // Paired differences to the prior: weighted sums of d, d^2, the weights and their squares.
-  std::array<double, kMaxExperts> d_sum_{}, d2_sum_{}, d_w_{}, d_w2_{}, d_t_{};
-  std::array<int, kMaxExperts> d_updates_{};
   bool have_t_ = false, have_prev_ = false;
   double t_last_ = 0.0, prev_t_ = 0.0, next_issue_t_ = 0.0;
   Eigen::Vector3d prev_p_ = Eigen::Vector3d::Zero();

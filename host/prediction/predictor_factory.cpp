@@ -46,7 +46,7 @@ KalmanNoise kalmanNoise(const PredictorOptions& o) {
   }
   return n;
 }
-// "select[:E1/E2/...][:tau=S][:beta=B][:hold=M][:prior=E][:prior_margin=M][:dwell=S][:z=Z]"
+// "select[:E1/E2/...][:tau=S][:beta=B][:hold=M][:prior=E][:prior_margin=M][:dwell=S]"
 // (ExpertSelectionPredictor; default experts kDefaultSelectionExperts, default parameters
 // ExpertSelectionConfig's; the prior is named by its entry in the expert list).
 std::unique_ptr<HandPredictor> makeSelection(const std::string& name, const lstm::ModelFile* model,
@@ -55,7 +55,7 @@ std::unique_ptr<HandPredictor> makeSelection(const std::string& name, const lstm
     if (error) {
       *error = "predictor '" + name + "': " + what +
                " (expected select[:EXPERT/EXPERT...][:tau=S][:beta=B][:hold=M][:prior=EXPERT]"
-               "[:prior_margin=M][:dwell=S][:z=Z], e.g. select:zero/kcv/imm/lstm:tau=2:hold=0.2)";
+               "[:prior_margin=M][:dwell=S], e.g. select:zero/kcv/imm/lstm:tau=2:hold=0.2)";
     }
     return nullptr;
   };
@@ -97,8 +97,6 @@ std::unique_ptr<HandPredictor> makeSelection(const std::string& name, const lstm
       config.prior_margin = v;
     } else if (key == "dwell") {
       config.min_dwell_s = v;
-    } else if (key == "z") {
-      config.significance_z = v;
     } else {
       return fail("unknown parameter '" + key + "'");
     }
