@@ -132,6 +132,14 @@ void cycle(benchmark::State& state, const char* name) {
 void BM_SelectCoveredByCvCycle30Hz(benchmark::State& state) {
   cycle(state, "select^cv");
 }
+// The classical selection with a prior margin (issue 15's candidate), covered by cv.
+constexpr const char* kPriorSelect = "select:zero/kcv/imm:tau=4:beta=5:prior_margin=0.1^cv";
+void BM_PriorSelectCoveredByCvPredict(benchmark::State& state) {
+  if (auto p = named(state, kPriorSelect)) run(state, *p);
+}
+void BM_PriorSelectCoveredByCvCycle30Hz(benchmark::State& state) {
+  cycle(state, kPriorSelect);
+}
 void BM_LstmCoveredByCvCycle30Hz(benchmark::State& state) {
   cycle(state, "lstm+cv");
 }
@@ -147,6 +155,8 @@ BENCHMARK(BM_LstmCoveredByCvPredict240Hz)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_SelectCoveredByCvPredict)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_SelectCoveredByCvCycle30Hz)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_LstmCoveredByCvCycle30Hz)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_PriorSelectCoveredByCvPredict)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_PriorSelectCoveredByCvCycle30Hz)->Unit(benchmark::kMicrosecond);
 }  // namespace
 
 BENCHMARK_MAIN();
