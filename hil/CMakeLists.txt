@@ -31,16 +31,15 @@ if(TARGET hri_executor_linux)
   target_link_libraries(hri_executor_loopback_app PUBLIC hri_executor_linux hri_loopback_harness
                         PRIVATE hri_warnings)
   add_executable(hri-executor-loopback loopback/main.cpp)
-  target_link_libraries(hri-executor-loopback PRIVATE hri_executor_loopback_app hri_warnings)
+  target_link_libraries(hri-executor-loopback PRIVATE hri_executor_loopback_app hri_cli hri_warnings)
 endif()
 
 # hri-armsim: the simulated drives on a SocketCAN interface.
 if(CMAKE_SYSTEM_NAME STREQUAL "Linux")
-  find_package(CLI11 REQUIRED)
   add_library(hri_armsim_app STATIC armsim/armsim_app.cpp)
-  target_link_libraries(hri_armsim_app PUBLIC hri_armsim PRIVATE CLI11::CLI11 hri_warnings)
+  target_link_libraries(hri_armsim_app PUBLIC hri_armsim PRIVATE hri_cli hri_warnings)
   add_executable(hri-armsim armsim/main.cpp)
-  target_link_libraries(hri-armsim PRIVATE hri_armsim_app hri_warnings)
+  target_link_libraries(hri-armsim PRIVATE hri_armsim_app hri_cli hri_warnings)
 endif()
 
 # vcan hardware-in-the-loop (docs/hil.md): the real programs on a real SocketCAN bus inside a qemu
@@ -58,8 +57,8 @@ if(HRI_BUILD_HIL AND HRI_BUILD_HOST AND HRI_BUILD_TESTS AND CMAKE_SYSTEM_NAME ST
                    ${HRI_HIL_RUN})
   set_tests_properties(hil_vm_run PROPERTIES LABELS hil FIXTURES_SETUP hil_vm TIMEOUT 600
                                              RUN_SERIAL ON)
-  # The fifth, camera (HIL_CAMERA=1), is opt-in until it has passed in the VM (docs/hil.md).
-  foreach(s nominal host-killed drive-silent injection)
+  # camera: `hri run --camera tum:` on a recording rendered by run_vm.sh (docs/hil.md).
+  foreach(s nominal host-killed drive-silent injection camera)
     add_test(NAME hil_${s} COMMAND grep "^HIL ${s} PASS" ${HRI_HIL_OUT}/results.txt)
     set_tests_properties(hil_${s} PROPERTIES LABELS hil FIXTURES_REQUIRED hil_vm)
   endforeach()

@@ -17,6 +17,7 @@
 #include "pipeline/safety_metrics.hpp"
 #include "planning/qp/qp_file.hpp"
 #include "plant/mujoco_plant.hpp"
+#include "plant/plant_video.hpp"
 #include "robot/panda.hpp"
 
 namespace hri::sim {
@@ -143,6 +144,7 @@ struct ArmSide {
   std::unique_ptr<plant::HumanGeometry> human;
   std::unique_ptr<arm::ArmPort> port;
   plant::MujocoPlant* physics = nullptr;
+  std::unique_ptr<plant::PlantVideo> video;
 };
 bool openArm(const SimConfig& cfg, const hands::HandScenario* truth,
              const robot::RobotKinematics& kin, ArmSide& arm, std::string& error) {
@@ -169,6 +171,12 @@ bool openArm(const SimConfig& cfg, const hands::HandScenario* truth,
   pc.physics_dt_s = cfg.plant_physics_dt_s;
   pc.executor_rate_hz = cfg.executor_rate_hz;
   if (!p->init(pc, arm.human.get(), error)) return false;
+  if (!cfg.scene_path.empty() && !p->saveScene(cfg.scene_path, error)) return false;
+  if (!cfg.video_path.empty()) {
+    arm.video = std::make_unique<plant::PlantVideo>();
+    if (!arm.video->open(cfg.video_path, plant::VideoConfig{}, error)) return false;
+    p->attachVideo(arm.video.get());
+  }
   arm.physics = p.get();
   arm.port = std::move(p);
   return true;
@@ -285,6 +293,11 @@ struct SimRun {
     ++rep.plans;
     if (!planning::endsAtRest(plan, 1e-6)) ++rep.plans_not_at_rest;
     if (st.source != planning::PlanSource::kOptimal) ++rep.infeasible_steps;
+    rep.fixed_part_stops += st.fixed_part_stop;
+    const bool solved_infeasible =
+        st.mpc_status == qp::QpStatus::kInfeasible && !st.fixed_part_stop;
+    rep.mpc_infeasible += solved_infeasible;
+    rep.mpc_infeasible_certified += solved_infeasible && st.infeasible_certified;
     if (debug) debugCycle(t, st, cycle_ms.back(), hand_present);
     avoiding = st.avoidance_active > 0;
     rep.avoidance_cycles += avoiding;
@@ -364,6 +377,11 @@ struct SimRun {
       rep.plant_figures = arm.physics->figures();
       rep.iso_ts_15066_violations = rep.plant_figures->iso_ts_15066_violations;
     }
+    if (arm.video) {
+      arm.video->close();
+      rep.video_frames = arm.video->frames();
+      rep.video_error = arm.physics->videoError();
+    }
     rep.frames = camera->framesWithHand();
     rep.frames_detected = camera->framesDetected();
     rep.tasks_completed = task.movesCompleted();
@@ -418,6 +436,8 @@ NominalRun runNominal(const SimConfig& config) {
   c.collect_log = true;
   c.dump_qp_dir.clear();
   c.camera.clear();  // the nominal run has no hand
+  c.video_path.clear();
+  c.scene_path.clear();
   const SimReport r = runSimulation(c, "none");
   NominalRun n;
   for (const LogRow& row : r.log) {

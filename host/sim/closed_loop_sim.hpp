@@ -50,6 +50,9 @@ struct SimConfig : pipeline::PipelineConfig {
   double executor_rate_hz = 250;
   // The host is killed at this run time (< 0: never): no plan is sent from then on.
   double host_stops_at_s = -1;
+  // Physics plant only: pictures of the run (a folder of PNGs, or FILE.avi) and the scene as an
+  // MJCF file for mujoco-simulate (docs/physics.md).
+  std::string video_path, scene_path;
 };
 inline bool isPlantName(const std::string& s) {
   return s == "ideal" || s == "mujoco";
@@ -93,6 +96,9 @@ struct SimReport {
   double peak_ee_speed_during_avoidance_mps = 0;
   std::optional<double> first_deviation_distance_m;  // hand distance when the path first deviates
   int infeasible_steps = 0;  // cycles whose plan is not a fresh optimal MPC solution
+  // Of those: the hand within the margin of a part no joint moves (the MPC is not solved), and
+  // solver verdicts `infeasible`, with how many of them carry a certificate that checks.
+  int fixed_part_stops = 0, mpc_infeasible = 0, mpc_infeasible_certified = 0;
   int avoidance_cycles = 0;
   int frames = 0, frames_detected = 0;  // camera frames with the hand in the scene / detected
   double mpc_median_ms = 0, mpc_p99_ms = 0, mpc_max_ms = 0, mpc_iterations_mean = 0;
@@ -107,7 +113,9 @@ struct SimReport {
   // Last time after that end at which some joint still moved >= 0.01 rad/s (0: at rest from it).
   double settle_after_last_plan_end_s = 0;
   std::vector<LogRow> log;
-  std::string error;  // non-empty: the run could not start (bad scenario, predictor, ...)
+  std::string error;        // non-empty: the run could not start (bad scenario, predictor, ...)
+  int video_frames = 0;     // SimConfig::video_path: pictures written
+  std::string video_error;  // why the pictures stopped early ("" if they did not)
 };
 
 // Runs the closed loop. `nominal_ee` (EE positions per substep of the same behaviour without a
