@@ -134,10 +134,12 @@ void printSummary(const sim::SimReport& r) {
     const plant::PlantFigures& f = *r.plant_figures;
     plant_rows = {
         {"plant", r.plant + " (" + std::to_string(f.physics_steps) + " physics steps)"},
-        {"contacts (while moving) / ISO/TS 15066 violations",
-         std::to_string(f.contacts.size()) + " (" + n(f.contacts_while_moving) + ")" + ms +
-             n(r.iso_ts_15066_violations)},
-        {"max contact force (N)", fixed(f.max_contact_force_n, 1)},
+        {"contacts (while moving / human-initiated) / ISO/TS 15066 violations",
+         std::to_string(f.contacts.size()) + " (" + n(f.contacts_while_moving) + " / " +
+             n(f.contacts_at_rest) + ")" + ms + n(r.iso_ts_15066_violations)},
+        {"max contact force (N): all / while moving",
+         fixed(f.max_contact_force_n, 1) + ms + fixed(f.max_contact_force_while_moving_n, 1)},
+        {"joint-limit violations pushed by the person", n(r.joint_limit_violations_pushed)},
         {"max tracking error (rad) / torque-saturated steps",
          fixed(f.max_tracking_error_rad, 4) + ms + std::to_string(f.torque_saturated_steps)},
         {"plans rejected by the executor", n(f.plans_rejected)},

@@ -20,7 +20,8 @@ nlohmann::json summariseGroup(const planning::Behaviour& b, const std::vector<Ru
   long unsafe = 0, collided = 0, contact = 0, coll_substeps = 0, contact_substeps = 0;
   long limits = 0, not_rest = 0, infeasible = 0, plans = 0, moves = 0;
   long contacts = 0, contacts_moving = 0, iso_violations = 0, saturated = 0;
-  double max_force = 0.0, max_tracking = 0.0;
+  long human_initiated = 0, limits_pushed = 0;
+  double max_force = 0.0, max_force_moving = 0.0, max_tracking = 0.0;
   double move_time = 0.0, min_clearance = INFINITY, mpc_max = 0.0;
   std::vector<double> run_min, deviation, speed_ratio, mpc_p99;
   nlohmann::json unsafe_list = nlohmann::json::array();
@@ -45,8 +46,11 @@ nlohmann::json summariseGroup(const planning::Behaviour& b, const std::vector<Ru
     contacts += r.contacts;
     contacts_moving += r.contacts_while_moving;
     iso_violations += r.iso_ts_15066_violations;
+    human_initiated += r.human_initiated_contacts;
+    limits_pushed += r.joint_limit_violations_pushed;
     saturated += r.torque_saturated_steps;
     max_force = std::max(max_force, r.max_contact_force_n);
+    max_force_moving = std::max(max_force_moving, r.max_contact_force_while_moving_n);
     max_tracking = std::max(max_tracking, r.max_tracking_error_rad);
     if (r.unsafe()) unsafe_list.push_back({{"seed", r.seed}, {"scenario", r.scenario}});
   }
@@ -75,7 +79,10 @@ nlohmann::json summariseGroup(const planning::Behaviour& b, const std::vector<Ru
       {"contacts", contacts},
       {"contacts_while_moving", contacts_moving},
       {"iso_ts_15066_violations", iso_violations},
+      {"human_initiated_contacts", human_initiated},
+      {"joint_limit_violations_pushed_by_human", limits_pushed},
       {"max_contact_force_n", max_force},
+      {"max_contact_force_while_moving_n", max_force_moving},
       {"max_tracking_error_rad", max_tracking},
       {"torque_saturated_steps", saturated},
       {"unsafe_run_list", unsafe_list},

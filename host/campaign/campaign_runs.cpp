@@ -94,6 +94,7 @@ RunRecord recordFromReport(const sim::SimReport& r, int group, int run) {
   rec.collision_substeps_while_moving = r.collisions_while_moving;
   rec.contact_substeps_at_rest = r.contacts_at_rest;
   rec.joint_limit_violations = r.joint_limit_violations;
+  rec.joint_limit_violations_pushed = r.joint_limit_violations_pushed;
   rec.plans = r.plans;
   rec.plans_not_at_rest = r.plans_not_at_rest;
   rec.infeasible_steps = r.infeasible_steps;
@@ -112,7 +113,9 @@ RunRecord recordFromReport(const sim::SimReport& r, int group, int run) {
     rec.contacts = static_cast<int>(r.plant_figures->contacts.size());
     rec.contacts_while_moving = r.plant_figures->contacts_while_moving;
     rec.iso_ts_15066_violations = r.iso_ts_15066_violations;
+    rec.human_initiated_contacts = r.plant_figures->contacts_at_rest;
     rec.max_contact_force_n = r.plant_figures->max_contact_force_n;
+    rec.max_contact_force_while_moving_n = r.plant_figures->max_contact_force_while_moving_n;
     rec.max_tracking_error_rad = r.plant_figures->max_tracking_error_rad;
     rec.torque_saturated_steps = r.plant_figures->torque_saturated_steps;
   }
@@ -142,7 +145,10 @@ nlohmann::json recordJson(const RunRecord& rec) {
           {"contacts", rec.contacts},
           {"contacts_while_moving", rec.contacts_while_moving},
           {"iso_ts_15066_violations", rec.iso_ts_15066_violations},
+          {"human_initiated_contacts", rec.human_initiated_contacts},
+          {"joint_limit_violations_pushed_by_human", rec.joint_limit_violations_pushed},
           {"max_contact_force_n", rec.max_contact_force_n},
+          {"max_contact_force_while_moving_n", rec.max_contact_force_while_moving_n},
           {"max_tracking_error_rad", rec.max_tracking_error_rad},
           {"torque_saturated_steps", rec.torque_saturated_steps},
           {"timing", {{"mpc_p99_ms", rec.mpc_p99_ms}, {"mpc_max_ms", rec.mpc_max_ms}}}};
@@ -175,7 +181,10 @@ bool recordFromJson(const nlohmann::json& j, RunRecord& rec, std::string& error)
     rec.contacts = j.value("contacts", 0);
     rec.contacts_while_moving = j.value("contacts_while_moving", 0);
     rec.iso_ts_15066_violations = j.value("iso_ts_15066_violations", 0);
+    rec.human_initiated_contacts = j.value("human_initiated_contacts", 0);
+    rec.joint_limit_violations_pushed = j.value("joint_limit_violations_pushed_by_human", 0);
     rec.max_contact_force_n = j.value("max_contact_force_n", 0.0);
+    rec.max_contact_force_while_moving_n = j.value("max_contact_force_while_moving_n", 0.0);
     rec.max_tracking_error_rad = j.value("max_tracking_error_rad", 0.0);
     rec.torque_saturated_steps = j.value("torque_saturated_steps", 0L);
   } catch (const nlohmann::json::exception& e) {

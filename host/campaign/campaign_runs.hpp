@@ -53,7 +53,8 @@ struct RunRecord {
   double mpc_p99_ms = 0, mpc_max_ms = 0;  // wall time: not part of the comparable report
   // A physics plant's measurements (zero for the ideal arm).
   int contacts = 0, contacts_while_moving = 0, iso_ts_15066_violations = 0;
-  double max_contact_force_n = 0, max_tracking_error_rad = 0;
+  int human_initiated_contacts = 0, joint_limit_violations_pushed = 0;
+  double max_contact_force_n = 0, max_contact_force_while_moving_n = 0, max_tracking_error_rad = 0;
   long torque_saturated_steps = 0;
   bool unsafe() const {
     return collision_substeps_while_moving > 0 || joint_limit_violations > 0 ||

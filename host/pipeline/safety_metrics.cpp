@@ -6,7 +6,7 @@ namespace hri::pipeline {
 
 SafetyMetrics::Sample SafetyMetrics::sample(double t, const robot::JointVector& q,
                                             const robot::JointVector& qd,
-                                            const robot::JointVector* qdd) {
+                                            const robot::JointVector* qdd, const OwnMotion* own) {
   Sample s;
   ++f_.samples;
   const auto& lim = kin_.limits();
@@ -16,8 +16,12 @@ SafetyMetrics::Sample SafetyMetrics::sample(double t, const robot::JointVector& 
       (qd.cwiseAbs().array() > lim.velocity.array() + 1e-6).any() ||
       (qdd != nullptr && (qdd->cwiseAbs().array() > lim.acceleration.array() + 1e-6).any()) ||
       !q.allFinite() || !qd.allFinite();
-  f_.limit_violations += limit_violation;
-  const bool moving = qd.cwiseAbs().maxCoeff() > 1e-3;
+  if (own != nullptr && own->pushed) {
+    f_.limit_violations_pushed += limit_violation;
+  } else {
+    f_.limit_violations += limit_violation;
+  }
+  const bool moving = own != nullptr ? own->moving : qd.cwiseAbs().maxCoeff() > 1e-3;
   if (arm_ != nullptr) {
     kin_.computeCapsules(q, caps_);
     sampleArm(t, moving);

@@ -24,11 +24,23 @@ struct SafetyFigures {
   int collisions_while_moving = 0;  // samples in contact while some joint moves > 1e-3 rad/s
   int contacts_at_rest = 0;
   int limit_violations = 0;  // samples with q, q̇ (or q̈ when known) outside the limits, or NaN
+  // ... of them, samples in which a person pushed the arm while its plan was at rest (a physics
+  // plant only, see OwnMotion); not in limit_violations.
+  int limit_violations_pushed = 0;
   int samples = 0, samples_with_hand = 0;
   // Against the true arm, when one is set (SafetyMetrics::setArm): index = human::ArmPart.
   bool has_arm = false;
   std::array<PartFigures, human::kArmParts> part{};
   int samples_with_arm = 0, arm_samples_out_of_reach = 0;  // hand beyond the pose model's reach
+};
+
+// What a physics plant knows about the robot's own motion (the ideal arm's motion is its plan):
+// moving = the plan moves; pushed = the plan is at rest and the person touched the arm recently.
+// With it, "moving" for contacts is the plan's motion, and limit violations while pushed are
+// counted apart.
+struct OwnMotion {
+  bool moving = false;
+  bool pushed = false;
 };
 
 class SafetyMetrics {
@@ -44,7 +56,7 @@ class SafetyMetrics {
   };
   // The arm at run time t; qdd: the acceleration in force, if the port knows it.
   Sample sample(double t, const robot::JointVector& q, const robot::JointVector& qd,
-                const robot::JointVector* qdd = nullptr);
+                const robot::JointVector* qdd = nullptr, const OwnMotion* own = nullptr);
   const SafetyFigures& figures() const { return f_; }
   // The whole arm to measure against as well (must outlive the metrics; null: hand only).
   void setArm(const human::HumanMotion* arm) {

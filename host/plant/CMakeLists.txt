@@ -7,7 +7,8 @@
 # refuses an imported target with a missing include path. MuJoCo's own API needs only mujoco/.
 find_path(HRI_MUJOCO_INCLUDE_DIR mujoco/mujoco.h REQUIRED)
 find_library(HRI_MUJOCO_LIBRARY mujoco REQUIRED)
-add_library(hri_plant STATIC drive_velocity_loop.cpp human_geometry.cpp mujoco_plant.cpp)
+add_library(hri_plant STATIC drive_velocity_loop.cpp human_geometry.cpp mujoco_plant.cpp
+                             yielding_human.cpp)
 target_link_libraries(hri_plant PUBLIC hri_arm hri_hands hri_human hri_safety hri_executor_core hri_common Eigen3::Eigen
                                 PRIVATE ${HRI_MUJOCO_LIBRARY} hri_data_dir hri_warnings)
 target_include_directories(hri_plant SYSTEM PRIVATE ${HRI_MUJOCO_INCLUDE_DIR})

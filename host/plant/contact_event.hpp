@@ -11,6 +11,9 @@ namespace hri::plant {
 
 // A robot point moving faster than this at first touch is "moving" (issue 14's threshold).
 inline constexpr double kMovingContactSpeedMps = 0.01;
+// After a touch, the arm's measured motion may be the person's push for this long: a contact
+// that opens within it is judged from the commanded motion alone (docs/physics.md, "Moving").
+inline constexpr double kPushMemoryS = 0.5;
 
 struct ContactEvent {
   double t_start_s = 0, t_end_s = 0;  // run time of first touch and of the last step in contact
@@ -24,19 +27,34 @@ struct ContactEvent {
   double normal_speed_at_touch_mps = 0;  // approach speed along the contact normal (> 0: closing)
   double robot_normal_speed_at_touch_mps = 0;  // the robot's own part of it (the person's removed)
   double robot_speed_at_touch_mps = 0;  // |velocity| of the robot's material point at the contact
-  double max_robot_speed_mps = 0;       // the same, max over the event
-  bool moving = false;                  // robot_speed_at_touch_mps > kMovingContactSpeedMps
-  safety::Judgement iso;                // ISO/TS 15066 Annex A verdict (safety::judge)
+  // |J(q) qd_plan| at the contact point: the speed the plan (the executor's reference) gives
+  // that point at first touch, whatever pushes the arm.
+  double commanded_speed_at_touch_mps = 0;
+  double max_robot_speed_mps = 0;  // measured, max over the event
+  // The robot's OWN motion at first touch: commanded_speed_at_touch_mps > kMovingContactSpeedMps,
+  // or robot_speed_at_touch_mps > it with no touch in the kPushMemoryS before (drive lag and
+  // ring-out are the robot's own motion; motion right after a touch may be the push).
+  bool moving = false;
+  // The robot at rest at first touch: the person moved into it (counted apart, not judged as PFL).
+  bool humanInitiated() const { return !moving; }
+  // ISO/TS 15066 Annex A verdict (safety::judge) of every contact; it counts as a violation only
+  // when the robot was moving (power and force limiting is about the robot's motion).
+  safety::Judgement iso;
 };
 
 struct PlantFigures {
   std::vector<ContactEvent> contacts;
-  int contacts_while_moving = 0;
-  int iso_ts_15066_violations = 0;     // contacts whose verdict is not ok
+  int contacts_while_moving = 0;       // robot-initiated (ContactEvent::moving)
+  int contacts_at_rest = 0;            // human-initiated: the robot at rest at first touch
+  int iso_ts_15066_violations = 0;     // contacts while moving whose verdict is not ok
+  int iso_exceedances_at_rest = 0;     // contacts at rest over the limits (not PFL violations)
   double robot_effective_mass_kg = 0;  // m_R of ISO/TS 15066 A.3: half the moving mass
-  double max_contact_force_n = 0;
+  double max_contact_force_n = 0;      // over every contact
+  double max_contact_force_while_moving_n = 0;
   double max_tracking_error_rad = 0;  // max over joints and steps |q_measured - q_plan|
-  long torque_saturated_steps = 0;    // physics steps in which some joint's torque was clipped
+  // The yielding person: max distance of a part's centre from its scripted pose (0: kinematic).
+  double max_human_offset_m = 0;
+  long torque_saturated_steps = 0;  // physics steps in which some joint's torque was clipped
   long physics_steps = 0;
   int plans_rejected = 0;  // by the executor's validation
 };

@@ -21,20 +21,23 @@ constexpr const char* kHumanMarker = "<!-- hri:human -->";
 constexpr const char* kSceneName = "hri_panda_scene.xml";
 constexpr double kAbsentZ = -10.0;  // a part not in the scene is parked far below the floor
 
-// The person's parts as mocap bodies (robot geoms: contype 1 / conaffinity 2; human: 2 / 1, so
-// only robot-human pairs collide).
-std::string humanBodiesXml(const HumanGeometry* human) {
+// The person's parts (robot geoms: contype 1 / conaffinity 2; human: 2 / 1, so only robot-human
+// pairs collide): mocap bodies (kinematic), or free bodies with the effective mass of their
+// ISO/TS 15066 region (yielding; MuJoCo gives them the inertia of their shape).
+std::string humanBodiesXml(const HumanGeometry* human, bool kinematic) {
   std::ostringstream x;
   const int n = human ? human->partCount() : 0;
   for (int i = 0; i < n; ++i) {
     const HumanPartShape s = human->shape(i);
-    x << "    <body name=\"human" << i << "_" << s.part << "\" mocap=\"true\" pos=\"0 0 "
-      << kAbsentZ << "\">\n      <geom name=\"human" << i << "\" ";
+    x << "    <body name=\"human" << i << "_" << s.part << "\" pos=\"0 0 " << kAbsentZ << "\""
+      << (kinematic ? " mocap=\"true\">\n" : ">\n      <freejoint/>\n")
+      << "      <geom name=\"human" << i << "\" ";
     if (s.half_length > 0) {
       x << "type=\"capsule\" size=\"" << s.radius << " " << s.half_length << "\"";
     } else {
       x << "type=\"sphere\" size=\"" << s.radius << "\"";
     }
+    if (!kinematic) x << " mass=\"" << safety::limitsOf(s.region).effective_mass_kg << "\"";
     x << " contype=\"2\" conaffinity=\"1\" rgba=\"0.95 0.7 0.55 0.7\"/>\n    </body>\n";
   }
   return x.str();
@@ -60,12 +63,15 @@ struct MujocoPlant::Impl {
   mjModel* m = nullptr;
   mjData* d = nullptr;
   std::array<int, kPlantJoints> qadr{}, dadr{}, act{};
-  std::vector<int> robot_bodies;  // body ids of the robot's moving links
-  std::vector<int> geom_robot;    // per geom: index in robot_bodies, or -1
-  std::vector<int> geom_part;     // per geom: human part index, or -1
-  std::vector<int> part_mocap;    // per part: mocap id
+  std::vector<int> robot_bodies;                     // body ids of the robot's moving links
+  std::vector<int> geom_robot;                       // per geom: index in robot_bodies, or -1
+  std::vector<int> geom_part;                        // per geom: human part index, or -1
+  std::vector<int> part_mocap;                       // per part: mocap id (kinematic person)
+  std::vector<int> part_body, part_qadr, part_dadr;  // per part: body, free joint (yielding)
   std::vector<HumanPartShape> parts;
-  std::vector<Eigen::Vector3d> part_pos, part_vel;
+  std::vector<Eigen::Vector3d> part_pos, part_vel;  // the scripted (target) pose's centre, speed
+  std::vector<Eigen::Quaterniond> part_quat;
+  std::vector<char> part_present;
   std::vector<double> jac;  // 3 x nv
   // Open contact events, one slot per (robot body, human part).
   std::vector<ContactEvent> open;
@@ -112,7 +118,7 @@ bool MujocoPlant::init(const PlantConfig& config, const HumanGeometry* human, st
     error = path + ": no '" + kHumanMarker + "' marker in the worldbody";
     return false;
   }
-  xml.replace(at, std::strlen(kHumanMarker), humanBodiesXml(human));
+  xml.replace(at, std::strlen(kHumanMarker), humanBodiesXml(human, cfg_.kinematic_human));
   auto vfs = std::make_unique<mjVFS>();
   mj_defaultVFS(vfs.get());
   if (mj_makeEmptyFileVFS(vfs.get(), kSceneName, static_cast<int>(xml.size())) != 0) {
@@ -163,10 +169,17 @@ bool MujocoPlant::init(const PlantConfig& config, const HumanGeometry* human, st
   for (int i = 0; i < nparts; ++i) {
     m_->parts.push_back(human->shape(i));
     const int gid = mj_name2id(m, mjOBJ_GEOM, ("human" + std::to_string(i)).c_str());
+    const int body = m->geom_bodyid[gid];
     m_->geom_part[gid] = i;
-    m_->part_mocap.push_back(m->body_mocapid[m->geom_bodyid[gid]]);
+    m_->part_body.push_back(body);
+    m_->part_mocap.push_back(m->body_mocapid[body]);
+    const int jnt = m->body_jntnum[body] > 0 ? m->body_jntadr[body] : -1;
+    m_->part_qadr.push_back(jnt >= 0 ? m->jnt_qposadr[jnt] : -1);
+    m_->part_dadr.push_back(jnt >= 0 ? m->jnt_dofadr[jnt] : -1);
   }
   m_->part_pos.assign(nparts, Eigen::Vector3d(0, 0, kAbsentZ));
+  m_->part_quat.assign(nparts, Eigen::Quaterniond::Identity());
+  m_->part_present.assign(nparts, 0);
   m_->part_vel.assign(nparts, Eigen::Vector3d::Zero());
   m_->jac.assign(3 * m->nv, 0.0);
   const std::size_t slots = m_->robot_bodies.size() * std::max(nparts, 1);
@@ -202,9 +215,13 @@ bool MujocoPlant::reset(const planning::JointState& s, std::string& error) {
   fig_.robot_effective_mass_kg = safety::robotEffectiveMass(moving_mass, 0.0);
   std::fill(m_->is_open.begin(), m_->is_open.end(), 0);
   reference_valid_ = false;
+  reference_qd_.setZero();
+  touched_ever_ = false;
+  last_touch_us_ = 0;
   qd_command_.setZero();
   tau_.setZero();
   executor_.init(cfg_.executor);
+  std::fill(m_->part_present.begin(), m_->part_present.end(), 0);  // placed where scripted
   poseHuman(0.0);
   std::fill(m_->part_vel.begin(), m_->part_vel.end(), Eigen::Vector3d::Zero());
   mj_forward(m, d);
@@ -259,6 +276,7 @@ void MujocoPlant::physicsStep() {
     qd_command_ = out.qd_command;
     reference_valid_ = out.mode == firmware::ExecutorMode::kTracking ||
                        out.mode == firmware::ExecutorMode::kHolding;
+    reference_qd_ = reference_valid_ ? out.reference.qd : JointVector::Zero();
     if (reference_valid_) {
       fig_.max_tracking_error_rad =
           std::max(fig_.max_tracking_error_rad, (s.q - out.reference.q).cwiseAbs().maxCoeff());
@@ -271,8 +289,7 @@ void MujocoPlant::physicsStep() {
   if (cfg_.gravity_feedforward) {
     // Gravity compensation: -sum_b J_com,b^T m_b g over the robot's moving bodies.
     const int nv = m->nv;
-    for (int b = 1; b < m->nbody; ++b) {
-      if (m->body_mocapid[b] >= 0 || m->body_mass[b] <= 0) continue;
+    for (const int b : m_->robot_bodies) {  // the person's bodies have no robot dofs
       mj_jacBodyCom(m, d, m_->jac.data(), nullptr, b);
       for (int j = 0; j < kPlantJoints; ++j) {
         const int k = m_->dadr[j];
@@ -290,6 +307,7 @@ void MujocoPlant::physicsStep() {
     d->ctrl[m_->act[j]] = tau_[j];
   }
   fig_.torque_saturated_steps += any_saturated;
+  driveHuman();
   mj_step2(m, d);
   recordContacts();
   t_us_ += dt_us_;
@@ -301,18 +319,63 @@ void MujocoPlant::poseHuman(double t) {
   const double dt = cfg_.physics_dt_s;
   for (std::size_t i = 0; i < m_->parts.size(); ++i) {
     Eigen::Vector3d a, b;
-    const int mc = m_->part_mocap[i];
     Eigen::Vector3d centre(0, 0, kAbsentZ);
     double q[4] = {1, 0, 0, 0};
-    if (human_->pose(t, int(i), a, b)) {
+    const bool present = human_->pose(t, int(i), a, b);
+    if (present) {
       centre = 0.5 * (a + b);
       if ((b - a).norm() > 1e-9) quatFromZ((b - a).normalized(), q);
     }
     m_->part_vel[i] = (centre - m_->part_pos[i]) / dt;
-    if (centre.z() == kAbsentZ || m_->part_pos[i].z() == kAbsentZ) m_->part_vel[i].setZero();
+    if (present != bool(m_->part_present[i])) m_->part_vel[i].setZero();
     m_->part_pos[i] = centre;
-    for (int k = 0; k < 3; ++k) d->mocap_pos[3 * mc + k] = centre[k];
-    for (int k = 0; k < 4; ++k) d->mocap_quat[4 * mc + k] = q[k];
+    m_->part_quat[i] = Eigen::Quaterniond(q[0], q[1], q[2], q[3]);
+    const int mc = m_->part_mocap[i];
+    if (mc >= 0) {  // kinematic: the body is where the script says
+      for (int k = 0; k < 3; ++k) d->mocap_pos[3 * mc + k] = centre[k];
+      for (int k = 0; k < 4; ++k) d->mocap_quat[4 * mc + k] = q[k];
+    } else if (!present || !m_->part_present[i]) {
+      // Yielding, entering the scene (or parked): placed on its pose, moving as the script does
+      // from there (a person walks in moving; a part at rest would lag its script at first).
+      Eigen::Vector3d a1, b1;
+      if (present && human_->pose(t + dt, int(i), a1, b1)) {
+        m_->part_vel[i] = (0.5 * (a1 + b1) - centre) / dt;
+      }
+      const int qa = m_->part_qadr[i], da = m_->part_dadr[i];
+      for (int k = 0; k < 3; ++k) d->qpos[qa + k] = centre[k];
+      for (int k = 0; k < 4; ++k) d->qpos[qa + 3 + k] = q[k];
+      for (int k = 0; k < 6; ++k) d->qvel[da + k] = k < 3 ? m_->part_vel[i][k] : 0.0;
+    }
+    m_->part_present[i] = present;
+  }
+}
+
+void MujocoPlant::driveHuman() {
+  const mjModel* m = m_->m;
+  mjData* d = m_->d;
+  for (std::size_t i = 0; i < m_->parts.size(); ++i) {
+    const int body = m_->part_body[i];
+    if (m_->part_mocap[i] >= 0) continue;
+    mjtNum* w = d->xfrc_applied + 6 * body;
+    const double mass = m->body_mass[body];
+    for (int k = 0; k < 3; ++k) w[k] = -mass * m->opt.gravity[k], w[3 + k] = 0;  // its weight held
+    if (!m_->part_present[i]) continue;
+    const int da = m_->part_dadr[i];
+    const Eigen::Vector3d x(d->xpos[3 * body], d->xpos[3 * body + 1], d->xpos[3 * body + 2]);
+    const Eigen::Vector3d v(d->qvel[da], d->qvel[da + 1], d->qvel[da + 2]);
+    const Eigen::Quaterniond q(d->xquat[4 * body], d->xquat[4 * body + 1], d->xquat[4 * body + 2],
+                               d->xquat[4 * body + 3]);
+    // A free joint's angular velocity is in the body frame.
+    const Eigen::Vector3d w_world =
+        q * Eigen::Vector3d(d->qvel[da + 3], d->qvel[da + 4], d->qvel[da + 5]);
+    const double inertia = std::max(
+        {m->body_inertia[3 * body], m->body_inertia[3 * body + 1], m->body_inertia[3 * body + 2]});
+    const HumanPartShape& s = m_->parts[i];
+    const BodyWrench f =
+        trackingWrench(cfg_.human, mass, inertia, s.half_length + s.radius, x, v, q, w_world,
+                       m_->part_pos[i], m_->part_vel[i], m_->part_quat[i]);
+    for (int k = 0; k < 3; ++k) w[k] += f.force[k], w[3 + k] = f.torque[k];
+    fig_.max_human_offset_m = std::max(fig_.max_human_offset_m, (x - m_->part_pos[i]).norm());
   }
 }
 
@@ -344,8 +407,22 @@ void MujocoPlant::recordContacts() {
     for (int r = 0; r < 3; ++r) {
       for (int k = 0; k < m->nv; ++k) v_robot[r] += m_->jac[r * m->nv + k] * d->qvel[k];
     }
+    Eigen::Vector3d v_plan = Eigen::Vector3d::Zero();  // the same point moved by the plan's qd
+    for (int r = 0; r < 3; ++r) {
+      for (int j = 0; j < kPlantJoints; ++j) {
+        v_plan[r] += m_->jac[r * m->nv + m_->dadr[j]] * reference_qd_[j];
+      }
+    }
     const Eigen::Vector3d n(c.frame[0], c.frame[1], c.frame[2]);  // from geom1 to geom2
-    const double closing = sign * (v_robot - m_->part_vel[part]).dot(n);
+    Eigen::Vector3d v_human = m_->part_vel[part];                 // kinematic: the script's speed
+    if (m_->part_mocap[part] < 0) {  // yielding: the body's point at the contact
+      mj_jac(m, d, m_->jac.data(), nullptr, c.pos, m_->part_body[part]);
+      v_human.setZero();
+      for (int r = 0; r < 3; ++r) {
+        for (int k = 0; k < m->nv; ++k) v_human[r] += m_->jac[r * m->nv + k] * d->qvel[k];
+      }
+    }
+    const double closing = sign * (v_robot - v_human).dot(n);
     const double robot_closing = sign * v_robot.dot(n);
     const double speed = v_robot.norm();
     ContactEvent& e = m_->open[slot];
@@ -359,7 +436,9 @@ void MujocoPlant::recordContacts() {
       e.normal_speed_at_touch_mps = closing;
       e.robot_normal_speed_at_touch_mps = robot_closing;
       e.robot_speed_at_touch_mps = speed;
-      e.moving = speed > kMovingContactSpeedMps;
+      e.commanded_speed_at_touch_mps = v_plan.norm();
+      e.moving = e.commanded_speed_at_touch_mps > kMovingContactSpeedMps ||
+                 (speed > kMovingContactSpeedMps && !touchedRecently());
     }
     e.t_end_s = t;
     e.max_robot_speed_mps = std::max(e.max_robot_speed_mps, speed);
@@ -368,6 +447,8 @@ void MujocoPlant::recordContacts() {
   for (std::size_t slot = 0; slot < m_->open.size(); ++slot) {
     if (!m_->is_open[slot]) continue;
     if (m_->touched[slot]) {
+      touched_ever_ = true;
+      last_touch_us_ = t_us_;
       ContactEvent& e = m_->open[slot];
       const double fn = m_->step_force[slot];
       e.peak_normal_force_n = std::max(e.peak_normal_force_n, fn);
@@ -391,9 +472,18 @@ void MujocoPlant::closeContact(int slot) {
   c.relative_speed_mps = std::max(0.0, e.robot_normal_speed_at_touch_mps);
   c.robot_effective_mass_kg = fig_.robot_effective_mass_kg;
   e.iso = safety::judge(c);
-  fig_.iso_ts_15066_violations += !e.iso.ok();
+  // Power and force limiting judges the robot's motion: a person moving into a robot at rest
+  // is recorded (force, verdict) but is not a PFL violation.
+  if (e.moving) {
+    ++fig_.contacts_while_moving;
+    fig_.iso_ts_15066_violations += !e.iso.ok();
+    fig_.max_contact_force_while_moving_n =
+        std::max(fig_.max_contact_force_while_moving_n, e.peak_normal_force_n);
+  } else {
+    ++fig_.contacts_at_rest;
+    fig_.iso_exceedances_at_rest += !e.iso.ok();
+  }
   fig_.contacts.push_back(e);
-  fig_.contacts_while_moving += e.moving;
   fig_.max_contact_force_n = std::max(fig_.max_contact_force_n, e.peak_normal_force_n);
   m_->is_open[slot] = 0;
 }
@@ -403,6 +493,19 @@ const PlantFigures& MujocoPlant::figures() {
     if (m_->is_open[slot]) closeContact(static_cast<int>(slot));
   }
   return fig_;
+}
+
+bool MujocoPlant::planMoving() const {
+  return reference_qd_.cwiseAbs().maxCoeff() > 1e-3;
+}
+
+bool MujocoPlant::touchedRecently() const {
+  const auto memory_us = static_cast<std::uint64_t>(std::llround(kPushMemoryS * 1e6));
+  return touched_ever_ && t_us_ - last_touch_us_ <= memory_us;
+}
+
+bool MujocoPlant::pushedByHuman() const {
+  return !planMoving() && touchedRecently();
 }
 
 double MujocoPlant::bodyMass(const std::string& body) const {

@@ -15,6 +15,7 @@
 #include "plant/contact_event.hpp"
 #include "plant/drive_velocity_loop.hpp"
 #include "plant/human_geometry.hpp"
+#include "plant/yielding_human.hpp"
 
 namespace hri::plant {
 
@@ -25,6 +26,11 @@ struct PlantConfig {
   double drive_bandwidth_rad_s = 60;  // velocity loop: kp = M_jj * bandwidth, ki = kp * bw / 4
   bool gravity_feedforward = true;
   firmware::ExecutorConfig executor{};
+  // The person: free bodies with the ISO/TS 15066 effective masses that follow their script
+  // through saturated muscles and yield to the robot (default), or mocap bodies of infinite mass
+  // that go wherever the script says, through the robot if need be (kinematic_human).
+  bool kinematic_human = false;
+  YieldingHumanConfig human{};
 };
 
 // The model's name for the robot's joints, bodies and motors (panda_joint1, ...).
@@ -61,13 +67,20 @@ class MujocoPlant : public arm::ArmPort {
   // The executor's last velocity command and the torques of the last physics step.
   const JointVector& velocityCommand() const { return qd_command_; }
   const JointVector& torques() const { return tau_; }
+  // The robot's own motion now: the plan (the executor's reference) moves some joint faster than
+  // 1e-3 rad/s. pushedByHuman: the plan is at rest and the person touched the arm within
+  // kPushMemoryS, so its measured motion may be the push (SafetyMetrics counts apart).
+  bool planMoving() const;
+  bool pushedByHuman() const;
 
  private:
   struct Impl;
   void physicsStep();
   void poseHuman(double t);
+  void driveHuman();  // the yielding person's muscle wrenches, after mj_step1
   void recordContacts();
   void closeContact(int slot);
+  bool touchedRecently() const;  // a robot-human contact within kPushMemoryS before now
 
   std::unique_ptr<Impl> m_;
   PlantConfig cfg_{};
@@ -80,6 +93,9 @@ class MujocoPlant : public arm::ArmPort {
   JointVector tau_ = JointVector::Zero();
   JointReference reference_{};
   bool reference_valid_ = false;
+  JointVector reference_qd_ = JointVector::Zero();  // the plan's velocity now (0 without a plan)
+  bool touched_ever_ = false;
+  std::uint64_t last_touch_us_ = 0;  // last physics step with a robot-human contact
   PlantFigures fig_{};
 };
 

@@ -85,13 +85,17 @@ struct Substepper {
   pipeline::SafetyMetrics safety;
   robot::PositionJacobian Jee;
   int global_step = 0;
+  const plant::MujocoPlant* physics = nullptr;  // its own-motion flags, when the port is physics
 
   // accel: the acceleration in force when the port knows it (the ideal arm), else null.
   void step(double ts, const JointState& state, const JointVector* accel, bool avoiding) {
     const Eigen::Vector3d ee = kin.endEffector(state.q);
     kin.endEffectorJacobian(state.q, Jee);
     const double ee_speed = (Jee * state.qd).norm();
-    const pipeline::SafetyMetrics::Sample s = safety.sample(ts, state.q, state.qd, accel);
+    pipeline::OwnMotion own;
+    if (physics) own = {physics->planMoving(), physics->pushedByHuman()};
+    const pipeline::SafetyMetrics::Sample s =
+        safety.sample(ts, state.q, state.qd, accel, physics ? &own : nullptr);
     if (avoiding) {
       rep.peak_ee_speed_during_avoidance_mps =
           std::max(rep.peak_ee_speed_during_avoidance_mps, ee_speed);
@@ -114,6 +118,7 @@ struct Substepper {
     rep.collisions_while_moving = f.collisions_while_moving;
     rep.contacts_at_rest = f.contacts_at_rest;
     rep.joint_limit_violations = f.limit_violations;
+    rep.joint_limit_violations_pushed = f.limit_violations_pushed;
   }
 };
 
@@ -241,6 +246,7 @@ SimReport runSimulation(const SimConfig& cfg, const std::string& scenario_name,
   cycle_ms.reserve(cycles);
   long iterations = 0, qp_iterations = 0;
   Substepper sub{cfg, *kin, nominal_ee, rep, {*kin, hand.truth.get(), cfg.hand_radius_m}, {}, 0};
+  sub.physics = arm.physics;
   if (!cfg.dump_qp_dir.empty()) {
     std::error_code ec;  // an existing file of that name threw (uncaught) before
     std::filesystem::create_directories(cfg.dump_qp_dir, ec);

@@ -81,7 +81,9 @@ struct SimReport {
   double min_distance_m = 0;        // +inf without hand
   int collisions_while_moving = 0;  // substeps in contact while some joint moves > 1e-3 rad/s
   int contacts_at_rest = 0;
-  int joint_limit_violations = 0;
+  int joint_limit_violations = 0;  // of the robot's own motion
+  // Physics plant: samples outside the limits while a person pushed the arm at rest (not above).
+  int joint_limit_violations_pushed = 0;
   int plans = 0, plans_not_at_rest = 0;
   int tasks_completed = 0;
   double task_time_s = 0;  // mean time per completed move

@@ -24,6 +24,7 @@ nlohmann::json reportJson(const SimReport& r) {
   j["collisions_while_moving"] = r.collisions_while_moving;
   j["contacts_at_rest"] = r.contacts_at_rest;
   j["joint_limit_violations"] = r.joint_limit_violations;
+  j["joint_limit_violations_pushed_by_human"] = r.joint_limit_violations_pushed;
   j["plans"] = r.plans;
   j["plans_not_at_rest"] = r.plans_not_at_rest;
   j["tasks_completed"] = r.tasks_completed;
@@ -65,6 +66,8 @@ nlohmann::json reportJson(const SimReport& r) {
                           {"normal_speed_at_touch_mps", e.normal_speed_at_touch_mps},
                           {"robot_normal_speed_at_touch_mps", e.robot_normal_speed_at_touch_mps},
                           {"robot_speed_at_touch_mps", e.robot_speed_at_touch_mps},
+                          {"commanded_speed_at_touch_mps", e.commanded_speed_at_touch_mps},
+                          {"human_initiated", e.humanInitiated()},
                           {"max_robot_speed_mps", e.max_robot_speed_mps},
                           {"moving", e.moving},
                           {"iso_verdict", safety::toString(e.iso.verdict)},
@@ -73,7 +76,10 @@ nlohmann::json reportJson(const SimReport& r) {
     }
     j["contacts"] = contacts;
     j["contacts_while_moving"] = f.contacts_while_moving;
+    j["human_initiated_contacts"] = f.contacts_at_rest;
     j["iso_ts_15066_violations"] = r.iso_ts_15066_violations;
+    j["iso_ts_15066_exceedances_at_rest"] = f.iso_exceedances_at_rest;
+    j["max_contact_force_while_moving_n"] = f.max_contact_force_while_moving_n;
     j["robot_effective_mass_kg"] = f.robot_effective_mass_kg;
     j["max_contact_force_n"] = f.max_contact_force_n;
     j["max_tracking_error_rad"] = f.max_tracking_error_rad;

@@ -54,5 +54,32 @@ TEST(SafetyMetricsArm, ForearmContactIsCountedOnTheForearm) {
   EXPECT_EQ(hand_only.figures().part[1].collisions_while_moving, 0);
 }
 
+// A physics plant says what the robot's own motion is: contacts while the plan is at rest are at
+// rest even when the pushed arm moves, and limit violations while pushed are counted apart.
+TEST(SafetyMetricsArm, OwnMotionDecidesMovingAndPushedLimitViolationsAreApart) {
+  robot::RobotDescription d;
+  robot::RobotKinematics kin;
+  std::string why;
+  ASSERT_TRUE(robot::panda::loadDescription(d, &why) && kin.init(d, &why)) << why;
+  robot::JointVector q;
+  q << 0.0, 0.25, 0.0, -2.1, 0.0, 2.35, 0.785;
+  hands::ScriptedHand hand("on-the-gripper", {{0.0, kin.endEffector(q)}});
+  SafetyMetrics m(kin, &hand, 0.06);
+  const robot::JointVector pushed_fast = robot::JointVector::Constant(5.0);  // over the limits
+  const OwnMotion at_rest_pushed{false, true}, own_moving{true, false};
+  m.sample(0.0, q, pushed_fast, nullptr, &at_rest_pushed);
+  EXPECT_EQ(m.figures().collisions_while_moving, 0);
+  EXPECT_EQ(m.figures().contacts_at_rest, 1);
+  EXPECT_EQ(m.figures().limit_violations, 0);
+  EXPECT_EQ(m.figures().limit_violations_pushed, 1);
+  m.sample(0.01, q, pushed_fast, nullptr, &own_moving);  // the robot's own motion: counted
+  EXPECT_EQ(m.figures().collisions_while_moving, 1);
+  EXPECT_EQ(m.figures().limit_violations, 1);
+  EXPECT_EQ(m.figures().limit_violations_pushed, 1);
+  m.sample(0.02, q, pushed_fast);  // no plant information: the measured motion, as before
+  EXPECT_EQ(m.figures().collisions_while_moving, 2);
+  EXPECT_EQ(m.figures().limit_violations, 2);
+}
+
 }  // namespace
 }  // namespace hri::pipeline

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <vector>
 
 #include "robot/panda.hpp"
@@ -122,6 +123,8 @@ TEST(MujocoPlant, AForcedContactIsRecordedWithForceAndJudgedMoving) {
   EXPECT_GT(e.peak_normal_force_n, 0.0);
   EXPECT_GT(e.impulse_ns, 0.0);
   EXPECT_TRUE(e.moving) << "robot speed at touch " << e.robot_speed_at_touch_mps;
+  EXPECT_GT(e.commanded_speed_at_touch_mps, kMovingContactSpeedMps);  // the plan drove it there
+  EXPECT_FALSE(e.humanInitiated());
   EXPECT_GT(e.normal_speed_at_touch_mps, 0.0)
       << e.robot_link << " t " << e.t_start_s << " robot speed " << e.robot_speed_at_touch_mps
       << " robot normal " << e.robot_normal_speed_at_touch_mps << " n contacts "
@@ -132,6 +135,121 @@ TEST(MujocoPlant, AForcedContactIsRecordedWithForceAndJudgedMoving) {
   // Judged: the transient limit of the hand region (2 x 140 N) and the energy model's speed.
   EXPECT_DOUBLE_EQ(e.iso.transient_limit_n, 280.0);
   EXPECT_GT(e.iso.speed_limit_mps, 0.0);
+}
+
+// A hand that moves at `speed` along `dir` through `through` (there at time t_at).
+class MovingSphere : public HumanGeometry {
+ public:
+  MovingSphere(Eigen::Vector3d through, Eigen::Vector3d dir, double speed, double t_at)
+      : p_(through), v_(speed * dir.normalized()), t_at_(t_at) {}
+  int partCount() const override { return 1; }
+  HumanPartShape shape(int) const override {
+    return {"hand", safety::BodyRegion::kHandFingers, 0.05, 0.0};
+  }
+  bool pose(double t, int, Eigen::Vector3d& a, Eigen::Vector3d& b) const override {
+    a = b = p_ + (t - t_at_) * v_;
+    return true;
+  }
+
+ private:
+  Eigen::Vector3d p_, v_;
+  double t_at_;
+};
+
+TEST(MujocoPlant, APersonMovingIntoTheArmAtRestIsHumanInitiatedAndNotAPflViolation) {
+  std::string error;
+  planning::JointState s;
+  s.q = startPose();
+  MujocoPlant probe;
+  ASSERT_TRUE(probe.init(modelConfig(), nullptr, error)) << error;
+  ASSERT_TRUE(probe.reset(s, error)) << error;
+  // The hand sweeps sideways at 0.5 m/s through the gripper of the arm holding still (no plan).
+  const MovingSphere person(probe.tcpPosition(), Eigen::Vector3d(0, 1, 0), 0.5, 0.8);
+  MujocoPlant p;
+  ASSERT_TRUE(p.init(modelConfig(), &person, error)) << error;
+  ASSERT_TRUE(p.reset(s, error)) << error;
+  bool pushed_seen = false;
+  for (int i = 0; i < 150; ++i) {
+    p.update(0.01);
+    pushed_seen |= p.pushedByHuman();
+    EXPECT_FALSE(p.planMoving());
+  }
+  const PlantFigures& f = p.figures();
+  ASSERT_GE(f.contacts.size(), 1u);
+  EXPECT_EQ(f.contacts_while_moving, 0);
+  EXPECT_EQ(f.contacts_at_rest, static_cast<int>(f.contacts.size()));
+  EXPECT_EQ(f.iso_ts_15066_violations, 0);
+  EXPECT_TRUE(f.contacts.front().humanInitiated());
+  EXPECT_LT(f.contacts.front().robot_speed_at_touch_mps, kMovingContactSpeedMps);
+  EXPECT_GT(f.contacts.front().normal_speed_at_touch_mps, 0.3);  // the person closes at 0.5 m/s
+  EXPECT_GT(f.max_contact_force_n, 0.0);  // the force is recorded all the same
+  EXPECT_TRUE(pushed_seen);
+}
+
+// A hand circling at 1 m/s (5 m/s^2 centripetal), far from the robot.
+class CirclingSphere : public HumanGeometry {
+ public:
+  int partCount() const override { return 1; }
+  HumanPartShape shape(int) const override {
+    return {"hand", safety::BodyRegion::kHandFingers, 0.05, 0.0};
+  }
+  bool pose(double t, int, Eigen::Vector3d& a, Eigen::Vector3d& b) const override {
+    a = b = Eigen::Vector3d(1.5 + 0.2 * std::cos(5 * t), 0.2 * std::sin(5 * t), 0.6);
+    return true;
+  }
+};
+
+TEST(MujocoPlant, AYieldingPersonFollowsItsScriptWithinMillimetresWhenFree) {
+  std::string error;
+  const CirclingSphere person;
+  MujocoPlant p;
+  ASSERT_TRUE(p.init(modelConfig(), &person, error)) << error;
+  planning::JointState s;
+  s.q = startPose();
+  ASSERT_TRUE(p.reset(s, error)) << error;
+  p.update(2.0);
+  const PlantFigures& f = p.figures();
+  EXPECT_EQ(f.contacts.size(), 0u);
+  EXPECT_GT(f.max_human_offset_m, 1e-5);   // a body with mass, not the script itself
+  EXPECT_LT(f.max_human_offset_m, 0.003);  // a / w^2 = 5 / 3600 m = 1.4 mm
+  std::printf("free yielding hand: max offset from its script %.2f mm\n",
+              1e3 * f.max_human_offset_m);
+}
+
+// The person's hand sweeps through the gripper of the arm at rest: the kinematic hand goes on
+// regardless and pushes with whatever force it takes; the yielding hand stops at the arm, pushes
+// with at most its muscles' 150 N plus the impact of its own 0.6 kg.
+TEST(MujocoPlant, AYieldingPersonPushesTheArmWithBoundedForce) {
+  std::string error;
+  planning::JointState s;
+  s.q = startPose();
+  MujocoPlant probe;
+  ASSERT_TRUE(probe.init(modelConfig(), nullptr, error)) << error;
+  ASSERT_TRUE(probe.reset(s, error)) << error;
+  const MovingSphere person(probe.tcpPosition(), Eigen::Vector3d(0, 1, 0), 0.5, 0.8);
+  double peak[2] = {0, 0}, offset[2] = {0, 0};
+  for (const bool kinematic : {false, true}) {
+    PlantConfig c = modelConfig();
+    c.kinematic_human = kinematic;
+    MujocoPlant p;
+    ASSERT_TRUE(p.init(c, &person, error)) << error;
+    ASSERT_TRUE(p.reset(s, error)) << error;
+    p.update(1.5);
+    const PlantFigures& f = p.figures();
+    ASSERT_GE(f.contacts.size(), 1u) << "kinematic " << kinematic;
+    EXPECT_EQ(f.contacts_while_moving, 0) << "kinematic " << kinematic;
+    peak[kinematic] = f.max_contact_force_n;
+    offset[kinematic] = f.max_human_offset_m;
+  }
+  std::printf(
+      "push: peak force yielding %.1f N, kinematic %.1f N; yielding hand held back %.3f m\n",
+      peak[0], peak[1], offset[0]);
+  const double bound = YieldingHumanConfig{}.max_force_n;
+  EXPECT_LT(peak[0], 1.5 * bound) << "yielding peak " << peak[0];
+  EXPECT_GT(peak[0], 0.5 * bound);  // it does push: up to its muscles' force
+  EXPECT_GT(peak[1], 2.0 * peak[0]) << "kinematic peak " << peak[1];
+  EXPECT_GT(offset[0], 0.05);  // held back by the arm while the script went on
+  EXPECT_EQ(offset[1], 0.0);
 }
 
 TEST(MujocoPlant, ClosedLoopOnPhysicsCompletesMovesWithoutContactWhileMoving) {
