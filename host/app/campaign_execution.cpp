@@ -76,6 +76,15 @@ void printTable(const nlohmann::json& report) {
           g["joint_limit_violations"].get<long>(),
           g.value("joint_limit_violations_pushed_by_human", 0L));
     }
+    if (g.contains("true_arm")) {  // the true arm per part: runs with contact while moving, min
+      std::printf("  true arm (runs in contact while moving / min clearance m):");
+      for (const auto& [part, f] : g["true_arm"].items()) {
+        std::printf(" %s %ld / %s", part.c_str(),
+                    f["collision_while_moving_runs"]["count"].get<long>(),
+                    fmt(f["min_clearance_m"], "%.3f").c_str());
+      }
+      std::printf("\n");
+    }
     for (const nlohmann::json& run : g["unsafe_run_list"]) {
       std::printf("  unsafe run: hri sim %s --scenario %s --seed %u --duration %g\n", who,
                   run["scenario"].get<std::string>().c_str(), run["seed"].get<unsigned>(),
@@ -190,6 +199,10 @@ void addCampaignSpecOptions(CLI::App& cli, campaign::CampaignSpec& spec, const c
   cli.add_option("--weights", spec.weights,
                  "LSTM weights / inflation radii file (default: the shipped weights)");
   addTriggerOption(cli, spec.trigger);
+  cli.add_option("--human", spec.human,
+                 "what the planner avoids: hand (the paper) or arm (hand, forearm, upper arm)")
+      ->check(CLI::IsMember({"hand", "arm"}))
+      ->capture_default_str();
 }
 
 void addCampaignRunOptions(CLI::App& cli, CampaignRunOptions& o) {

@@ -51,6 +51,9 @@ void addSimOptions(CLI::App& cli, SimOptions& o) {
                  "kill the host at this run time, s: no plan is sent from then on (the executor "
                  "plays the last one out; the report gives max_speed_after_last_plan_end_rad_s)")
       ->check(hri::cli::inRange(0.0, 3600.0));
+  cli.add_option("--human", o.human,
+                 "what the planner avoids: hand (one sphere, the paper) or arm (hand, forearm, "
+                 "upper arm; docs/human.md)");
   addTriggerOption(cli, o.trigger);
 }
 
@@ -97,6 +100,8 @@ bool makeSimConfig(const SimOptions& o, sim::SimConfig& cfg, std::string& error)
   cfg.executor_rate_hz = o.executor_rate_hz;
   cfg.host_stops_at_s = o.host_stops_at;
   cfg.trigger = o.trigger;
+  if (!pipeline::validHumanModel(o.human, error)) return false;
+  cfg.human = o.human;
   return true;
 }
 
@@ -125,6 +130,7 @@ void printSummary(const sim::SimReport& r) {
       {"infeasible steps",
        n(r.infeasible_steps) + " (avoidance cycles " + n(r.avoidance_cycles) + ")"},
       {"camera frames: hand detected", n(r.frames_detected) + " of " + n(r.frames)},
+      {"planner avoids", r.human},
       {"MPC cycle median / p99 / max (ms)", fixed(r.mpc_median_ms, kDecimalsMs) + ms +
                                                 fixed(r.mpc_p99_ms, kDecimalsMs) + ms +
                                                 fixed(r.mpc_max_ms, kDecimalsMs) + ", " +
@@ -149,6 +155,16 @@ void printSummary(const sim::SimReport& r) {
   }
   std::vector<std::pair<std::string, std::string>> all = rows;
   all.insert(all.end(), plant_rows.begin(), plant_rows.end());
+  if (r.has_arm) {  // the true arm, per part
+    for (int p = 0; p < human::kArmParts; ++p) {
+      const pipeline::PartFigures& f = r.parts[static_cast<std::size_t>(p)];
+      all.push_back({std::string("arm: ") + human::toString(static_cast<human::ArmPart>(p)) +
+                         " min clearance (m) / contacts moving / at rest",
+                     fixed(f.min_clearance_m, kDecimalsMetres) + ms + n(f.collisions_while_moving) +
+                         ms + n(f.contacts_at_rest)});
+    }
+    all.push_back({"arm: samples beyond reach", n(r.arm_samples_out_of_reach)});
+  }
   std::size_t width = 0;
   for (const auto& row : all) width = std::max(width, row.first.size());
   std::printf("\n");

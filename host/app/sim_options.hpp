@@ -24,6 +24,7 @@ struct SimOptions {
   double executor_rate_hz = 250;
   double host_stops_at = -1;  // s; < 0: the host runs to the end
   pipeline::PlanTrigger trigger = pipeline::defaultPipelineConfig().trigger;
+  std::string human = "hand";  // what the planner avoids: hand (the paper) | arm
 };
 
 // Decimals of each kind of number, the same in the summary and in the Experiment 1 table.

@@ -1,6 +1,7 @@
 #include "campaign/campaign_report.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 #include "campaign/binomial_interval.hpp"
@@ -25,6 +26,21 @@ nlohmann::json summariseGroup(const planning::Behaviour& b, const std::vector<Ru
   double move_time = 0.0, min_clearance = INFINITY, mpc_max = 0.0;
   std::vector<double> run_min, deviation, speed_ratio, mpc_p99;
   nlohmann::json unsafe_list = nlohmann::json::array();
+  // The true arm per part: runs with a contact while moving, substeps, smallest clearance.
+  constexpr int P = human::kArmParts;
+  std::array<long, P> part_runs{}, part_substeps{};
+  std::array<double, P> part_min{};
+  part_min.fill(INFINITY);
+  bool has_arm = false;
+  for (const RunRecord& r : runs) {
+    if (!r.has_arm) continue;
+    has_arm = true;
+    for (int p = 0; p < P; ++p) {
+      part_runs[p] += r.part_collision_substeps_while_moving[p] > 0;
+      part_substeps[p] += r.part_collision_substeps_while_moving[p];
+      part_min[p] = std::min(part_min[p], r.part_min_clearance_m[p]);
+    }
+  }
   for (const RunRecord& r : runs) {  // in run order: sums are reproducible to the last bit
     unsafe += r.unsafe();
     collided += r.collision_substeps_while_moving > 0;
@@ -87,6 +103,16 @@ nlohmann::json summariseGroup(const planning::Behaviour& b, const std::vector<Ru
       {"torque_saturated_steps", saturated},
       {"unsafe_run_list", unsafe_list},
       {"timing", {{"mpc_p99_ms_median_run", median(mpc_p99)}, {"mpc_max_ms", mpc_max}}}};
+  if (has_arm) {
+    nlohmann::json arm;
+    for (int p = 0; p < P; ++p) {
+      arm[human::toString(static_cast<human::ArmPart>(p))] = {
+          {"collision_while_moving_runs", failureStats(part_runs[p], n)},
+          {"collision_substeps_while_moving", part_substeps[p]},
+          {"min_clearance_m", std::isfinite(part_min[p]) ? nlohmann::json(part_min[p]) : nullptr}};
+    }
+    j["true_arm"] = arm;
+  }
   if (runs_needed) {
     j["more_runs_for_target_bound"] =
         unsafe == 0 ? nlohmann::json(std::max(0L, *runs_needed - n)) : nullptr;

@@ -23,7 +23,8 @@ nlohmann::json specJson(const CampaignSpec& spec) {
                       {"weights", spec.weights},
                       {"trigger", pipeline::toString(spec.trigger)},
                       {"scenarios", spec.scenarios},
-                      {"plant", spec.plant}};
+                      {"plant", spec.plant},
+                      {"human", spec.human}};
   if (spec.kind == "sweep") {
     j["vmax_axis"] = spec.vmax_axis;
     j["dmax_axis"] = spec.dmax_axis;
@@ -50,6 +51,7 @@ bool specFromJson(const nlohmann::json& j, CampaignSpec& spec, std::string& erro
       error = "campaign spec: unknown trigger";
       return false;
     }
+    spec.human = j.value("human", std::string("hand"));  // absent in specs written before
     if (spec.kind == "sweep") {
       spec.vmax_axis = j.at("vmax_axis").get<std::vector<double>>();
       spec.dmax_axis = j.at("dmax_axis").get<std::vector<double>>();
@@ -119,6 +121,11 @@ RunRecord recordFromReport(const sim::SimReport& r, int group, int run) {
     rec.max_tracking_error_rad = r.plant_figures->max_tracking_error_rad;
     rec.torque_saturated_steps = r.plant_figures->torque_saturated_steps;
   }
+  rec.has_arm = r.has_arm;
+  for (std::size_t p = 0; p < rec.part_min_clearance_m.size(); ++p) {
+    rec.part_collision_substeps_while_moving[p] = r.parts[p].collisions_while_moving;
+    rec.part_min_clearance_m[p] = r.parts[p].min_clearance_m;
+  }
   return rec;
 }
 
@@ -126,32 +133,41 @@ nlohmann::json recordJson(const RunRecord& rec) {
   auto optional = [](double v, bool present) {
     return present ? nlohmann::json(v) : nlohmann::json();
   };
-  return {{"group", rec.group},
-          {"run", rec.run},
-          {"seed", rec.seed},
-          {"scenario", rec.scenario},
-          {"collision_substeps_while_moving", rec.collision_substeps_while_moving},
-          {"contact_substeps_at_rest", rec.contact_substeps_at_rest},
-          {"joint_limit_violations", rec.joint_limit_violations},
-          {"plans", rec.plans},
-          {"plans_not_at_rest", rec.plans_not_at_rest},
-          {"infeasible_steps", rec.infeasible_steps},
-          {"moves", rec.moves},
-          {"task_time_per_move_s", rec.task_time_per_move_s},
-          {"min_clearance_m", optional(rec.min_clearance_m, std::isfinite(rec.min_clearance_m))},
-          {"first_deviation_m", optional(rec.first_deviation_m, rec.first_deviation_m >= 0)},
-          {"peak_over_nominal_speed",
-           optional(rec.peak_over_nominal_speed, rec.peak_over_nominal_speed >= 0)},
-          {"contacts", rec.contacts},
-          {"contacts_while_moving", rec.contacts_while_moving},
-          {"iso_ts_15066_violations", rec.iso_ts_15066_violations},
-          {"human_initiated_contacts", rec.human_initiated_contacts},
-          {"joint_limit_violations_pushed_by_human", rec.joint_limit_violations_pushed},
-          {"max_contact_force_n", rec.max_contact_force_n},
-          {"max_contact_force_while_moving_n", rec.max_contact_force_while_moving_n},
-          {"max_tracking_error_rad", rec.max_tracking_error_rad},
-          {"torque_saturated_steps", rec.torque_saturated_steps},
-          {"timing", {{"mpc_p99_ms", rec.mpc_p99_ms}, {"mpc_max_ms", rec.mpc_max_ms}}}};
+  nlohmann::json j = {
+      {"group", rec.group},
+      {"run", rec.run},
+      {"seed", rec.seed},
+      {"scenario", rec.scenario},
+      {"collision_substeps_while_moving", rec.collision_substeps_while_moving},
+      {"contact_substeps_at_rest", rec.contact_substeps_at_rest},
+      {"joint_limit_violations", rec.joint_limit_violations},
+      {"plans", rec.plans},
+      {"plans_not_at_rest", rec.plans_not_at_rest},
+      {"infeasible_steps", rec.infeasible_steps},
+      {"moves", rec.moves},
+      {"task_time_per_move_s", rec.task_time_per_move_s},
+      {"min_clearance_m", optional(rec.min_clearance_m, std::isfinite(rec.min_clearance_m))},
+      {"first_deviation_m", optional(rec.first_deviation_m, rec.first_deviation_m >= 0)},
+      {"peak_over_nominal_speed",
+       optional(rec.peak_over_nominal_speed, rec.peak_over_nominal_speed >= 0)},
+      {"contacts", rec.contacts},
+      {"contacts_while_moving", rec.contacts_while_moving},
+      {"iso_ts_15066_violations", rec.iso_ts_15066_violations},
+      {"human_initiated_contacts", rec.human_initiated_contacts},
+      {"joint_limit_violations_pushed_by_human", rec.joint_limit_violations_pushed},
+      {"max_contact_force_n", rec.max_contact_force_n},
+      {"max_contact_force_while_moving_n", rec.max_contact_force_while_moving_n},
+      {"max_tracking_error_rad", rec.max_tracking_error_rad},
+      {"torque_saturated_steps", rec.torque_saturated_steps},
+      {"timing", {{"mpc_p99_ms", rec.mpc_p99_ms}, {"mpc_max_ms", rec.mpc_max_ms}}}};
+
+  if (rec.has_arm) {
+    nlohmann::json clearance = nlohmann::json::array();
+    for (double c : rec.part_min_clearance_m) clearance.push_back(optional(c, std::isfinite(c)));
+    j["arm"] = {{"collision_substeps_while_moving", rec.part_collision_substeps_while_moving},
+                {"min_clearance_m", clearance}};
+  }
+  return j;
 }
 
 bool recordFromJson(const nlohmann::json& j, RunRecord& rec, std::string& error) {
@@ -187,6 +203,22 @@ bool recordFromJson(const nlohmann::json& j, RunRecord& rec, std::string& error)
     rec.max_contact_force_while_moving_n = j.value("max_contact_force_while_moving_n", 0.0);
     rec.max_tracking_error_rad = j.value("max_tracking_error_rad", 0.0);
     rec.torque_saturated_steps = j.value("torque_saturated_steps", 0L);
+    rec.has_arm = j.contains("arm");
+    if (rec.has_arm) {
+      const nlohmann::json& arm = j.at("arm");
+      const auto moving = arm.at("collision_substeps_while_moving").get<std::vector<int>>();
+      const nlohmann::json& clearance = arm.at("min_clearance_m");
+      if (moving.size() != rec.part_min_clearance_m.size() ||
+          clearance.size() != rec.part_min_clearance_m.size()) {
+        error = "run record: arm: expected one entry per arm part";
+        return false;
+      }
+      for (std::size_t p = 0; p < moving.size(); ++p) {
+        rec.part_collision_substeps_while_moving[p] = moving[p];
+        rec.part_min_clearance_m[p] =
+            clearance[p].is_null() ? INFINITY : clearance[p].get<double>();
+      }
+    }
   } catch (const nlohmann::json::exception& e) {
     error = std::string("run record: ") + e.what();
     return false;
@@ -215,6 +247,7 @@ sim::SimConfig configFor(const CampaignSpec& spec, int group) {
   cfg.weights_path = spec.weights;
   cfg.plant = spec.plant;
   cfg.trigger = spec.trigger;
+  cfg.human = spec.human;
   return cfg;
 }
 }  // namespace

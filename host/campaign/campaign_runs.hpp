@@ -4,11 +4,13 @@
 // the scenarios, so every group sees the same hands (paired comparison). The runs are numbered
 // group-major (global index g * R + i); shard K of N runs the global indices with
 // index % N == K - 1, so any sharding runs every run exactly once and its records are the same.
+#include <array>
 #include <string>
 #include <vector>
 
 #include <nlohmann/json.hpp>
 
+#include "human/body_geometry.hpp"
 #include "planning/behaviour.hpp"
 #include "sim/closed_loop_sim.hpp"
 
@@ -24,6 +26,7 @@ struct CampaignSpec {
   pipeline::PlanTrigger trigger = pipeline::defaultPipelineConfig().trigger;
   std::vector<std::string> scenarios = {"reach-across", "pass-by", "hover", "intrusion", "replay"};
   std::string plant = "ideal";  // the arm port of every run (sim::SimConfig::plant)
+  std::string human = "hand";   // what the planner avoids: hand (the paper) | arm (docs/human.md)
   // Sweep only: the grid as given on the command line (lo, hi, steps per axis).
   std::vector<double> vmax_axis, dmax_axis;
 };
@@ -56,6 +59,10 @@ struct RunRecord {
   int human_initiated_contacts = 0, joint_limit_violations_pushed = 0;
   double max_contact_force_n = 0, max_contact_force_while_moving_n = 0, max_tracking_error_rad = 0;
   long torque_saturated_steps = 0;
+  // The true arm per part (human::ArmPart order: hand, forearm, upper arm, shoulder).
+  bool has_arm = false;
+  std::array<int, human::kArmParts> part_collision_substeps_while_moving{};
+  std::array<double, human::kArmParts> part_min_clearance_m{};
   bool unsafe() const {
     return collision_substeps_while_moving > 0 || joint_limit_violations > 0 ||
            plans_not_at_rest > 0 || contacts_while_moving > 0 || iso_ts_15066_violations > 0;

@@ -17,6 +17,7 @@
 #include "planning/qp/qp_file.hpp"
 #include "plant/mujoco_plant.hpp"
 #include "robot/panda.hpp"
+#include "sim/true_arm.hpp"
 
 namespace hri::sim {
 
@@ -119,6 +120,10 @@ struct Substepper {
     rep.contacts_at_rest = f.contacts_at_rest;
     rep.joint_limit_violations = f.limit_violations;
     rep.joint_limit_violations_pushed = f.limit_violations_pushed;
+    rep.has_arm = f.has_arm;
+    rep.parts = f.part;
+    rep.arm_samples = f.samples_with_arm;
+    rep.arm_samples_out_of_reach = f.arm_samples_out_of_reach;
   }
 };
 
@@ -132,24 +137,14 @@ void debugCycle(double t, const planning::PlanCycleStats& st, double ms, bool ha
 // The arm is at rest below this joint speed (the host-kill figure).
 constexpr double kRestSpeedRadS = 0.01;
 
-// Where the person's shoulder is for the hand-driven arm: across the table from the robot,
-// behind and above the middle of the task, so that the hand paths of the scenarios are within
-// the reference adult's reach (human::maxReach 0.66 m; farther points are clamped by the pose
-// model).
-Eigen::Vector3d shoulderFor(const hands::Workspace& ws) {
-  return ws.middle + Eigen::Vector3d(0.45, 0.0, 0.30);
-}
-
-// The arm port of cfg.plant; a physics plant also gets the person: the upper body of
-// host/human/ with its hand on the scenario's true hand.
+// The arm port of cfg.plant; a physics plant also gets the person (the true arm, TrueArm).
 struct ArmSide {
-  std::unique_ptr<human::HumanMotion> motion;
   std::unique_ptr<plant::HumanGeometry> human;
   std::unique_ptr<arm::ArmPort> port;
   plant::MujocoPlant* physics = nullptr;
 };
-bool openArm(const SimConfig& cfg, const hands::HandScenario* truth,
-             const robot::RobotKinematics& kin, ArmSide& arm, std::string& error) {
+bool openArm(const SimConfig& cfg, const human::HumanMotion* person, ArmSide& arm,
+             std::string& error) {
   if (cfg.plant == "ideal") {
     arm.port = std::make_unique<arm::IdealArm>();
     return true;
@@ -163,11 +158,7 @@ bool openArm(const SimConfig& cfg, const hands::HandScenario* truth,
     error = "--trigger frame runs on the ideal plant only (not yet with --plant mujoco)";
     return false;
   }
-  if (truth != nullptr) {
-    const hands::Workspace ws = hands::workspaceOf(kin, cfg.task.poses[0], cfg.task.poses[1]);
-    arm.motion = std::make_unique<human::HandDrivenArm>(*truth, shoulderFor(ws));
-    arm.human = std::make_unique<plant::UpperBodyHuman>(*arm.motion, 1);
-  }
+  if (person != nullptr) arm.human = std::make_unique<plant::UpperBodyHuman>(*person, 1);
   auto p = std::make_unique<plant::MujocoPlant>();
   plant::PlantConfig pc;
   pc.physics_dt_s = cfg.plant_physics_dt_s;
@@ -224,8 +215,12 @@ SimReport runSimulation(const SimConfig& cfg, const std::string& scenario_name,
 
   const double dt = pipe.dt();
   rep.plant = cfg.plant;
+  rep.human = cfg.human;
+  TrueArm true_arm;
+  true_arm.init(hand.truth.get(), cfg);
+  rep.shoulder_walks = true_arm.walksAlong();
   ArmSide arm;
-  if (!openArm(cfg, hand.truth.get(), *kin, arm, rep.error)) return rep;
+  if (!openArm(cfg, true_arm.motion(), arm, rep.error)) return rep;
   JointState state;
   state.q = cfg.task.poses[0];
   if (!arm.port->reset(state, rep.error)) return rep;
@@ -247,6 +242,7 @@ SimReport runSimulation(const SimConfig& cfg, const std::string& scenario_name,
   long iterations = 0, qp_iterations = 0;
   Substepper sub{cfg, *kin, nominal_ee, rep, {*kin, hand.truth.get(), cfg.hand_radius_m}, {}, 0};
   sub.physics = arm.physics;
+  sub.safety.setArm(true_arm.motion());
   if (!cfg.dump_qp_dir.empty()) {
     std::error_code ec;  // an existing file of that name threw (uncaught) before
     std::filesystem::create_directories(cfg.dump_qp_dir, ec);
@@ -258,6 +254,10 @@ SimReport runSimulation(const SimConfig& cfg, const std::string& scenario_name,
   }
   const bool debug = std::getenv("HRI_DEBUG_PLANNER") != nullptr;
   perception::HandMeasurement frame;
+  auto observe = [&](const perception::HandMeasurement& f) {  // the hand, and the arm's markers
+    pipe.observe(f);
+    true_arm.observe(f, pipe);
+  };
 
   const auto run_t0 = std::chrono::steady_clock::now();
   std::chrono::steady_clock::duration in_arm{};
@@ -314,7 +314,7 @@ SimReport runSimulation(const SimConfig& cfg, const std::string& scenario_name,
   if (cfg.trigger == pipeline::PlanTrigger::kTick) {
     for (int c = 0; c < cycles; ++c) {
       const double t = c * dt;
-      while (camera->poll(t, frame)) pipe.observe(frame);  // every frame up to now
+      while (camera->poll(t, frame)) observe(frame);  // every frame up to now
       rep.error = planAt(t);
       if (!rep.error.empty()) return rep;
       for (int s = 0; s < substeps; ++s) substep(t + (s + 1) * sub_dt);
@@ -328,7 +328,7 @@ SimReport runSimulation(const SimConfig& cfg, const std::string& scenario_name,
       const double t = i * sub_dt;
       bool fresh = i == 0;
       while (camera->poll(t, frame)) {
-        pipe.observe(frame);
+        observe(frame);
         fresh = true;
       }
       if (fresh || in_plan >= dt - 1e-9) {

@@ -12,6 +12,7 @@
 
 #include "hands/hand_scenario.hpp"
 #include "pipeline/pipeline_config.hpp"
+#include "pipeline/safety_metrics.hpp"
 #include "planning/joint_trajectory.hpp"
 #include "plant/contact_event.hpp"
 #include "robot/robot_kinematics.hpp"
@@ -108,6 +109,13 @@ struct SimReport {
   double max_speed_after_last_plan_end = 0;  // rad/s, measured, max over joints, from then on
   // Last time after that end at which some joint still moved >= 0.01 rad/s (0: at rest from it).
   double settle_after_last_plan_end_s = 0;
+  // The true arm (human/: the pose model on the hand's path, shoulder per placeShoulder), measured
+  // in every run whatever the planner avoids; index = human::ArmPart.
+  std::string human = "hand";  // what the planner avoided
+  bool has_arm = false;
+  bool shoulder_walks = false;
+  std::array<pipeline::PartFigures, human::kArmParts> parts{};
+  int arm_samples = 0, arm_samples_out_of_reach = 0;
   std::vector<LogRow> log;
   std::string error;  // non-empty: the run could not start (bad scenario, predictor, ...)
 };

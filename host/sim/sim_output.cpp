@@ -38,6 +38,20 @@ nlohmann::json reportJson(const SimReport& r) {
   j["avoidance_cycles"] = r.avoidance_cycles;
   j["camera_frames_with_hand"] = r.frames;
   j["camera_frames_detected"] = r.frames_detected;
+  j["human"] = r.human;
+  if (r.has_arm) {
+    nlohmann::json regions;
+    for (int p = 0; p < human::kArmParts; ++p) {
+      const pipeline::PartFigures& f = r.parts[static_cast<std::size_t>(p)];
+      regions[human::toString(static_cast<human::ArmPart>(p))] = {
+          {"min_clearance_m", finite(f.min_clearance_m)},
+          {"collisions_while_moving", f.collisions_while_moving},
+          {"contacts_at_rest", f.contacts_at_rest}};
+    }
+    j["arm_regions"] = regions;
+    j["arm_samples_out_of_reach"] = r.arm_samples_out_of_reach;
+    j["shoulder_walks_along"] = r.shoulder_walks;
+  }
   j["mpc"] = {{"median_ms", r.mpc_median_ms},
               {"p99_ms", r.mpc_p99_ms},
               {"max_ms", r.mpc_max_ms},
@@ -83,6 +97,7 @@ nlohmann::json reportJson(const SimReport& r) {
     j["robot_effective_mass_kg"] = f.robot_effective_mass_kg;
     j["max_contact_force_n"] = f.max_contact_force_n;
     j["max_tracking_error_rad"] = f.max_tracking_error_rad;
+    j["max_human_offset_m"] = f.max_human_offset_m;
     j["torque_saturated_steps"] = f.torque_saturated_steps;
     j["physics_steps"] = f.physics_steps;
     j["plans_rejected_by_executor"] = f.plans_rejected;

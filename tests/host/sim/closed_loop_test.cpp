@@ -117,6 +117,29 @@ TEST(ClosedLoop, Experiment1ClaimsHoldOnTheStandardScenario) {
     EXPECT_LE(rep.peak_ee_speed_during_avoidance_mps, 1.02 * rep.vmax);
 }
 
+// The true arm is measured in every run; with --human arm the planner also observes its elbow and
+// shoulder, and avoids the limbs: its plans differ from the hand-only planner's, and no part of
+// the true arm is hit while moving on the standard scenario.
+TEST(ClosedLoop, HumanArmObservesTheElbowAndShoulderAndMeasuresEveryPart) {
+  SimConfig cfg = defaultSimConfig();
+  cfg.duration_s = 6.0;
+  cfg.seed = 3;
+  const SimReport hand = runSimulation(cfg, kExperiment1Scenario);
+  cfg.human = "arm";
+  const SimReport arm = runSimulation(cfg, kExperiment1Scenario);
+  ASSERT_TRUE(hand.error.empty() && arm.error.empty()) << hand.error << arm.error;
+  EXPECT_EQ(hand.human, "hand");
+  EXPECT_EQ(arm.human, "arm");
+  for (const SimReport* r : {&hand, &arm}) {
+    ASSERT_TRUE(r->has_arm);
+    EXPECT_GT(r->arm_samples, 0);
+    EXPECT_TRUE(
+        std::isfinite(r->parts[static_cast<int>(human::ArmPart::kForearm)].min_clearance_m));
+  }
+  EXPECT_NE(arm.avoidance_cycles, hand.avoidance_cycles);  // the limbs are in the obstacle
+  for (const pipeline::PartFigures& p : arm.parts) EXPECT_EQ(p.collisions_while_moving, 0);
+}
+
 TEST(ClosedLoop, BadInputIsReportedNotRun) {
   SimConfig cfg = defaultSimConfig();
   EXPECT_NE(runSimulation(cfg, "no-such-scenario").error.find("unknown scenario"),
