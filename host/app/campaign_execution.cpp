@@ -67,13 +67,14 @@ void printTable(const nlohmann::json& report) {
     }
     if (report["spec"].value("plant", std::string("ideal")) != "ideal") {
       std::printf(
-          "  physics: contacts %ld, while moving %ld, human-initiated %ld, ISO/TS 15066 "
+          "  physics: contacts %ld, while moving %ld (plan moving %ld), human-initiated %ld, "
+          "ISO/TS 15066 "
           "violations %ld, max force %.1f N (while moving %.1f N), joint-limit violations own %ld "
           "/ pushed by the person %ld\n",
           g["contacts"].get<long>(), g["contacts_while_moving"].get<long>(),
-          g.value("human_initiated_contacts", 0L), g["iso_ts_15066_violations"].get<long>(),
-          g["max_contact_force_n"].get<double>(), g.value("max_contact_force_while_moving_n", 0.0),
-          g["joint_limit_violations"].get<long>(),
+          g.value("contacts_while_plan_moving", 0L), g.value("human_initiated_contacts", 0L),
+          g["iso_ts_15066_violations"].get<long>(), g["max_contact_force_n"].get<double>(),
+          g.value("max_contact_force_while_moving_n", 0.0), g["joint_limit_violations"].get<long>(),
           g.value("joint_limit_violations_pushed_by_human", 0L));
     }
     if (g.contains("true_arm")) {  // the true arm per part: runs with contact while moving, min

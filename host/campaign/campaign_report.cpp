@@ -21,7 +21,7 @@ nlohmann::json summariseGroup(const planning::Behaviour& b, const std::vector<Ru
   long unsafe = 0, collided = 0, contact = 0, coll_substeps = 0, contact_substeps = 0;
   long limits = 0, not_rest = 0, infeasible = 0, plans = 0, moves = 0;
   long contacts = 0, contacts_moving = 0, iso_violations = 0, saturated = 0;
-  long human_initiated = 0, limits_pushed = 0;
+  long human_initiated = 0, limits_pushed = 0, contacts_plan_moving = 0;
   double max_force = 0.0, max_force_moving = 0.0, max_tracking = 0.0;
   double move_time = 0.0, min_clearance = INFINITY, mpc_max = 0.0;
   std::vector<double> run_min, deviation, speed_ratio, mpc_p99;
@@ -63,6 +63,7 @@ nlohmann::json summariseGroup(const planning::Behaviour& b, const std::vector<Ru
     contacts_moving += r.contacts_while_moving;
     iso_violations += r.iso_ts_15066_violations;
     human_initiated += r.human_initiated_contacts;
+    contacts_plan_moving += r.contacts_while_plan_moving;
     limits_pushed += r.joint_limit_violations_pushed;
     saturated += r.torque_saturated_steps;
     max_force = std::max(max_force, r.max_contact_force_n);
@@ -96,6 +97,7 @@ nlohmann::json summariseGroup(const planning::Behaviour& b, const std::vector<Ru
       {"contacts_while_moving", contacts_moving},
       {"iso_ts_15066_violations", iso_violations},
       {"human_initiated_contacts", human_initiated},
+      {"contacts_while_plan_moving", contacts_plan_moving},
       {"joint_limit_violations_pushed_by_human", limits_pushed},
       {"max_contact_force_n", max_force},
       {"max_contact_force_while_moving_n", max_force_moving},

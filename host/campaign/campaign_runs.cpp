@@ -116,6 +116,7 @@ RunRecord recordFromReport(const sim::SimReport& r, int group, int run) {
     rec.contacts_while_moving = r.plant_figures->contacts_while_moving;
     rec.iso_ts_15066_violations = r.iso_ts_15066_violations;
     rec.human_initiated_contacts = r.plant_figures->contacts_at_rest;
+    rec.contacts_while_plan_moving = r.plant_figures->contacts_while_plan_moving;
     rec.max_contact_force_n = r.plant_figures->max_contact_force_n;
     rec.max_contact_force_while_moving_n = r.plant_figures->max_contact_force_while_moving_n;
     rec.max_tracking_error_rad = r.plant_figures->max_tracking_error_rad;
@@ -154,6 +155,7 @@ nlohmann::json recordJson(const RunRecord& rec) {
       {"contacts_while_moving", rec.contacts_while_moving},
       {"iso_ts_15066_violations", rec.iso_ts_15066_violations},
       {"human_initiated_contacts", rec.human_initiated_contacts},
+      {"contacts_while_plan_moving", rec.contacts_while_plan_moving},
       {"joint_limit_violations_pushed_by_human", rec.joint_limit_violations_pushed},
       {"max_contact_force_n", rec.max_contact_force_n},
       {"max_contact_force_while_moving_n", rec.max_contact_force_while_moving_n},
@@ -198,6 +200,7 @@ bool recordFromJson(const nlohmann::json& j, RunRecord& rec, std::string& error)
     rec.contacts_while_moving = j.value("contacts_while_moving", 0);
     rec.iso_ts_15066_violations = j.value("iso_ts_15066_violations", 0);
     rec.human_initiated_contacts = j.value("human_initiated_contacts", 0);
+    rec.contacts_while_plan_moving = j.value("contacts_while_plan_moving", 0);
     rec.joint_limit_violations_pushed = j.value("joint_limit_violations_pushed_by_human", 0);
     rec.max_contact_force_n = j.value("max_contact_force_n", 0.0);
     rec.max_contact_force_while_moving_n = j.value("max_contact_force_while_moving_n", 0.0);

@@ -57,6 +57,7 @@ struct RunRecord {
   // A physics plant's measurements (zero for the ideal arm).
   int contacts = 0, contacts_while_moving = 0, iso_ts_15066_violations = 0;
   int human_initiated_contacts = 0, joint_limit_violations_pushed = 0;
+  int contacts_while_plan_moving = 0;
   double max_contact_force_n = 0, max_contact_force_while_moving_n = 0, max_tracking_error_rad = 0;
   long torque_saturated_steps = 0;
   // The true arm per part (human::ArmPart order: hand, forearm, upper arm, shoulder).

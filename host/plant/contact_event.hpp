@@ -44,8 +44,11 @@ struct ContactEvent {
 
 struct PlantFigures {
   std::vector<ContactEvent> contacts;
-  int contacts_while_moving = 0;       // robot-initiated (ContactEvent::moving)
-  int contacts_at_rest = 0;            // human-initiated: the robot at rest at first touch
+  int contacts_while_moving = 0;  // robot-initiated (ContactEvent::moving)
+  int contacts_at_rest = 0;       // human-initiated: the robot at rest at first touch
+  // ... of contacts_while_moving, those whose plan moved the contact point > 0.01 m/s (the rest:
+  // the arm's measured motion only, e.g. ringing out after a brake with the plan at rest).
+  int contacts_while_plan_moving = 0;
   int iso_ts_15066_violations = 0;     // contacts while moving whose verdict is not ok
   int iso_exceedances_at_rest = 0;     // contacts at rest over the limits (not PFL violations)
   double robot_effective_mass_kg = 0;  // m_R of ISO/TS 15066 A.3: half the moving mass

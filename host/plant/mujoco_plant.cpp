@@ -476,6 +476,7 @@ void MujocoPlant::closeContact(int slot) {
   // is recorded (force, verdict) but is not a PFL violation.
   if (e.moving) {
     ++fig_.contacts_while_moving;
+    fig_.contacts_while_plan_moving += e.commanded_speed_at_touch_mps > kMovingContactSpeedMps;
     fig_.iso_ts_15066_violations += !e.iso.ok();
     fig_.max_contact_force_while_moving_n =
         std::max(fig_.max_contact_force_while_moving_n, e.peak_normal_force_n);

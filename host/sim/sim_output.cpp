@@ -90,6 +90,7 @@ nlohmann::json reportJson(const SimReport& r) {
     }
     j["contacts"] = contacts;
     j["contacts_while_moving"] = f.contacts_while_moving;
+    j["contacts_while_plan_moving"] = f.contacts_while_plan_moving;
     j["human_initiated_contacts"] = f.contacts_at_rest;
     j["iso_ts_15066_violations"] = r.iso_ts_15066_violations;
     j["iso_ts_15066_exceedances_at_rest"] = f.iso_exceedances_at_rest;

@@ -131,6 +131,7 @@ TEST(MujocoPlant, AForcedContactIsRecordedWithForceAndJudgedMoving) {
       << f.contacts.size();
   EXPECT_EQ(e.human_part, "hand");
   EXPECT_GE(f.contacts_while_moving, 1);
+  EXPECT_GE(f.contacts_while_plan_moving, 1);
   EXPECT_GT(f.max_contact_force_n, 0.0);
   // Judged: the transient limit of the hand region (2 x 140 N) and the energy model's speed.
   EXPECT_DOUBLE_EQ(e.iso.transient_limit_n, 280.0);
@@ -177,6 +178,7 @@ TEST(MujocoPlant, APersonMovingIntoTheArmAtRestIsHumanInitiatedAndNotAPflViolati
   const PlantFigures& f = p.figures();
   ASSERT_GE(f.contacts.size(), 1u);
   EXPECT_EQ(f.contacts_while_moving, 0);
+  EXPECT_EQ(f.contacts_while_plan_moving, 0);
   EXPECT_EQ(f.contacts_at_rest, static_cast<int>(f.contacts.size()));
   EXPECT_EQ(f.iso_ts_15066_violations, 0);
   EXPECT_TRUE(f.contacts.front().humanInitiated());
