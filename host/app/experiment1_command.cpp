@@ -35,6 +35,10 @@ int runExperiment1(int argc, char** argv) {
   cli.add_option("--plant", o.plant, "the arm: ideal | mujoco (docs/physics.md)")
       ->check(CLI::IsMember({"ideal", "mujoco"}))
       ->capture_default_str();
+  cli.add_option("--human", o.human,
+                 "what the planner avoids: hand (the paper) or arm (hand, forearm, upper arm)")
+      ->check(CLI::IsMember({"hand", "arm"}))
+      ->capture_default_str();
   if (auto code = parseOrExit(cli, argc, argv)) return *code;
   if (badOutputPath("hri experiment1", {checkOutputFolder("--out", out)})) return kExitBadInput;
   std::error_code ec;
