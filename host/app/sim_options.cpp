@@ -52,6 +52,9 @@ void addSimOptions(CLI::App& cli, SimOptions& o) {
                  "kill the host at this run time, s: no plan is sent from then on (the executor "
                  "plays the last one out; the report gives max_speed_after_last_plan_end_rad_s)")
       ->check(hri::cli::inRange(0.0, 3600.0));
+  cli.add_option("--human", o.human,
+                 "what the planner avoids: hand (one sphere, the paper) or arm (hand, forearm, "
+                 "upper arm; docs/human.md)");
   addTriggerOption(cli, o.trigger);
 }
 
@@ -99,6 +102,8 @@ bool makeSimConfig(const SimOptions& o, sim::SimConfig& cfg, std::string& error)
   cfg.executor_rate_hz = o.executor_rate_hz;
   cfg.host_stops_at_s = o.host_stops_at;
   cfg.trigger = o.trigger;
+  if (!pipeline::validHumanModel(o.human, error)) return false;
+  cfg.human = o.human;
   return true;
 }
 
@@ -127,6 +132,7 @@ void printSummary(const sim::SimReport& r) {
       {"infeasible steps",
        n(r.infeasible_steps) + " (avoidance cycles " + n(r.avoidance_cycles) + ")"},
       {"camera frames: hand detected", n(r.frames_detected) + " of " + n(r.frames)},
+      {"planner avoids", r.human},
       {"MPC cycle median / p99 / max (ms)", fixed(r.mpc_median_ms, kDecimalsMs) + ms +
                                                 fixed(r.mpc_p99_ms, kDecimalsMs) + ms +
                                                 fixed(r.mpc_max_ms, kDecimalsMs) + ", " +
@@ -136,10 +142,12 @@ void printSummary(const sim::SimReport& r) {
     const plant::PlantFigures& f = *r.plant_figures;
     plant_rows = {
         {"plant", r.plant + " (" + std::to_string(f.physics_steps) + " physics steps)"},
-        {"contacts (while moving) / ISO/TS 15066 violations",
-         std::to_string(f.contacts.size()) + " (" + n(f.contacts_while_moving) + ")" + ms +
-             n(r.iso_ts_15066_violations)},
-        {"max contact force (N)", fixed(f.max_contact_force_n, 1)},
+        {"contacts (while moving / human-initiated) / ISO/TS 15066 violations",
+         std::to_string(f.contacts.size()) + " (" + n(f.contacts_while_moving) + " / " +
+             n(f.contacts_at_rest) + ")" + ms + n(r.iso_ts_15066_violations)},
+        {"max contact force (N): all / while moving",
+         fixed(f.max_contact_force_n, 1) + ms + fixed(f.max_contact_force_while_moving_n, 1)},
+        {"joint-limit violations pushed by the person", n(r.joint_limit_violations_pushed)},
         {"max tracking error (rad) / torque-saturated steps",
          fixed(f.max_tracking_error_rad, 4) + ms + std::to_string(f.torque_saturated_steps)},
         {"plans rejected by the executor", n(f.plans_rejected)},
@@ -149,6 +157,16 @@ void printSummary(const sim::SimReport& r) {
   }
   std::vector<std::pair<std::string, std::string>> all = rows;
   all.insert(all.end(), plant_rows.begin(), plant_rows.end());
+  if (r.has_arm) {  // the true arm, per part
+    for (int p = 0; p < human::kArmParts; ++p) {
+      const pipeline::PartFigures& f = r.parts[static_cast<std::size_t>(p)];
+      all.push_back({std::string("arm: ") + human::toString(static_cast<human::ArmPart>(p)) +
+                         " min clearance (m) / contacts moving / at rest",
+                     fixed(f.min_clearance_m, kDecimalsMetres) + ms + n(f.collisions_while_moving) +
+                         ms + n(f.contacts_at_rest)});
+    }
+    all.push_back({"arm: samples beyond reach", n(r.arm_samples_out_of_reach)});
+  }
   std::size_t width = 0;
   for (const auto& row : all) width = std::max(width, row.first.size());
   std::printf("\n");

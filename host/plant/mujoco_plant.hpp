@@ -15,6 +15,7 @@
 #include "plant/contact_event.hpp"
 #include "plant/drive_velocity_loop.hpp"
 #include "plant/human_geometry.hpp"
+#include "plant/yielding_human.hpp"
 
 namespace hri::plant {
 
@@ -27,6 +28,11 @@ struct PlantConfig {
   double drive_bandwidth_rad_s = 60;  // velocity loop: kp = M_jj * bandwidth, ki = kp * bw / 4
   bool gravity_feedforward = true;
   firmware::ExecutorConfig executor{};
+  // The person: free bodies with the ISO/TS 15066 effective masses that follow their script
+  // through saturated muscles and yield to the robot (default), or mocap bodies of infinite mass
+  // that go wherever the script says, through the robot if need be (kinematic_human).
+  bool kinematic_human = false;
+  YieldingHumanConfig human{};
 };
 
 // The model's name for the robot's joints, bodies and motors (panda_joint1, ...).
@@ -69,13 +75,20 @@ class MujocoPlant : public arm::ArmPort {
   const std::string& videoError() const { return video_error_; }
   // The scene as loaded (robot, person, floor) as an MJCF file `mujoco-simulate` opens.
   bool saveScene(const std::string& path, std::string& error) const;
+  // The robot's own motion now: the plan (the executor's reference) moves some joint faster than
+  // 1e-3 rad/s. pushedByHuman: the plan is at rest and the person touched the arm within
+  // kPushMemoryS, so its measured motion may be the push (SafetyMetrics counts apart).
+  bool planMoving() const;
+  bool pushedByHuman() const;
 
  private:
   struct Impl;
   void physicsStep();
   void poseHuman(double t);
+  void driveHuman();  // the yielding person's muscle wrenches, after mj_step1
   void recordContacts();
   void closeContact(int slot);
+  bool touchedRecently() const;  // a robot-human contact within kPushMemoryS before now
 
   std::unique_ptr<Impl> m_;
   PlantConfig cfg_{};
@@ -88,6 +101,9 @@ class MujocoPlant : public arm::ArmPort {
   JointVector tau_ = JointVector::Zero();
   JointReference reference_{};
   bool reference_valid_ = false;
+  JointVector reference_qd_ = JointVector::Zero();  // the plan's velocity now (0 without a plan)
+  bool touched_ever_ = false;
+  std::uint64_t last_touch_us_ = 0;  // last physics step with a robot-human contact
   PlantFigures fig_{};
   PlantVideo* video_ = nullptr;
   std::string video_error_;

@@ -19,6 +19,7 @@
 #include "plant/mujoco_plant.hpp"
 #include "plant/plant_video.hpp"
 #include "robot/panda.hpp"
+#include "sim/true_arm.hpp"
 
 namespace hri::sim {
 
@@ -87,13 +88,17 @@ struct Substepper {
   pipeline::SafetyMetrics safety;
   robot::PositionJacobian Jee;
   int global_step = 0;
+  const plant::MujocoPlant* physics = nullptr;  // its own-motion flags, when the port is physics
 
   // accel: the acceleration in force when the port knows it (the ideal arm), else null.
   void step(double ts, const JointState& state, const JointVector* accel, bool avoiding) {
     const Eigen::Vector3d ee = kin.endEffector(state.q);
     kin.endEffectorJacobian(state.q, Jee);
     const double ee_speed = (Jee * state.qd).norm();
-    const pipeline::SafetyMetrics::Sample s = safety.sample(ts, state.q, state.qd, accel);
+    pipeline::OwnMotion own;
+    if (physics) own = {physics->planMoving(), physics->pushedByHuman()};
+    const pipeline::SafetyMetrics::Sample s =
+        safety.sample(ts, state.q, state.qd, accel, physics ? &own : nullptr);
     if (avoiding) {
       rep.peak_ee_speed_during_avoidance_mps =
           std::max(rep.peak_ee_speed_during_avoidance_mps, ee_speed);
@@ -116,6 +121,11 @@ struct Substepper {
     rep.collisions_while_moving = f.collisions_while_moving;
     rep.contacts_at_rest = f.contacts_at_rest;
     rep.joint_limit_violations = f.limit_violations;
+    rep.joint_limit_violations_pushed = f.limit_violations_pushed;
+    rep.has_arm = f.has_arm;
+    rep.parts = f.part;
+    rep.arm_samples = f.samples_with_arm;
+    rep.arm_samples_out_of_reach = f.arm_samples_out_of_reach;
   }
 };
 
@@ -129,25 +139,15 @@ void debugCycle(double t, const planning::PlanCycleStats& st, double ms, bool ha
 // The arm is at rest below this joint speed (the host-kill figure).
 constexpr double kRestSpeedRadS = 0.01;
 
-// Where the person's shoulder is for the hand-driven arm: across the table from the robot,
-// behind and above the middle of the task, so that the hand paths of the scenarios are within
-// the reference adult's reach (human::maxReach 0.66 m; farther points are clamped by the pose
-// model).
-Eigen::Vector3d shoulderFor(const hands::Workspace& ws) {
-  return ws.middle + Eigen::Vector3d(0.45, 0.0, 0.30);
-}
-
-// The arm port of cfg.plant; a physics plant also gets the person: the upper body of
-// host/human/ with its hand on the scenario's true hand.
+// The arm port of cfg.plant; a physics plant also gets the person (the true arm, TrueArm).
 struct ArmSide {
-  std::unique_ptr<human::HumanMotion> motion;
   std::unique_ptr<plant::HumanGeometry> human;
   std::unique_ptr<arm::ArmPort> port;
   plant::MujocoPlant* physics = nullptr;
   std::unique_ptr<plant::PlantVideo> video;
 };
-bool openArm(const SimConfig& cfg, const hands::HandScenario* truth,
-             const robot::RobotKinematics& kin, ArmSide& arm, std::string& error) {
+bool openArm(const SimConfig& cfg, const human::HumanMotion* person, ArmSide& arm,
+             std::string& error) {
   if (cfg.plant == "ideal") {
     arm.port = std::make_unique<arm::IdealArm>();
     return true;
@@ -161,11 +161,7 @@ bool openArm(const SimConfig& cfg, const hands::HandScenario* truth,
     error = "--trigger frame runs on the ideal plant only (not yet with --plant mujoco)";
     return false;
   }
-  if (truth != nullptr) {
-    const hands::Workspace ws = hands::workspaceOf(kin, cfg.task.poses[0], cfg.task.poses[1]);
-    arm.motion = std::make_unique<human::HandDrivenArm>(*truth, shoulderFor(ws));
-    arm.human = std::make_unique<plant::UpperBodyHuman>(*arm.motion, 1);
-  }
+  if (person != nullptr) arm.human = std::make_unique<plant::UpperBodyHuman>(*person, 1);
   auto p = std::make_unique<plant::MujocoPlant>();
   plant::PlantConfig pc;
   pc.physics_dt_s = cfg.plant_physics_dt_s;
@@ -207,6 +203,7 @@ struct SimRun {
   hands::HandInput hand;
   hands::HandSource* camera = nullptr;
   double dt = 0.0;
+  TrueArm true_arm;
   ArmSide arm;
   JointState state;
   // The host plans from the plan it sent, evaluated now (as the CAN host does from the
@@ -240,7 +237,10 @@ struct SimRun {
 
     dt = pipe.dt();
     rep.plant = cfg.plant;
-    if (!openArm(cfg, hand.truth.get(), *kin, arm, rep.error)) return false;
+    rep.human = cfg.human;
+    true_arm.init(hand.truth.get(), cfg);
+    rep.shoulder_walks = true_arm.walksAlong();
+    if (!openArm(cfg, true_arm.motion(), arm, rep.error)) return false;
     state.q = cfg.task.poses[0];
     if (!arm.port->reset(state, rep.error)) return false;
     task.init(cfg.task, 0.0, state.q);
@@ -252,6 +252,8 @@ struct SimRun {
     cycle_ms.reserve(cycles);
     sub.emplace(
         Substepper{cfg, *kin, nominal_ee, rep, {*kin, hand.truth.get(), cfg.hand_radius_m}, {}, 0});
+    sub->physics = arm.physics;
+    sub->safety.setArm(true_arm.motion());
     if (!cfg.dump_qp_dir.empty()) {
       std::error_code ec;  // an existing file of that name threw (uncaught) before
       std::filesystem::create_directories(cfg.dump_qp_dir, ec);
@@ -263,6 +265,11 @@ struct SimRun {
     }
     debug = std::getenv("HRI_DEBUG_PLANNER") != nullptr;
     return true;
+  }
+
+  void observe(const perception::HandMeasurement& f) {  // the hand, and the arm's markers
+    pipe.observe(f);
+    true_arm.observe(f, pipe);
   }
 
   // One planning cycle at t; "" or an error. A host killed at host_stops_at_s sends nothing
@@ -338,7 +345,7 @@ struct SimRun {
   std::string onTheTick() {
     for (int c = 0; c < cycles; ++c) {
       const double t = c * dt;
-      while (camera->poll(t, frame)) pipe.observe(frame);  // every frame up to now
+      while (camera->poll(t, frame)) observe(frame);  // every frame up to now
       const std::string error = planAt(t);
       if (!error.empty()) return error;
       for (int s = 0; s < substeps; ++s) substep(t + (s + 1) * sub_dt);
@@ -355,7 +362,7 @@ struct SimRun {
       const double t = i * sub_dt;
       bool fresh = i == 0;
       while (camera->poll(t, frame)) {
-        pipe.observe(frame);
+        observe(frame);
         fresh = true;
       }
       if (fresh || in_plan >= dt - 1e-9) {

@@ -24,6 +24,7 @@ nlohmann::json reportJson(const SimReport& r) {
   j["collisions_while_moving"] = r.collisions_while_moving;
   j["contacts_at_rest"] = r.contacts_at_rest;
   j["joint_limit_violations"] = r.joint_limit_violations;
+  j["joint_limit_violations_pushed_by_human"] = r.joint_limit_violations_pushed;
   j["plans"] = r.plans;
   j["plans_not_at_rest"] = r.plans_not_at_rest;
   j["tasks_completed"] = r.tasks_completed;
@@ -40,6 +41,20 @@ nlohmann::json reportJson(const SimReport& r) {
   j["avoidance_cycles"] = r.avoidance_cycles;
   j["camera_frames_with_hand"] = r.frames;
   j["camera_frames_detected"] = r.frames_detected;
+  j["human"] = r.human;
+  if (r.has_arm) {
+    nlohmann::json regions;
+    for (int p = 0; p < human::kArmParts; ++p) {
+      const pipeline::PartFigures& f = r.parts[static_cast<std::size_t>(p)];
+      regions[human::toString(static_cast<human::ArmPart>(p))] = {
+          {"min_clearance_m", finite(f.min_clearance_m)},
+          {"collisions_while_moving", f.collisions_while_moving},
+          {"contacts_at_rest", f.contacts_at_rest}};
+    }
+    j["arm_regions"] = regions;
+    j["arm_samples_out_of_reach"] = r.arm_samples_out_of_reach;
+    j["shoulder_walks_along"] = r.shoulder_walks;
+  }
   j["mpc"] = {{"median_ms", r.mpc_median_ms},
               {"p99_ms", r.mpc_p99_ms},
               {"max_ms", r.mpc_max_ms},
@@ -68,6 +83,8 @@ nlohmann::json reportJson(const SimReport& r) {
                           {"normal_speed_at_touch_mps", e.normal_speed_at_touch_mps},
                           {"robot_normal_speed_at_touch_mps", e.robot_normal_speed_at_touch_mps},
                           {"robot_speed_at_touch_mps", e.robot_speed_at_touch_mps},
+                          {"commanded_speed_at_touch_mps", e.commanded_speed_at_touch_mps},
+                          {"human_initiated", e.humanInitiated()},
                           {"max_robot_speed_mps", e.max_robot_speed_mps},
                           {"moving", e.moving},
                           {"iso_verdict", safety::toString(e.iso.verdict)},
@@ -76,10 +93,15 @@ nlohmann::json reportJson(const SimReport& r) {
     }
     j["contacts"] = contacts;
     j["contacts_while_moving"] = f.contacts_while_moving;
+    j["contacts_while_plan_moving"] = f.contacts_while_plan_moving;
+    j["human_initiated_contacts"] = f.contacts_at_rest;
     j["iso_ts_15066_violations"] = r.iso_ts_15066_violations;
+    j["iso_ts_15066_exceedances_at_rest"] = f.iso_exceedances_at_rest;
+    j["max_contact_force_while_moving_n"] = f.max_contact_force_while_moving_n;
     j["robot_effective_mass_kg"] = f.robot_effective_mass_kg;
     j["max_contact_force_n"] = f.max_contact_force_n;
     j["max_tracking_error_rad"] = f.max_tracking_error_rad;
+    j["max_human_offset_m"] = f.max_human_offset_m;
     j["torque_saturated_steps"] = f.torque_saturated_steps;
     j["physics_steps"] = f.physics_steps;
     j["plans_rejected_by_executor"] = f.plans_rejected;

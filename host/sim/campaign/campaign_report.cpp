@@ -1,6 +1,7 @@
 #include "sim/campaign/campaign_report.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 #include "sim/campaign/binomial_interval.hpp"
@@ -21,10 +22,26 @@ nlohmann::json summariseGroup(const planning::Behaviour& b, const std::vector<Ru
   long limits = 0, not_rest = 0, infeasible = 0, plans = 0, moves = 0;
   long fixed_stops = 0, mpc_infeasible = 0, mpc_certified = 0;
   long contacts = 0, contacts_moving = 0, iso_violations = 0, saturated = 0;
-  double max_force = 0.0, max_tracking = 0.0;
+  long human_initiated = 0, limits_pushed = 0, contacts_plan_moving = 0;
+  double max_force = 0.0, max_force_moving = 0.0, max_tracking = 0.0;
   double move_time = 0.0, min_clearance = INFINITY, mpc_max = 0.0;
   std::vector<double> run_min, deviation, speed_ratio, mpc_p99;
   nlohmann::json unsafe_list = nlohmann::json::array();
+  // The true arm per part: runs with a contact while moving, substeps, smallest clearance.
+  constexpr int P = human::kArmParts;
+  std::array<long, P> part_runs{}, part_substeps{};
+  std::array<double, P> part_min{};
+  part_min.fill(INFINITY);
+  bool has_arm = false;
+  for (const RunRecord& r : runs) {
+    if (!r.has_arm) continue;
+    has_arm = true;
+    for (int p = 0; p < P; ++p) {
+      part_runs[p] += r.part_collision_substeps_while_moving[p] > 0;
+      part_substeps[p] += r.part_collision_substeps_while_moving[p];
+      part_min[p] = std::min(part_min[p], r.part_min_clearance_m[p]);
+    }
+  }
   for (const RunRecord& r : runs) {  // in run order: sums are reproducible to the last bit
     unsafe += r.unsafe();
     collided += r.collision_substeps_while_moving > 0;
@@ -49,8 +66,12 @@ nlohmann::json summariseGroup(const planning::Behaviour& b, const std::vector<Ru
     contacts += r.contacts;
     contacts_moving += r.contacts_while_moving;
     iso_violations += r.iso_ts_15066_violations;
+    human_initiated += r.human_initiated_contacts;
+    contacts_plan_moving += r.contacts_while_plan_moving;
+    limits_pushed += r.joint_limit_violations_pushed;
     saturated += r.torque_saturated_steps;
     max_force = std::max(max_force, r.max_contact_force_n);
+    max_force_moving = std::max(max_force_moving, r.max_contact_force_while_moving_n);
     max_tracking = std::max(max_tracking, r.max_tracking_error_rad);
     if (r.unsafe()) unsafe_list.push_back({{"seed", r.seed}, {"scenario", r.scenario}});
   }
@@ -82,11 +103,25 @@ nlohmann::json summariseGroup(const planning::Behaviour& b, const std::vector<Ru
       {"contacts", contacts},
       {"contacts_while_moving", contacts_moving},
       {"iso_ts_15066_violations", iso_violations},
+      {"human_initiated_contacts", human_initiated},
+      {"contacts_while_plan_moving", contacts_plan_moving},
+      {"joint_limit_violations_pushed_by_human", limits_pushed},
       {"max_contact_force_n", max_force},
+      {"max_contact_force_while_moving_n", max_force_moving},
       {"max_tracking_error_rad", max_tracking},
       {"torque_saturated_steps", saturated},
       {"unsafe_run_list", unsafe_list},
       {"timing", {{"mpc_p99_ms_median_run", median(mpc_p99)}, {"mpc_max_ms", mpc_max}}}};
+  if (has_arm) {
+    nlohmann::json arm;
+    for (int p = 0; p < P; ++p) {
+      arm[human::toString(static_cast<human::ArmPart>(p))] = {
+          {"collision_while_moving_runs", failureStats(part_runs[p], n)},
+          {"collision_substeps_while_moving", part_substeps[p]},
+          {"min_clearance_m", std::isfinite(part_min[p]) ? nlohmann::json(part_min[p]) : nullptr}};
+    }
+    j["true_arm"] = arm;
+  }
   if (runs_needed) {
     j["more_runs_for_target_bound"] =
         unsafe == 0 ? nlohmann::json(std::max(0L, *runs_needed - n)) : nullptr;
