@@ -5,6 +5,8 @@
 #include <cstdio>
 #include <exception>
 #include <filesystem>
+#include <fstream>
+#include <string>
 
 #include <Eigen/LU>
 #include <opencv2/core/eigen.hpp>
@@ -22,6 +24,21 @@ std::string shortNumber(double v) {
   char buf[32];
   std::snprintf(buf, sizeof buf, "%g", v);
   return buf;
+}
+
+// The first line OpenCV's reader needs: "%YAML:1.x" or "%YAML 1.x" (YAML), "<?xml" (XML) or "{"
+// (JSON). Checked before OpenCV sees the file: OpenCV 4.6's YAML reader never returns on some
+// files whose header runs into the content (found by fuzz_camera_calibration: "%YAML:1.xxx…").
+bool plausibleFileStorageHeader(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::string line;
+  if (!std::getline(in, line)) return false;
+  if (!line.empty() && line.back() == '\r') line.pop_back();
+  while (!line.empty() && (line.back() == ' ' || line.back() == '\t')) line.pop_back();
+  const bool yaml = line.size() == 9 && line.compare(0, 5, "%YAML") == 0 &&
+                    (line[5] == ':' || line[5] == ' ') && line.compare(6, 2, "1.") == 0 &&
+                    std::isdigit(static_cast<unsigned char>(line[8]));
+  return yaml || line.rfind("<?xml", 0) == 0 || line.rfind("{", 0) == 0;
 }
 
 // OpenCV's parse errors say "buf" or "isMap()"; say what the file must look like, then OpenCV's
@@ -205,6 +222,12 @@ Status validateCalibration(const CameraCalibration& c) {
 Status loadCalibration(const std::string& path, CameraCalibration& calibration) {
   if (!std::filesystem::is_regular_file(path)) {
     return Status::failure("calibration file '" + path + "' does not exist");
+  }
+  if (!plausibleFileStorageHeader(path)) {
+    return Status::failure("calibration file '" + path +
+                           "' is not a valid OpenCV FileStorage file: line 1 must be '%YAML:1.0' "
+                           "(expected YAML starting with '%YAML:1.0', or XML '<?xml', or JSON "
+                           "'{'; docs/perception.md)");
   }
   CameraCalibration c;
   try {

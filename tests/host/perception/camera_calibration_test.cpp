@@ -122,6 +122,9 @@ const std::string kBadDistortion =
     "distortion_coefficients: !!opencv-matrix\n   rows: 1\n   cols: 3\n   dt: d\n"
     "   data: [ 0.1, 0.1, 0.1 ]\n";
 const std::string kGarbage = "this is { not: [ a calibration";
+// Found by fuzz_camera_calibration: OpenCV 4.6's reader never returned on this file.
+const std::string kHeaderIntoContent =
+    "%YAML:1.xxxxxxxxstortion_coefficients: !!opeix\n   dt: d\n ncv-matrix\n   ro";
 std::string withK(const std::string& data) {
   return kHeader + kSize + "camera_matrix: !!opencv-matrix\n   rows: 3\n   cols: 3\n   dt: d\n" +
          "   data: [ " + data + " ]\n" + kT;
@@ -146,6 +149,8 @@ INSTANTIATE_TEST_SUITE_P(
                       BadCase{"2x2 K", kWrongShape.c_str(), "3x3"},
                       BadCase{"3 distortion coefficients", kBadDistortion.c_str(), "4, 5, 8"},
                       BadCase{"garbage", kGarbage.c_str(), "camera.yml"},
+                      BadCase{"header runs into the content (OpenCV hangs)",
+                              kHeaderIntoContent.c_str(), "line 1 must be '%YAML:1.0'"},
                       BadCase{"garbage says what is expected", kGarbage.c_str(), "expected YAML"},
                       BadCase{"not a map", kNotAMap.c_str(), "holding a map with camera_matrix"},
                       BadCase{"tiny focal", kTinyFocal.c_str(), "fx = 1e-300"},
