@@ -1,12 +1,12 @@
 #include "hands/vr_replay.hpp"
 
-#include <zlib.h>
-
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
+#include <filesystem>
 #include <map>
-#include <memory>
+
+#include "prediction/trajectory.hpp"
 
 namespace hri::hands {
 
@@ -14,84 +14,31 @@ Eigen::Vector3d vrToRobotAxes(const Eigen::Vector3d& u) {
   return {-u.z(), u.x(), u.y()};
 }
 
-namespace {
-
-struct GzCloser {
-  void operator()(gzFile_s* f) const {
-    if (f != nullptr) gzclose(f);
-  }
-};
-
-// One line without its end; false at the end of the file. Lines longer than the buffer are
-// an error (no row of this format is).
-bool readLine(gzFile f, std::string& line, bool& too_long) {
-  char buf[256];
-  line.clear();
-  too_long = false;
-  if (gzgets(f, buf, sizeof(buf)) == nullptr) return false;
-  line = buf;
-  if (!line.empty() && line.back() == '\n') {
-    line.pop_back();
-  } else if (!gzeof(f)) {
-    too_long = true;
-  }
-  if (!line.empty() && line.back() == '\r') line.pop_back();
-  return true;
-}
-
-}  // namespace
-
 bool loadVrReplay(const std::string& path, int trial, unsigned seed, const Workspace& ws,
                   std::vector<double>& t, std::vector<Eigen::Vector3d>& p, int& chosen,
                   std::string& error) {
-  std::unique_ptr<gzFile_s, GzCloser> f(gzopen(path.c_str(), "rb"));  // reads plain text too
-  if (!f) {
-    error = path + ": cannot open file";
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) {
+    error = path + ": a folder; replay-vr takes one VR pick-and-place file (FILE[#trial])";
     return false;
   }
-  std::string line;
-  bool too_long = false;
-  if (!readLine(f.get(), line, too_long) || line != "trial,t,x,y,z") {
-    error = path + ": line 1: expected the header 'trial,t,x,y,z' (a VR pick-and-place file)";
+  // The recordings' own reader (header, numbers, time order per trial, units): the same checks
+  // as hri predict-eval and the trainer.
+  const prediction::TrajectoryLoadResult r = prediction::loadVrPickPlace(path);
+  if (!r.ok) {
+    error = r.error;
     return false;
   }
+  // Trial number -> its samples; lost detections (nan rows) are gaps the replay bridges.
   std::map<int, std::pair<std::vector<double>, std::vector<Eigen::Vector3d>>> trials;
-  for (int lineno = 2; readLine(f.get(), line, too_long); ++lineno) {
-    const std::string where = path + ": line " + std::to_string(lineno) + ": ";
-    if (too_long) {
-      error = where + "line too long";
-      return false;
+  for (const prediction::HandTrajectory& h : r.trajectories) {
+    const int number = std::atoi(h.name.c_str() + h.name.rfind("/trial") + 6);  // loader's name
+    auto& [tt, pp] = trials[number];
+    for (std::size_t i = 0; i < h.t.size(); ++i) {
+      if (!h.valid[i]) continue;
+      tt.push_back(h.t[i]);
+      pp.push_back(h.p[i]);
     }
-    if (line.empty()) continue;
-    double v[5];
-    const char* s = line.c_str();
-    for (int i = 0; i < 5; ++i) {
-      char* end = nullptr;
-      v[i] = std::strtod(s, &end);
-      const char want = i < 4 ? ',' : '\0';
-      if (end == s || *end != want || !std::isfinite(v[i])) {
-        error = where + "expected 5 finite numbers trial,t,x,y,z";
-        return false;
-      }
-      s = end + (i < 4 ? 1 : 0);
-    }
-    if (v[0] < 1 || v[0] != std::floor(v[0]) || v[0] > 1e6) {
-      error = where + "the trial number must be a positive integer";
-      return false;
-    }
-    const Eigen::Vector3d u(v[2], v[3], v[4]);
-    if (u.cwiseAbs().maxCoeff() > 20.0) {
-      error = where + "a position more than 20 m from the origin: this looks like millimetres";
-      return false;
-    }
-    auto& [tt, pp] = trials[static_cast<int>(v[0])];
-    if (!tt.empty() && v[1] <= tt.back()) {
-      error = where + "time " + (v[1] == tt.back() ? "repeated" : "goes backwards") +
-              " within trial " + std::to_string(static_cast<int>(v[0]));
-      return false;
-    }
-    tt.push_back(v[1]);
-    pp.push_back(u);
   }
   if (trials.empty()) {
     error = path + ": no samples";

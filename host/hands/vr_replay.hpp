@@ -27,8 +27,10 @@ inline constexpr double kVrMinFrontM = 0.30;  // clear of the base column and sh
 Eigen::Vector3d vrToRobotAxes(const Eigen::Vector3d& unity);
 
 // Loads trial `trial` of `path` (0: the trial picked by `seed`, the first one for seed 0) into
-// robot-frame samples (t from 0). `chosen` is the trial loaded. false + error naming the file and
-// line: unreadable, wrong header, not finite, time not increasing within a trial, no such trial.
+// robot-frame samples (t from 0). The file is read by prediction::loadVrPickPlace (the reader of
+// hri predict-eval and the trainer); a nan row is a gap. `chosen` is the trial loaded. false +
+// error naming the file and line: unreadable, wrong header, not finite, time not increasing
+// within a trial, millimetres, a folder, no such trial.
 bool loadVrReplay(const std::string& path, int trial, unsigned seed, const Workspace& ws,
                   std::vector<double>& t, std::vector<Eigen::Vector3d>& p, int& chosen,
                   std::string& error);
