@@ -225,9 +225,9 @@ Status loadCalibration(const std::string& path, CameraCalibration& calibration) 
   }
   if (!plausibleFileStorageHeader(path)) {
     return Status::failure("calibration file '" + path +
-                           "' is not a valid OpenCV FileStorage file: line 1 must be '%YAML:1.0' "
-                           "(expected YAML starting with '%YAML:1.0', or XML '<?xml', or JSON "
-                           "'{'; docs/perception.md)");
+                           "' is not a valid OpenCV FileStorage file (expected YAML starting with "
+                           "'%YAML:1.0', XML '<?xml' or JSON '{': line 1 must be '%YAML:1.0' "
+                           "or one of the others; docs/perception.md)");
   }
   CameraCalibration c;
   try {
