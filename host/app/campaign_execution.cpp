@@ -13,9 +13,9 @@
 #include "app/campaign_figures.hpp"
 #include "app/cli_parse.hpp"
 #include "app/sim_options.hpp"
+#include "config/data_dir.hpp"
 #include "sim/campaign/campaign_report.hpp"
 #include "sim/campaign/shard_files.hpp"
-#include "config/data_dir.hpp"
 
 namespace hri::app {
 
@@ -203,6 +203,7 @@ void addCampaignSpecOptions(CLI::App& cli, campaign::CampaignSpec& spec, const c
   cli.add_option("--weights", spec.weights,
                  "LSTM weights / inflation radii file (default: the shipped weights)");
   addTriggerOption(cli, spec.trigger);
+  addDriveFeedforwardOption(cli, spec.drive_feedforward);
   cli.add_option("--human", spec.human,
                  "what the planner avoids: hand (the paper) or arm (hand, forearm, upper arm)")
       ->check(CLI::IsMember({"hand", "arm"}))
@@ -217,9 +218,10 @@ void addCampaignRunOptions(CLI::App& cli, CampaignRunOptions& o) {
                  "run only shard K of N (K/N, 1-based; runs with index % N == K-1) and write it "
                  "to --out; merge the folders with `merge`");
   cli.add_option("--out", o.out, "folder for this shard's results (with --shard or --slurm)");
-  cli.add_option("--slurm", o.slurm,
-                 "submit as N Slurm array tasks (sbatch --wait, host/sim/campaign/hri-array.sbatch), "
-                 "then merge; needs --out on a file system the nodes share")
+  cli.add_option(
+         "--slurm", o.slurm,
+         "submit as N Slurm array tasks (sbatch --wait, host/sim/campaign/hri-array.sbatch), "
+         "then merge; needs --out on a file system the nodes share")
       ->check(CLI::Range(1, 100000));
   cli.add_option("--report", o.report, "write the JSON report here");
   cli.add_option("--figures", o.figures, "write the figures (PNG + SVG) into this folder");

@@ -48,6 +48,7 @@ void addSimOptions(CLI::App& cli, SimOptions& o) {
                  "--plant mujoco: the executor's control rate, Hz")
       ->check(hri::cli::inRange(50.0, 1000.0))
       ->capture_default_str();
+  addDriveFeedforwardOption(cli, o.drive_feedforward);
   cli.add_option("--host-stops-at", o.host_stops_at,
                  "kill the host at this run time, s: no plan is sent from then on (the executor "
                  "plays the last one out; the report gives max_speed_after_last_plan_end_rad_s)")
@@ -56,6 +57,15 @@ void addSimOptions(CLI::App& cli, SimOptions& o) {
                  "what the planner avoids: hand (one sphere, the paper) or arm (hand, forearm, "
                  "upper arm; docs/human.md)");
   addTriggerOption(cli, o.trigger);
+}
+
+void addDriveFeedforwardOption(CLI::App& cli, std::string& feedforward) {
+  cli.add_option("--drive-feedforward", feedforward,
+                 "--plant mujoco: the drives' acceleration feed-forward: none (PI only), command "
+                 "(the drive differentiates its velocity command, times its tuned inertia) or "
+                 "model (that acceleration through M(q)); docs/physics.md")
+      ->check(CLI::IsMember({"none", "command", "model"}))
+      ->capture_default_str();
 }
 
 void addTriggerOption(CLI::App& cli, pipeline::PlanTrigger& trigger) {
@@ -100,6 +110,10 @@ bool makeSimConfig(const SimOptions& o, sim::SimConfig& cfg, std::string& error)
   cfg.calib = o.calib;
   cfg.plant = o.plant;
   cfg.executor_rate_hz = o.executor_rate_hz;
+  if (!plant::parseDriveFeedforward(o.drive_feedforward, cfg.drive_feedforward)) {
+    error = "unknown --drive-feedforward '" + o.drive_feedforward + "' (none, command, model)";
+    return false;
+  }
   cfg.host_stops_at_s = o.host_stops_at;
   cfg.trigger = o.trigger;
   if (!pipeline::validHumanModel(o.human, error)) return false;

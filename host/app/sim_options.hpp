@@ -22,7 +22,8 @@ struct SimOptions {
   std::string camera, calib;    // a recording or live camera instead of the simulated one
   std::string plant = "ideal";  // the arm port: ideal | mujoco
   double executor_rate_hz = 250;
-  double host_stops_at = -1;  // s; < 0: the host runs to the end
+  std::string drive_feedforward = "none";  // --plant mujoco: none | command | model
+  double host_stops_at = -1;               // s; < 0: the host runs to the end
   pipeline::PlanTrigger trigger = pipeline::defaultPipelineConfig().trigger;
   std::string human = "hand";  // what the planner avoids: hand (the paper) | arm
 };
@@ -35,6 +36,8 @@ inline constexpr int kDecimalsRatio = 2;
 inline constexpr int kDecimalsMs = 2;
 
 void addSimOptions(CLI::App& cli, SimOptions& o);
+// --drive-feedforward none|command|model (hri sim, hri experiment1, hri campaign).
+void addDriveFeedforwardOption(CLI::App& cli, std::string& feedforward);
 // --trigger tick|frame (hri sim, hri run, hri experiment1, hri campaign, hri sweep).
 void addTriggerOption(CLI::App& cli, pipeline::PlanTrigger& trigger);
 // Resolves behaviour / custom (v_max, d_max) and the rest into a config; false + error if invalid.

@@ -4,6 +4,29 @@
 
 namespace hri::plant {
 
+const char* toString(DriveFeedforward f) {
+  switch (f) {
+    case DriveFeedforward::kNone:
+      return "none";
+    case DriveFeedforward::kCommand:
+      return "command";
+    case DriveFeedforward::kModel:
+      return "model";
+  }
+  return "?";
+}
+
+bool parseDriveFeedforward(const std::string& s, DriveFeedforward& out) {
+  for (const DriveFeedforward f :
+       {DriveFeedforward::kNone, DriveFeedforward::kCommand, DriveFeedforward::kModel}) {
+    if (s == toString(f)) {
+      out = f;
+      return true;
+    }
+  }
+  return false;
+}
+
 void DriveVelocityLoop::init(const DriveGains& gains) {
   g_ = gains;
   integral_ = 0;

@@ -4,7 +4,15 @@
 // feed-forward (the arm's gravity, which the Panda's own controller compensates), saturated at
 // the joint's torque limit. The integrator stops while the output is saturated (anti-windup).
 // Runs at the physics rate; no heap, time passed in.
+#include <string>
+
 namespace hri::plant {
+
+// Acceleration feed-forward of the velocity loop (PlantConfig::acceleration_feedforward).
+enum class DriveFeedforward { kNone, kCommand, kModel };
+const char* toString(DriveFeedforward f);
+// "none" | "command" | "model"; false for anything else.
+bool parseDriveFeedforward(const std::string& s, DriveFeedforward& out);
 
 struct DriveGains {
   double kp = 0;            // N m per rad/s

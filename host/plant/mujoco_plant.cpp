@@ -74,8 +74,9 @@ struct MujocoPlant::Impl {
   std::vector<Eigen::Vector3d> part_pos, part_vel;  // the scripted (target) pose's centre, speed
   std::vector<Eigen::Quaterniond> part_quat;
   std::vector<char> part_present;
-  std::vector<double> jac;  // 3 x nv
-  std::string scene_xml;    // what was loaded (saveScene)
+  std::vector<double> jac;            // 3 x nv
+  std::vector<double> accel, torque;  // nv each: the model feed-forward's M(q) * qdd
+  std::string scene_xml;              // what was loaded (saveScene)
   // Open contact events, one slot per (robot body, human part).
   std::vector<ContactEvent> open;
   std::vector<char> is_open, touched;
@@ -186,6 +187,8 @@ bool MujocoPlant::init(const PlantConfig& config, const HumanGeometry* human, st
   m_->part_present.assign(nparts, 0);
   m_->part_vel.assign(nparts, Eigen::Vector3d::Zero());
   m_->jac.assign(3 * m->nv, 0.0);
+  m_->accel.assign(m->nv, 0.0);
+  m_->torque.assign(m->nv, 0.0);
   const std::size_t slots = m_->robot_bodies.size() * std::max(nparts, 1);
   m_->open.assign(slots, ContactEvent{});
   m_->is_open.assign(slots, 0);
@@ -223,6 +226,7 @@ bool MujocoPlant::reset(const planning::JointState& s, std::string& error) {
   touched_ever_ = false;
   last_touch_us_ = 0;
   qd_command_.setZero();
+  qdd_command_.setZero();
   tau_.setZero();
   executor_.init(cfg_.executor);
   std::fill(m_->part_present.begin(), m_->part_present.end(), 0);  // placed where scripted
@@ -236,7 +240,8 @@ bool MujocoPlant::reset(const planning::JointState& s, std::string& error) {
   const double w = cfg_.drive_bandwidth_rad_s;
   for (int j = 0; j < kPlantJoints; ++j) {
     const int k = m_->dadr[j];
-    const double kp = M[k * m->nv + k] * w;
+    tuned_inertia_[j] = M[k * m->nv + k];
+    const double kp = tuned_inertia_[j] * w;
     drives_[j].init({kp, kp * w / 4.0, torqueLimit(j)});
   }
   return true;
@@ -289,6 +294,10 @@ void MujocoPlant::physicsStep() {
     in.qd_measured = s.qd;
     firmware::ExecutorOutput out;
     executor_.process(in, out);
+    // The command's slope over the executor period (what a drive's acceleration feed-forward
+    // sees; the executor's law makes it the plan's acceleration while tracking).
+    qdd_command_ = (out.qd_command - qd_command_) * (1e6 / double(exec_period_us_));
+    if (!qdd_command_.allFinite()) qdd_command_.setZero();
     qd_command_ = out.qd_command;
     reference_valid_ = out.mode == firmware::ExecutorMode::kTracking ||
                        out.mode == firmware::ExecutorMode::kHolding;
@@ -315,10 +324,19 @@ void MujocoPlant::physicsStep() {
       }
     }
   }
+  JointVector tau_ff = tau_g;
+  if (cfg_.acceleration_feedforward == DriveFeedforward::kCommand) {
+    tau_ff += tuned_inertia_.cwiseProduct(qdd_command_);
+  } else if (cfg_.acceleration_feedforward == DriveFeedforward::kModel) {
+    std::fill(m_->accel.begin(), m_->accel.end(), 0.0);
+    for (int j = 0; j < kPlantJoints; ++j) m_->accel[m_->dadr[j]] = qdd_command_[j];
+    mj_mulM(m, d, m_->torque.data(), m_->accel.data());  // M(q) at this step (mj_step1)
+    for (int j = 0; j < kPlantJoints; ++j) tau_ff[j] += m_->torque[m_->dadr[j]];
+  }
   bool any_saturated = false;
   for (int j = 0; j < kPlantJoints; ++j) {
     bool sat = false;
-    tau_[j] = drives_[j].step(qd_command_[j], s.qd[j], tau_g[j], cfg_.physics_dt_s, &sat);
+    tau_[j] = drives_[j].step(qd_command_[j], s.qd[j], tau_ff[j], cfg_.physics_dt_s, &sat);
     any_saturated |= sat;
     d->ctrl[m_->act[j]] = tau_[j];
   }

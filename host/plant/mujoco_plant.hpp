@@ -27,6 +27,13 @@ struct PlantConfig {
   double executor_rate_hz = 250;      // the executor's control rate (250 .. 1000 Hz)
   double drive_bandwidth_rad_s = 60;  // velocity loop: kp = M_jj * bandwidth, ki = kp * bw / 4
   bool gravity_feedforward = true;
+  // Acceleration feed-forward of the velocity loop (docs/physics.md, "Drives"): none (PI only:
+  // the integrator carries the braking torque and releases it as a ring-out when the plan stops),
+  // command (the drive differentiates its velocity command and multiplies by the inertia it was
+  // tuned on, a standard servo-drive feature; no extra wire data) or model (the same
+  // acceleration through the arm's mass matrix M(q) now: a model-based controller's torque
+  // offset).
+  DriveFeedforward acceleration_feedforward = DriveFeedforward::kNone;
   firmware::ExecutorConfig executor{};
   // The person: free bodies with the ISO/TS 15066 effective masses that follow their script
   // through saturated muscles and yield to the robot (default), or mocap bodies of infinite mass
@@ -98,6 +105,8 @@ class MujocoPlant : public arm::ArmPort {
   std::uint64_t t_us_ = 0, dt_us_ = 1000, exec_period_us_ = 4000, next_exec_us_ = 0;
   std::uint32_t next_plan_id_ = 1;
   JointVector qd_command_ = JointVector::Zero();
+  JointVector qdd_command_ = JointVector::Zero();    // the command's rate of change, rad/s^2
+  JointVector tuned_inertia_ = JointVector::Zero();  // M_jj at the start pose (drive tuning)
   JointVector tau_ = JointVector::Zero();
   JointReference reference_{};
   bool reference_valid_ = false;

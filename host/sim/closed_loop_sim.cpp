@@ -166,6 +166,7 @@ bool openArm(const SimConfig& cfg, const human::HumanMotion* person, ArmSide& ar
   plant::PlantConfig pc;
   pc.physics_dt_s = cfg.plant_physics_dt_s;
   pc.executor_rate_hz = cfg.executor_rate_hz;
+  pc.acceleration_feedforward = cfg.drive_feedforward;
   if (!p->init(pc, arm.human.get(), error)) return false;
   if (!cfg.scene_path.empty() && !p->saveScene(cfg.scene_path, error)) return false;
   if (!cfg.video_path.empty()) {
@@ -237,6 +238,7 @@ struct SimRun {
 
     dt = pipe.dt();
     rep.plant = cfg.plant;
+    rep.drive_feedforward = plant::toString(cfg.drive_feedforward);
     rep.human = cfg.human;
     true_arm.init(hand.truth.get(), cfg);
     rep.shoulder_walks = true_arm.walksAlong();

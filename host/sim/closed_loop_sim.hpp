@@ -15,6 +15,7 @@
 #include "pipeline/safety_metrics.hpp"
 #include "planning/joint_trajectory.hpp"
 #include "plant/contact_event.hpp"
+#include "plant/drive_velocity_loop.hpp"
 #include "robot/robot_kinematics.hpp"
 
 namespace hri::sim {
@@ -49,6 +50,8 @@ struct SimConfig : pipeline::PipelineConfig {
   std::string plant = "ideal";
   double plant_physics_dt_s = 0.001;
   double executor_rate_hz = 250;
+  // The drives' acceleration feed-forward (plant::DriveFeedforward, docs/physics.md "Drives").
+  plant::DriveFeedforward drive_feedforward = plant::DriveFeedforward::kNone;
   // The host is killed at this run time (< 0: never): no plan is sent from then on.
   double host_stops_at_s = -1;
   // Physics plant only: pictures of the run (a folder of PNGs, or FILE.avi) and the scene as an
@@ -108,6 +111,7 @@ struct SimReport {
   double qp_iterations_mean = 0;
   double wall_time_s = 0, arm_wall_time_s = 0;  // the closed loop, and inside the arm port
   std::string plant = "ideal";
+  std::string drive_feedforward = "none";  // the physics plant's drives (PlantConfig)
   // Measured by a physics plant only (absent for the ideal arm, which has no contact physics).
   std::optional<plant::PlantFigures> plant_figures;
   int iso_ts_15066_violations = 0;           // contacts over the body region's force limit

@@ -64,6 +64,7 @@ nlohmann::json reportJson(const SimReport& r) {
   // are the geometric collisions_while_moving / contacts_at_rest above).
   j["wall_time_s"] = {{"loop", r.wall_time_s}, {"arm_port", r.arm_wall_time_s}};
   j["plant"] = r.plant;
+  if (r.plant_figures) j["drive_feedforward"] = r.drive_feedforward;
   j["last_plan_end_s"] = r.last_plan_end_s;
   j["max_speed_after_last_plan_end_rad_s"] = r.max_speed_after_last_plan_end;
   j["settle_after_last_plan_end_s"] = r.settle_after_last_plan_end_s;

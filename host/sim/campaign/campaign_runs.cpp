@@ -1,5 +1,7 @@
 #include "sim/campaign/campaign_runs.hpp"
 
+#include "plant/drive_velocity_loop.hpp"
+
 #include <atomic>
 #include <charconv>
 #include <cmath>
@@ -24,7 +26,8 @@ nlohmann::json specJson(const CampaignSpec& spec) {
                       {"trigger", pipeline::toString(spec.trigger)},
                       {"scenarios", spec.scenarios},
                       {"plant", spec.plant},
-                      {"human", spec.human}};
+                      {"human", spec.human},
+                      {"drive_feedforward", spec.drive_feedforward}};
   if (spec.kind == "sweep") {
     j["vmax_axis"] = spec.vmax_axis;
     j["dmax_axis"] = spec.dmax_axis;
@@ -52,12 +55,18 @@ bool specFromJson(const nlohmann::json& j, CampaignSpec& spec, std::string& erro
       return false;
     }
     spec.human = j.value("human", std::string("hand"));  // absent in specs written before
+    spec.drive_feedforward = j.value("drive_feedforward", std::string("none"));
     if (spec.kind == "sweep") {
       spec.vmax_axis = j.at("vmax_axis").get<std::vector<double>>();
       spec.dmax_axis = j.at("dmax_axis").get<std::vector<double>>();
     }
   } catch (const nlohmann::json::exception& e) {
     error = std::string("campaign spec: ") + e.what();
+    return false;
+  }
+  plant::DriveFeedforward ff{};
+  if (!plant::parseDriveFeedforward(spec.drive_feedforward, ff)) {
+    error = "campaign spec: unknown drive_feedforward '" + spec.drive_feedforward + "'";
     return false;
   }
   if (!sim::isPlantName(spec.plant)) {
@@ -260,6 +269,7 @@ sim::SimConfig configFor(const CampaignSpec& spec, int group) {
   cfg.plant = spec.plant;
   cfg.trigger = spec.trigger;
   cfg.human = spec.human;
+  plant::parseDriveFeedforward(spec.drive_feedforward, cfg.drive_feedforward);  // checked on load
   return cfg;
 }
 }  // namespace

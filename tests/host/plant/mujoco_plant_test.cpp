@@ -299,5 +299,46 @@ TEST(MujocoPlant, HostKilledMidMotionTheArmIsAtRestByTheEndOfTheLastPlan) {
   }
 }
 
+// The ring-out after a hard brake is the PI integrator releasing the braking torque it carried:
+// with the arm's inertia fed forward for the commanded acceleration (M(q) q̈, the model-based
+// joint controller's torque offset) the drive no longer needs the integrator for it and the arm
+// is at rest when its plan is. The command-derivative feed-forward with the tuned diagonal
+// inertia alone does not remove it (the joints' coupling through M carries most of it).
+TEST(MujocoPlant, ModelFeedforwardRemovesTheRingOutAfterTheBrake) {
+  const double kill = 2.91;  // during the fast part of a move (docs/results.md)
+  auto run = [&](DriveFeedforward ff) {
+    sim::SimConfig cfg = sim::defaultSimConfig();
+    cfg.plant = "mujoco";
+    cfg.host_stops_at_s = kill;
+    cfg.duration_s = kill + 2.6;
+    cfg.drive_feedforward = ff;
+    return sim::runSimulation(cfg, "none");
+  };
+  const sim::SimReport pi = run(DriveFeedforward::kNone);
+  const sim::SimReport model = run(DriveFeedforward::kModel);
+  ASSERT_TRUE(pi.error.empty()) << pi.error;
+  ASSERT_TRUE(model.error.empty()) << model.error;
+  // Measured: PI alone 0.068 rad/s after the plan's end, settling 0.16 s later; model 0.0069.
+  EXPECT_GT(pi.max_speed_after_last_plan_end, 0.03);
+  EXPECT_GT(pi.settle_after_last_plan_end_s, 0.05);
+  EXPECT_LT(model.max_speed_after_last_plan_end, 0.01);
+  EXPECT_EQ(model.settle_after_last_plan_end_s, 0.0);
+  EXPECT_LT(model.plant_figures->max_tracking_error_rad, pi.plant_figures->max_tracking_error_rad);
+}
+
+TEST(DriveFeedforward, NamesRoundTripAndUnknownIsRefused) {
+  for (const DriveFeedforward f :
+       {DriveFeedforward::kNone, DriveFeedforward::kCommand, DriveFeedforward::kModel}) {
+    DriveFeedforward back =
+        f == DriveFeedforward::kNone ? DriveFeedforward::kModel : DriveFeedforward::kNone;
+    ASSERT_TRUE(parseDriveFeedforward(toString(f), back));
+    EXPECT_EQ(back, f);
+  }
+  DriveFeedforward out = DriveFeedforward::kCommand;
+  EXPECT_FALSE(parseDriveFeedforward("Model", out));
+  EXPECT_FALSE(parseDriveFeedforward("", out));
+  EXPECT_EQ(out, DriveFeedforward::kCommand);
+}
+
 }  // namespace
 }  // namespace hri::plant
