@@ -22,7 +22,7 @@ struct SimOptions {
   std::string camera, calib;    // a recording or live camera instead of the simulated one
   std::string plant = "ideal";  // the arm port: ideal | mujoco
   double executor_rate_hz = 250;
-  std::string drive_feedforward = "none";  // --plant mujoco: none | command | model
+  std::string drive_feedforward = "model";  // --plant mujoco: none | command | model
   double host_stops_at = -1;               // s; < 0: the host runs to the end
   pipeline::PlanTrigger trigger = pipeline::defaultPipelineConfig().trigger;
   std::string human = "hand";  // what the planner avoids: hand (the paper) | arm

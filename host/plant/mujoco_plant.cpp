@@ -76,7 +76,10 @@ struct MujocoPlant::Impl {
   std::vector<char> part_present;
   std::vector<double> jac;            // 3 x nv
   std::vector<double> accel, torque;  // nv each: the model feed-forward's M(q) * qdd
-  std::string scene_xml;              // what was loaded (saveScene)
+  // Velocities at the start of the physics step, before its contact forces act: the speeds "at
+  // first touch" are the pre-impact ones (the step's own contact impulse is the person's push).
+  std::vector<double> qvel_before;
+  std::string scene_xml;  // what was loaded (saveScene)
   // Open contact events, one slot per (robot body, human part).
   std::vector<ContactEvent> open;
   std::vector<char> is_open, touched;
@@ -188,6 +191,7 @@ bool MujocoPlant::init(const PlantConfig& config, const HumanGeometry* human, st
   m_->part_vel.assign(nparts, Eigen::Vector3d::Zero());
   m_->jac.assign(3 * m->nv, 0.0);
   m_->accel.assign(m->nv, 0.0);
+  m_->qvel_before.assign(m->nv, 0.0);
   m_->torque.assign(m->nv, 0.0);
   const std::size_t slots = m_->robot_bodies.size() * std::max(nparts, 1);
   m_->open.assign(slots, ContactEvent{});
@@ -342,6 +346,7 @@ void MujocoPlant::physicsStep() {
   }
   fig_.torque_saturated_steps += any_saturated;
   driveHuman();
+  std::copy(d->qvel, d->qvel + m->nv, m_->qvel_before.begin());
   mj_step2(m, d);
   recordContacts();
   t_us_ += dt_us_;
@@ -437,9 +442,13 @@ void MujocoPlant::recordContacts() {
     m_->step_force[slot] += std::fabs(f[0]);
     // The robot's material point at the contact, and the person's part there.
     mj_jac(m, d, m_->jac.data(), nullptr, c.pos, m_->robot_bodies[robot]);
-    Eigen::Vector3d v_robot = Eigen::Vector3d::Zero();
+    Eigen::Vector3d v_robot = Eigen::Vector3d::Zero();         // after the step (the event's max)
+    Eigen::Vector3d v_robot_before = Eigen::Vector3d::Zero();  // before its contact force
     for (int r = 0; r < 3; ++r) {
-      for (int k = 0; k < m->nv; ++k) v_robot[r] += m_->jac[r * m->nv + k] * d->qvel[k];
+      for (int k = 0; k < m->nv; ++k) {
+        v_robot[r] += m_->jac[r * m->nv + k] * d->qvel[k];
+        v_robot_before[r] += m_->jac[r * m->nv + k] * m_->qvel_before[k];
+      }
     }
     Eigen::Vector3d v_plan = Eigen::Vector3d::Zero();  // the same point moved by the plan's qd
     for (int r = 0; r < 3; ++r) {
@@ -453,11 +462,11 @@ void MujocoPlant::recordContacts() {
       mj_jac(m, d, m_->jac.data(), nullptr, c.pos, m_->part_body[part]);
       v_human.setZero();
       for (int r = 0; r < 3; ++r) {
-        for (int k = 0; k < m->nv; ++k) v_human[r] += m_->jac[r * m->nv + k] * d->qvel[k];
+        for (int k = 0; k < m->nv; ++k) v_human[r] += m_->jac[r * m->nv + k] * m_->qvel_before[k];
       }
     }
-    const double closing = sign * (v_robot - v_human).dot(n);
-    const double robot_closing = sign * v_robot.dot(n);
+    const double closing = sign * (v_robot_before - v_human).dot(n);
+    const double robot_closing = sign * v_robot_before.dot(n);
     const double speed = v_robot.norm();
     ContactEvent& e = m_->open[slot];
     if (!m_->is_open[slot]) {
@@ -469,10 +478,10 @@ void MujocoPlant::recordContacts() {
       e.region = m_->parts[part].region;
       e.normal_speed_at_touch_mps = closing;
       e.robot_normal_speed_at_touch_mps = robot_closing;
-      e.robot_speed_at_touch_mps = speed;
+      e.robot_speed_at_touch_mps = v_robot_before.norm();
       e.commanded_speed_at_touch_mps = v_plan.norm();
       e.moving = e.commanded_speed_at_touch_mps > kMovingContactSpeedMps ||
-                 (speed > kMovingContactSpeedMps && !touchedRecently());
+                 (e.robot_speed_at_touch_mps > kMovingContactSpeedMps && !touchedRecently());
     }
     e.t_end_s = t;
     e.max_robot_speed_mps = std::max(e.max_robot_speed_mps, speed);

@@ -33,7 +33,7 @@ struct PlantConfig {
   // tuned on, a standard servo-drive feature; no extra wire data) or model (the same
   // acceleration through the arm's mass matrix M(q) now: a model-based controller's torque
   // offset).
-  DriveFeedforward acceleration_feedforward = DriveFeedforward::kNone;
+  DriveFeedforward acceleration_feedforward = DriveFeedforward::kModel;
   firmware::ExecutorConfig executor{};
   // The person: free bodies with the ISO/TS 15066 effective masses that follow their script
   // through saturated muscles and yield to the robot (default), or mocap bodies of infinite mass

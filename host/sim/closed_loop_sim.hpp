@@ -51,7 +51,7 @@ struct SimConfig : pipeline::PipelineConfig {
   double plant_physics_dt_s = 0.001;
   double executor_rate_hz = 250;
   // The drives' acceleration feed-forward (plant::DriveFeedforward, docs/physics.md "Drives").
-  plant::DriveFeedforward drive_feedforward = plant::DriveFeedforward::kNone;
+  plant::DriveFeedforward drive_feedforward = plant::DriveFeedforward::kModel;
   // The host is killed at this run time (< 0: never): no plan is sent from then on.
   double host_stops_at_s = -1;
   // Physics plant only: pictures of the run (a folder of PNGs, or FILE.avi) and the scene as an
@@ -111,7 +111,7 @@ struct SimReport {
   double qp_iterations_mean = 0;
   double wall_time_s = 0, arm_wall_time_s = 0;  // the closed loop, and inside the arm port
   std::string plant = "ideal";
-  std::string drive_feedforward = "none";  // the physics plant's drives (PlantConfig)
+  std::string drive_feedforward = "model";  // the physics plant's drives (PlantConfig)
   // Measured by a physics plant only (absent for the ideal arm, which has no contact physics).
   std::optional<plant::PlantFigures> plant_figures;
   int iso_ts_15066_violations = 0;           // contacts over the body region's force limit

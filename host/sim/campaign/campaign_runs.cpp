@@ -55,6 +55,7 @@ bool specFromJson(const nlohmann::json& j, CampaignSpec& spec, std::string& erro
       return false;
     }
     spec.human = j.value("human", std::string("hand"));  // absent in specs written before
+    // Specs written before the feed-forward existed ran the PI loop alone.
     spec.drive_feedforward = j.value("drive_feedforward", std::string("none"));
     if (spec.kind == "sweep") {
       spec.vmax_axis = j.at("vmax_axis").get<std::vector<double>>();

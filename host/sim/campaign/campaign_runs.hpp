@@ -27,7 +27,7 @@ struct CampaignSpec {
   std::vector<std::string> scenarios = {"reach-across", "pass-by", "hover", "intrusion", "replay"};
   std::string plant = "ideal";  // the arm port of every run (sim::SimConfig::plant)
   std::string human = "hand";   // what the planner avoids: hand (the paper) | arm (docs/human.md)
-  std::string drive_feedforward = "none";  // physics plant's drives (plant::DriveFeedforward)
+  std::string drive_feedforward = "model";  // physics plant's drives (plant::DriveFeedforward)
   // Sweep only: the grid as given on the command line (lo, hi, steps per axis).
   std::vector<double> vmax_axis, dmax_axis;
 };
