@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "config/data_dir.hpp"
+#include "hands/replay_speed_gate.hpp"
 #include "hands/vr_replay.hpp"
 
 namespace hri::hands {
@@ -67,7 +68,7 @@ void moveTo(std::vector<Waypoint>& w, const Eigen::Vector3d& to, double speed, d
 // Human-assembly rows: 6+ numbers, right wrist at columns 3..5 (camera frame, z = depth); a CSV
 // with header t,x,y,z is read as robot-frame positions.
 bool loadReplay(const std::string& path, const Workspace& ws, std::vector<double>& t,
-                std::vector<Eigen::Vector3d>& p, std::string& error) {
+                std::vector<Eigen::Vector3d>& p, std::size_t& gated, std::string& error) {
   std::ifstream in(path);
   if (!in) {
     error = path + ": cannot open file";
@@ -161,6 +162,9 @@ bool loadReplay(const std::string& path, const Workspace& ws, std::vector<double
       cam[i][a] = w[n / 2];
     }
   }
+  // Longer jumps survive the median (Task5/Human2/trial2: 0.47 m for 3-4 frames, 7 m/s): what
+  // no hand can do is gated and interpolated over (hands/replay_speed_gate.hpp).
+  gated = gateImplausibleSpeeds(cam_t, cam);
   Eigen::Vector3d mean = Eigen::Vector3d::Zero();
   for (const auto& c : cam) mean += c;
   mean /= static_cast<double>(cam.size());
@@ -263,12 +267,13 @@ std::unique_ptr<HandScenario> makeScenario(const std::string& name, const Worksp
   }
   std::vector<double> t;
   std::vector<Eigen::Vector3d> p;
-  if (!loadReplay(path, ws, t, p, error)) return nullptr;
+  std::size_t gated = 0;
+  if (!loadReplay(path, ws, t, p, gated, error)) return nullptr;
   if (randomise) {  // start somewhere else in the recording
     const double shift = pick(0.0, 0.0, std::max(0.0, t.back() - 10.0));
     for (double& ti : t) ti -= shift;
   }
-  return std::make_unique<ReplayHand>(name, std::move(t), std::move(p));
+  return std::make_unique<ReplayHand>(name, std::move(t), std::move(p), gated);
 }
 
 }  // namespace hri::hands

@@ -3,6 +3,7 @@
 // figures are measured against. The planner never sees a scenario directly: only camera frames
 // (hands/scenario_camera.hpp, hands/synthetic_camera.hpp) through the planning pipeline.
 #include <Eigen/Core>
+#include <cstddef>
 #include <memory>
 #include <string>
 #include <vector>
@@ -26,6 +27,8 @@ class HandScenario {
   // The hand's centre at time t; false when no hand is in the scene.
   virtual bool position(double t, Eigen::Vector3d& p) const = 0;
   virtual std::string name() const = 0;
+  // Recorded samples replaced because they implied an impossible hand speed (replays only).
+  virtual std::size_t gatedSamples() const { return 0; }
 };
 
 // A hand moving through waypoints: at each, it arrives at `t` and may hold; between, it moves in
@@ -51,16 +54,19 @@ class ScriptedHand : public HandScenario {
 // A recorded trajectory (t, p) replayed with linear interpolation, absent outside its time span.
 class ReplayHand : public HandScenario {
  public:
-  ReplayHand(std::string name, std::vector<double> t, std::vector<Eigen::Vector3d> p)
-      : name_(std::move(name)), t_(std::move(t)), p_(std::move(p)) {}
+  ReplayHand(std::string name, std::vector<double> t, std::vector<Eigen::Vector3d> p,
+             std::size_t gated_samples = 0)
+      : name_(std::move(name)), t_(std::move(t)), p_(std::move(p)), gated_(gated_samples) {}
   bool position(double t, Eigen::Vector3d& p) const override;
   std::string name() const override { return name_; }
+  std::size_t gatedSamples() const override { return gated_; }
   double duration() const { return t_.empty() ? 0.0 : t_.back(); }
 
  private:
   std::string name_;
   std::vector<double> t_;
   std::vector<Eigen::Vector3d> p_;
+  std::size_t gated_;
 };
 
 // Names accepted by makeScenario (besides "replay:<file>").

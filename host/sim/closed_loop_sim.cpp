@@ -232,6 +232,7 @@ struct SimRun {
     if (!pipe.init(cfg, *kin, rep.error)) return false;
     if (!openHands(cfg, scenario_name, *kin, hand, rep.error)) return false;
     camera = hand.source.get();
+    rep.replay_gated_samples = hand.truth ? hand.truth->gatedSamples() : 0;
     rep.d_safe = pipe.bounds().d_safe;
     rep.nominal_ee_speed_mps = referenceEeSpeed(*kin, cfg.task);
 

@@ -2,6 +2,7 @@
 // The closed loop of the main job: a simulated human hand, perception as noisy observations, a
 // hand predictor, the Algorithm-1 planner, and an arm that executes each plan. Time is simulated:
 // the run is deterministic for a seed and faster than real time.
+#include <cstddef>
 #include <functional>
 #include <memory>
 #include <optional>
@@ -79,6 +80,7 @@ struct LogRow {
 
 struct SimReport {
   std::string behaviour, scenario, predictor;
+  std::size_t replay_gated_samples = 0;  // recorded samples replaced by the replay's speed gate
   double vmax = 0, dmax = 0, d_safe = 0;
   unsigned seed = 0;
   double duration_s = 0;

@@ -17,6 +17,7 @@ nlohmann::json reportJson(const SimReport& r) {
   j["dmax"] = r.dmax;
   j["d_safe_m"] = r.d_safe;
   j["scenario"] = r.scenario;
+  j["replay_gated_samples"] = r.replay_gated_samples;
   j["predictor"] = r.predictor;
   j["seed"] = r.seed;
   j["duration_s"] = r.duration_s;

@@ -1,8 +1,11 @@
 // Replays of recorded hand motion: lost detections and the camera's single-frame depth jumps.
 #include "hands/hand_scenario.hpp"
 
+#include "hands/replay_speed_gate.hpp"
+
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <fstream>
 #include <string>
@@ -35,6 +38,49 @@ TEST(ReplayScenario, FollowsTheHandNotTheCamerasDepthJumps) {
   ASSERT_TRUE(hand->position(5.0 / 15.0, at_rest));
   ASSERT_TRUE(hand->position(12.0 / 15.0, at_spike));
   EXPECT_LT((at_spike - at_rest).norm(), 1e-9);  // the raw frame is 0.28 m away
+}
+
+// Three jumped frames in a row are beyond the 5-frame median's reach; the speed gate removes them.
+TEST(ReplayScenario, AJumpLongerThanTheMedianRemovesIsGated) {
+  const std::string path = std::string(HRI_BINARY_DIR) + "/long_spike.txt";
+  {
+    std::ofstream f(path);
+    for (int i = 0; i < 30; ++i) {
+      const double depth = i >= 12 && i <= 14 ? 1.0 : 0.70;  // 0.3 m for 0.2 s: 4.5 m/s out
+      f << "0.1 0.2 0.7 -0.2 -0.1 " << depth << "\n";
+    }
+  }
+  std::string error;
+  const auto hand = makeScenario("replay:" + path, Workspace{}, {}, error);
+  ASSERT_NE(hand, nullptr) << error;
+  EXPECT_EQ(hand->gatedSamples(), 3u);
+  Eigen::Vector3d at_rest, p;
+  ASSERT_TRUE(hand->position(5.0 / 15.0, at_rest));
+  for (int i = 10; i <= 17; ++i) {
+    ASSERT_TRUE(hand->position(i / 15.0, p));
+    EXPECT_LT((p - at_rest).norm(), 1e-9) << "frame " << i;
+  }
+}
+
+// The recording that showed it (a 0.47 m depth jump for 3-4 frames, 7 m/s after the median):
+// no replayed step is faster than the gate's 3 m/s.
+TEST(ReplayScenario, TheReplayedHandIsNeverFasterThanTheGate) {
+  std::string error;
+  const auto hand =
+      makeScenario("replay:" HRI_SOURCE_DIR "/tests/data/human-assembly/Task5/Human2/trial2.txt",
+                   Workspace{}, {}, error);
+  ASSERT_NE(hand, nullptr) << error;
+  EXPECT_GT(hand->gatedSamples(), 0u);
+  Eigen::Vector3d prev, p;
+  ASSERT_TRUE(hand->position(0.0, prev));
+  double fastest = 0.0;
+  const double dt = 1.0 / 15.0;
+  for (int k = 1; hand->position(k * dt, p); ++k) {
+    fastest = std::max(fastest, (p - prev).norm() / dt);
+    prev = p;
+  }
+  EXPECT_LE(fastest, kMaxReplayHandSpeedMps + 1e-9);
+  EXPECT_GT(fastest, 0.5);  // the hand does move
 }
 
 TEST(ReplayScenario, ALostDetectionIsAGapNotAnError) {
