@@ -10,6 +10,7 @@ add_library(hri_prediction
   trajectory.cpp
   covering_predictor.cpp
   expert_selection_predictor.cpp
+  motion_gated_predictor.cpp
   predictor_evaluation.cpp
   predictor_factory.cpp)
 # zlib: the VR pick-and-place recordings are gzip-compressed csv (read in place, no unpacking).

@@ -22,11 +22,12 @@ std::string MotionGatedPredictor::check(const MotionGateConfig& c) {
   return {};
 }
 
-double MotionGatedPredictor::speedNoise(const MotionGateConfig& c) {
+double MotionGatedPredictor::speedNoise(const MotionGateConfig& c, int samples) {
   // The front end averages samples closer than its bin: fewer, less noisy entries.
   const double h = std::max(c.step_s, ObservationHistory::kBinS);
   const double sigma = c.sigma_m * std::sqrt(c.step_s / h);
-  const double n = std::max(2.0, std::floor(c.window_s / h + kWindowSlack) + 1.0);
+  const double full = std::floor(c.window_s / h + kWindowSlack) + 1.0;
+  const double n = std::max(2.0, samples > 0 ? std::min<double>(samples, full) : full);
   // var(slope) = sigma^2 / sum (t_i - mean)^2 = 12 sigma^2 / (n (n^2 - 1) h^2).
   return sigma * std::sqrt(12.0 / (n * (n * n - 1.0))) / h;
 }
@@ -38,7 +39,12 @@ MotionGatedPredictor::MotionGatedPredictor(std::string name, std::unique_ptr<Han
       rest_(std::move(rest)),
       moving_expert_(std::move(moving)),
       config_(config) {
-  threshold_ = std::max(config_.min_speed_mps, config_.k_sigma * speedNoise(config_));
+  // Per sample count: a fit through few samples (after a start or a gap) is noisier.
+  for (int n = 0; n <= ObservationHistory::kCapacity; ++n) {
+    thresholds_[static_cast<size_t>(n)] =
+        std::max(config_.min_speed_mps, config_.k_sigma * speedNoise(config_, n));
+  }
+  threshold_ = thresholds_[0];
   reset();
 }
 
@@ -64,12 +70,14 @@ void MotionGatedPredictor::observe(double t, const Eigen::Vector3d& p, bool vali
     return;
   }
   speed_ = fit.velocity.norm();
+  const double threshold =
+      thresholds_[static_cast<size_t>(std::min(fit.samples, ObservationHistory::kCapacity))];
   if (!moving_) {
-    moving_ = speed_ > threshold_;
+    moving_ = speed_ > threshold;
     below_ = false;
     return;
   }
-  if (speed_ >= config_.off_ratio * threshold_) {
+  if (speed_ >= config_.off_ratio * threshold) {
     below_ = false;
     return;
   }
@@ -89,7 +97,9 @@ bool MotionGatedPredictor::predict(double dt, int steps, Eigen::Vector3d* out) {
   return rest_->predict(dt, steps, out);
 }
 
-double MotionGatedPredictor::uncertaintyRadius(int k) const { return used_->uncertaintyRadius(k); }
+double MotionGatedPredictor::uncertaintyRadius(int k) const {
+  return used_->uncertaintyRadius(k);
+}
 
 double MotionGatedPredictor::firstStepSpeed(const Eigen::Vector3d& from, double dt,
                                             const Eigen::Vector3d* out) const {

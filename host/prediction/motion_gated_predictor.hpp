@@ -6,6 +6,7 @@
 // expert selection's error score (2-8 s memory) tells the two regimes apart too late (at the
 // start of each reach) or on noise; the speed itself changes within a fraction of a second.
 // Allocation-free after construction.
+#include <array>
 #include <memory>
 #include <string>
 
@@ -20,11 +21,11 @@ struct MotionGateConfig {
   // source's step (after the front end's binning), over the fit window.
   double k_sigma = 4.0;
   double min_speed_mps = 0.05;
-  double window_s = 0.2;      // causal fit window for the speed (s)
-  double off_ratio = 0.7;     // moving -> rest when the speed drops below off_ratio x threshold
-  double hold_s = 0.2;        // ... and has stayed below it this long (s of observation time)
-  double sigma_m = 0.00163;   // per-axis position noise of the source (m)
-  double step_s = 1.0 / 15;   // its sampling step (s)
+  double window_s = 0.2;     // causal fit window for the speed (s)
+  double off_ratio = 0.7;    // moving -> rest when the speed drops below off_ratio x threshold
+  double hold_s = 0.2;       // ... and has stayed below it this long (s of observation time)
+  double sigma_m = 0.00163;  // per-axis position noise of the source (m)
+  double step_s = 1.0 / 15;  // its sampling step (s)
 };
 
 class MotionGatedPredictor final : public HandPredictor {
@@ -34,8 +35,9 @@ class MotionGatedPredictor final : public HandPredictor {
   // Empty if the configuration is usable, else what is wrong.
   static std::string check(const MotionGateConfig& config);
   // Per-axis standard deviation (m/s) of the slope of a least-squares line over window_s for
-  // white noise sigma_m at step_s (samples closer than the front end's bin are averaged).
-  static double speedNoise(const MotionGateConfig& config);
+  // white noise sigma_m at step_s (samples closer than the front end's bin are averaged), for
+  // `samples` entries in the window (0: as many as a full window holds).
+  static double speedNoise(const MotionGateConfig& config, int samples = 0);
 
   const char* name() const override { return name_.c_str(); }
   void reset() override;
@@ -47,6 +49,7 @@ class MotionGatedPredictor final : public HandPredictor {
                         const Eigen::Vector3d* out) const override;
 
   bool moving() const { return moving_; }
+  // Speed threshold for a full window (fewer samples: higher, as their fit is noisier).
   double threshold() const { return threshold_; }
   double speed() const { return speed_; }  // latest filtered speed (m/s)
   HandPredictor& rest() { return *rest_; }
@@ -57,6 +60,7 @@ class MotionGatedPredictor final : public HandPredictor {
   std::unique_ptr<HandPredictor> rest_, moving_expert_;
   MotionGateConfig config_;
   double threshold_ = 0.0;
+  std::array<double, ObservationHistory::kCapacity + 1> thresholds_{};
   ObservationHistory history_;
   bool moving_ = false;
   double below_since_t_ = 0.0;

@@ -10,6 +10,7 @@
 #include "prediction/covering_predictor.hpp"
 #include "prediction/expert_selection_predictor.hpp"
 #include "prediction/lstm_predictor.hpp"
+#include "prediction/motion_gated_predictor.hpp"
 
 namespace hri::prediction {
 
@@ -124,6 +125,79 @@ std::unique_ptr<HandPredictor> makeSelection(const std::string& name, const lstm
   if (!bad.empty()) return fail(bad);
   return std::make_unique<ExpertSelectionPredictor>(name, std::move(list), config);
 }
+// "gate[:REST/MOVING][:k=K][:v=V][:w=S][:off=R][:hold=S]" (MotionGatedPredictor; default
+// experts kDefaultGateExperts, default parameters MotionGateConfig's; the noise is the source's,
+// or human-assembly's when none is given).
+std::unique_ptr<HandPredictor> makeGate(const std::string& name, const lstm::ModelFile* model,
+                                        std::string* error, const PredictorOptions& options) {
+  const auto fail = [&](const std::string& what) -> std::unique_ptr<HandPredictor> {
+    if (error) {
+      *error = "predictor '" + name + "': " + what +
+               " (expected gate[:REST/MOVING][:k=K][:v=M/S][:w=S][:off=R][:hold=S], e.g. "
+               "gate:zero/kcv:k=4:v=0.05)";
+    }
+    return nullptr;
+  };
+  std::string experts = kDefaultGateExperts;
+  MotionGateConfig config;
+  if (options.noise.sigma_m > 0.0 && options.noise.median_step_s > 0.0) {
+    config.sigma_m = options.noise.sigma_m;
+    config.step_s = options.noise.median_step_s;
+  } else {
+    config.sigma_m = kReferenceSigmaM;
+    config.step_s = kReferenceStepS;
+  }
+  size_t pos = name.find(':');
+  bool have_experts = false;
+  while (pos != std::string::npos) {
+    const size_t end = name.find(':', pos + 1);
+    const std::string token =
+        name.substr(pos + 1, end == std::string::npos ? std::string::npos : end - pos - 1);
+    pos = end;
+    const size_t eq = token.find('=');
+    if (eq == std::string::npos) {
+      if (have_experts || token.empty()) return fail("one expert pair expected");
+      experts = token;
+      have_experts = true;
+      continue;
+    }
+    const std::string key = token.substr(0, eq), value = token.substr(eq + 1);
+    char* stop = nullptr;
+    const double v = std::strtod(value.c_str(), &stop);
+    if (value.empty() || stop != value.c_str() + value.size() || !std::isfinite(v)) {
+      return fail("'" + token + "' is not key=<number>");
+    }
+    if (key == "k") {
+      config.k_sigma = v;
+    } else if (key == "v") {
+      config.min_speed_mps = v;
+    } else if (key == "w") {
+      config.window_s = v;
+    } else if (key == "off") {
+      config.off_ratio = v;
+    } else if (key == "hold") {
+      config.hold_s = v;
+    } else {
+      return fail("unknown parameter '" + key + "'");
+    }
+  }
+  const size_t slash = experts.find('/');
+  if (slash == std::string::npos || experts.find('/', slash + 1) != std::string::npos) {
+    return fail("two experts REST/MOVING expected");
+  }
+  const std::string rest_name = experts.substr(0, slash), moving_name = experts.substr(slash + 1);
+  for (const std::string& e : {rest_name, moving_name}) {
+    if (e.empty() || e.rfind("gate", 0) == 0) return fail("expert '" + e + "'");
+  }
+  std::string sub_error;
+  auto rest = makePredictor(rest_name, model, &sub_error, options);
+  if (!rest) return fail(sub_error);
+  auto moving = makePredictor(moving_name, model, &sub_error, options);
+  if (!moving) return fail(sub_error);
+  const std::string bad = MotionGatedPredictor::check(config);
+  if (!bad.empty()) return fail(bad);
+  return std::make_unique<MotionGatedPredictor>(name, std::move(rest), std::move(moving), config);
+}
 }  // namespace
 
 double fitWindowScale(const SourceNoise& noise) {
@@ -161,6 +235,7 @@ std::unique_ptr<HandPredictor> makePredictor(const std::string& name, const lstm
   if (name == "select" || name.rfind("select:", 0) == 0) {
     return makeSelection(name, model, error, options);
   }
+  if (name == "gate" || name.rfind("gate:", 0) == 0) return makeGate(name, model, error, options);
   if (name == "lstm") {
     if (model == nullptr) {
       if (error) *error = "predictor 'lstm' needs a weights file";
@@ -216,6 +291,7 @@ std::unique_ptr<HandPredictor> makePredictor(const std::string& name, const lstm
   if (error) {
     *error = "unknown predictor '" + name +
              "' (expected lstm, cv, ca, kcv, imm, zero, reach, reach:<cap m>, select[:...], "
+             "gate[:...], "
              "<primary>+<secondary> or <primary>^<secondary>)";
   }
   return nullptr;

@@ -31,8 +31,12 @@ inline constexpr double kReferenceStepS = 1.0 / 15.0;
 // Experts of "select" without a list (ExpertSelectionPredictor).
 inline constexpr const char* kDefaultSelectionExperts = "zero/kcv/imm/lstm";
 
+// Experts of "gate" without a pair (MotionGatedPredictor): rest expert / moving expert.
+inline constexpr const char* kDefaultGateExperts = "zero/kcv";
+
 // Names: zero, cv, ca, kcv (Kalman constant velocity), imm (stationary + cv + ca), lstm, reach,
 // reach:<cap m>, select[:E1/E2...][:tau=S][:beta=B] (online expert selection),
+// gate[:REST/MOVING][:k=K][:v=V][:w=S][:off=R][:hold=S] (stationary/moving detector),
 // <primary>+<secondary> (enclosing-sphere cover), <primary>^<secondary> (cover centred on the
 // primary's forecast). nullptr with *error for an unknown name or "lstm" without
 // a model.

@@ -58,3 +58,5 @@ if(TARGET hri-predictability-bound)
   set_tests_properties(hri_predictability_bound_unknown_person PROPERTIES LABELS unit
                        PASS_REGULAR_EXPRESSION "too few instants \\(.*0 Human9\\)")
 endif()
+hri_add_test(prediction_gate_test SOURCES motion_gated_predictor_test.cpp
+             LIBS hri_prediction hri_allocation_counter LABELS unit)

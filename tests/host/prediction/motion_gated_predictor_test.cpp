@@ -101,7 +101,9 @@ TEST(MotionGatedPredictor, ASteadyReachSwitchesWithinATenthOfASecondAndRestRetur
     const Eigen::Vector3d p(x(t) + n(rng), 0.1 + n(rng), 0.8 + n(rng));
     gate.observe(t, p, true);
     cv.observe(t, p, true);
-    if (t < 2.0) ASSERT_FALSE(gate.moving()) << t;
+    if (t < 2.0) {
+      ASSERT_FALSE(gate.moving()) << t;
+    }
     if (switched < 0 && gate.moving()) switched = t;
     if (switched > 0 && rested < 0 && t > 3.0 && !gate.moving()) rested = t;
     if (gate.moving() && i > 5) {
@@ -114,8 +116,8 @@ TEST(MotionGatedPredictor, ASteadyReachSwitchesWithinATenthOfASecondAndRestRetur
   ASSERT_GT(switched, 0.0);
   EXPECT_LE(switched - 2.0, 0.1 + 1e-9);
   ASSERT_GT(rested, 0.0);
-  EXPECT_LE(rested - 3.0, 0.2 + 0.2 + kStep);  // the window drains, then the hold
-  EXPECT_GE(rested - 3.0, 0.2 - 1e-9);        // not before the hold
+  EXPECT_LE(rested - 3.0, 0.2 + 0.2 + kStep + 1e-9);  // the window drains, then the hold
+  EXPECT_GE(rested - 3.0, 0.2 - 1e-9);                // not before the hold
 }
 
 TEST(MotionGatedPredictor, AGapReadsAsRest) {
