@@ -125,9 +125,25 @@ std::unique_ptr<HandPredictor> makeSelection(const std::string& name, const lstm
   if (!bad.empty()) return fail(bad);
   return std::make_unique<ExpertSelectionPredictor>(name, std::move(list), config);
 }
+
+// Position of c in s at or after from, outside [...] (an expert with its own parameters, e.g.
+// gate:zero/[select:zero/kcv:tau=4]); npos if none.
+size_t findOutsideBrackets(const std::string& s, char c, size_t from) {
+  int depth = 0;
+  for (size_t i = 0; i < s.size(); ++i) {
+    if (s[i] == '[') ++depth;
+    if (s[i] == ']') --depth;
+    if (i >= from && depth == 0 && s[i] == c) return i;
+  }
+  return std::string::npos;
+}
+std::string unbracket(const std::string& s) {
+  return s.size() >= 2 && s.front() == '[' && s.back() == ']' ? s.substr(1, s.size() - 2) : s;
+}
+
 // "gate[:REST/MOVING][:k=K][:v=V][:w=S][:off=R][:hold=S]" (MotionGatedPredictor; default
 // experts kDefaultGateExperts, default parameters MotionGateConfig's; the noise is the source's,
-// or human-assembly's when none is given).
+// or human-assembly's when none is given). An expert with parameters of its own goes in [...].
 std::unique_ptr<HandPredictor> makeGate(const std::string& name, const lstm::ModelFile* model,
                                         std::string* error, const PredictorOptions& options) {
   const auto fail = [&](const std::string& what) -> std::unique_ptr<HandPredictor> {
@@ -147,14 +163,14 @@ std::unique_ptr<HandPredictor> makeGate(const std::string& name, const lstm::Mod
     config.sigma_m = kReferenceSigmaM;
     config.step_s = kReferenceStepS;
   }
-  size_t pos = name.find(':');
+  size_t pos = findOutsideBrackets(name, ':', 0);
   bool have_experts = false;
   while (pos != std::string::npos) {
-    const size_t end = name.find(':', pos + 1);
+    const size_t end = findOutsideBrackets(name, ':', pos + 1);
     const std::string token =
         name.substr(pos + 1, end == std::string::npos ? std::string::npos : end - pos - 1);
     pos = end;
-    const size_t eq = token.find('=');
+    const size_t eq = findOutsideBrackets(token, '=', 0);
     if (eq == std::string::npos) {
       if (have_experts || token.empty()) return fail("one expert pair expected");
       experts = token;
@@ -181,11 +197,13 @@ std::unique_ptr<HandPredictor> makeGate(const std::string& name, const lstm::Mod
       return fail("unknown parameter '" + key + "'");
     }
   }
-  const size_t slash = experts.find('/');
-  if (slash == std::string::npos || experts.find('/', slash + 1) != std::string::npos) {
+  const size_t slash = findOutsideBrackets(experts, '/', 0);
+  if (slash == std::string::npos ||
+      findOutsideBrackets(experts, '/', slash + 1) != std::string::npos) {
     return fail("two experts REST/MOVING expected");
   }
-  const std::string rest_name = experts.substr(0, slash), moving_name = experts.substr(slash + 1);
+  const std::string rest_name = unbracket(experts.substr(0, slash)),
+                    moving_name = unbracket(experts.substr(slash + 1));
   for (const std::string& e : {rest_name, moving_name}) {
     if (e.empty() || e.rfind("gate", 0) == 0) return fail("expert '" + e + "'");
   }

@@ -151,6 +151,11 @@ TEST(PredictorFactory, BuildsGatesAndNamesWhatIsWrong) {
   ASSERT_NE(b, nullptr);
   EXPECT_NEAR(static_cast<MotionGatedPredictor*>(b.get())->threshold(),
               10 * static_cast<MotionGatedPredictor*>(a.get())->threshold(), 1e-12);
+  // An expert with parameters of its own goes in brackets.
+  auto nested = makePredictor("gate:zero/[select:zero/kcv:tau=4:beta=5]:k=30:v=0", nullptr, &err);
+  ASSERT_NE(nested, nullptr) << err;
+  EXPECT_STREQ(static_cast<MotionGatedPredictor*>(nested.get())->movingExpert().name(),
+               "select:zero/kcv:tau=4:beta=5");
   auto covered = makePredictor("gate:zero/kcv:k=4^cv", nullptr, &err);
   ASSERT_NE(covered, nullptr) << err;
   EXPECT_STREQ(covered->name(), "gate:zero/kcv:k=4^cv");
@@ -168,6 +173,7 @@ TEST(PredictorFactory, BuildsGatesAndNamesWhatIsWrong) {
              {"gate:zero/kcv:hold=nan", "is not key=<number>"},
              {"gate:zero/kcv:tau=1", "unknown parameter 'tau'"},
              {"gate:zero/kcv:zero/cv", "one expert pair expected"},
+             {"gate:zero/[select:zero/kcv:tau=-1]", "memory must be in"},
              {"gate:zero/lstm", "needs a weights file"}};
   for (const auto& b2 : bad) {
     err.clear();
