@@ -17,6 +17,7 @@ std::string MotionGatedPredictor::check(const MotionGateConfig& c) {
   if (!(c.window_s > 0.0 && c.window_s <= 1.0)) return "w must be in (0, 1] s";
   if (!(c.off_ratio > 0.0 && c.off_ratio <= 1.0)) return "off must be in (0, 1]";
   if (!(c.hold_s >= 0.0 && c.hold_s <= 100.0)) return "hold must be in [0, 100] s";
+  if (!(c.max_speed_mps >= 0.0 && c.max_speed_mps <= 100.0)) return "vmax must be in [0, 100]";
   if (!(c.sigma_m >= 0.0) || !(c.step_s > 0.0)) return "the source noise must be known";
   if (!(c.k_sigma > 0.0 || c.min_speed_mps > 0.0)) return "k or v must be > 0";
   return {};
@@ -53,6 +54,7 @@ void MotionGatedPredictor::reset() {
   moving_expert_->reset();
   history_.reset();
   moving_ = below_ = false;
+  have_prev_ = have_jump_ = false;
   below_since_t_ = 0.0;
   speed_ = 0.0;
   used_ = rest_.get();
@@ -62,6 +64,17 @@ void MotionGatedPredictor::observe(double t, const Eigen::Vector3d& p, bool vali
   rest_->observe(t, p, valid);
   moving_expert_->observe(t, p, valid);
   if (!history_.observe(t, p, valid) || !valid) return;
+  if (t - prev_t_ > ObservationHistory::kMaxGapS) have_prev_ = false;
+  // A step between consecutive samples faster than any hand is a sensor jump: while it is in
+  // the fit window, the fitted speed is the jump's, not the hand's.
+  if (config_.max_speed_mps > 0.0 && have_prev_ &&
+      (p - prev_p_).norm() > config_.max_speed_mps * (t - prev_t_)) {
+    last_jump_t_ = t;
+    have_jump_ = true;
+  }
+  prev_p_ = p;
+  prev_t_ = t;
+  have_prev_ = true;
   LineFit fit;
   // Too little history (or after a gap: the history restarts) reads as rest.
   if (!history_.fit(t, config_.window_s * (1.0 + kWindowSlack), &fit) || fit.samples < 2) {
@@ -72,8 +85,11 @@ void MotionGatedPredictor::observe(double t, const Eigen::Vector3d& p, bool vali
   speed_ = fit.velocity.norm();
   const double threshold =
       thresholds_[static_cast<size_t>(std::min(fit.samples, ObservationHistory::kCapacity))];
+  const bool plausible =
+      config_.max_speed_mps <= 0.0 ||
+      (speed_ <= config_.max_speed_mps && (!have_jump_ || t - last_jump_t_ > config_.window_s));
   if (!moving_) {
-    moving_ = speed_ > threshold;
+    moving_ = plausible && speed_ > threshold;
     below_ = false;
     return;
   }

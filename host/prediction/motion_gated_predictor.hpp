@@ -21,9 +21,13 @@ struct MotionGateConfig {
   // source's step (after the front end's binning), over the fit window.
   double k_sigma = 4.0;
   double min_speed_mps = 0.05;
-  double window_s = 0.2;     // causal fit window for the speed (s)
-  double off_ratio = 0.7;    // moving -> rest when the speed drops below off_ratio x threshold
-  double hold_s = 0.2;       // ... and has stayed below it this long (s of observation time)
+  double window_s = 0.2;   // causal fit window for the speed (s)
+  double off_ratio = 0.7;  // moving -> rest when the speed drops below off_ratio x threshold
+  double hold_s = 0.2;     // ... and has stayed below it this long (s of observation time)
+  // A step between samples faster than this is no hand's (a depth jump): while it is in the fit
+  // window (and whenever the fitted speed exceeds it) the gate does not switch to moving.
+  // 0: no cap.
+  double max_speed_mps = 0.0;
   double sigma_m = 0.00163;  // per-axis position noise of the source (m)
   double step_s = 1.0 / 15;  // its sampling step (s)
 };
@@ -66,6 +70,9 @@ class MotionGatedPredictor final : public HandPredictor {
   double below_since_t_ = 0.0;
   bool below_ = false;
   double speed_ = 0.0;
+  bool have_prev_ = false, have_jump_ = false;
+  double prev_t_ = 0.0, last_jump_t_ = 0.0;
+  Eigen::Vector3d prev_p_ = Eigen::Vector3d::Zero();
   HandPredictor* used_ = nullptr;  // the expert of the latest predict()
 };
 

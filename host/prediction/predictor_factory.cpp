@@ -141,7 +141,7 @@ std::string unbracket(const std::string& s) {
   return s.size() >= 2 && s.front() == '[' && s.back() == ']' ? s.substr(1, s.size() - 2) : s;
 }
 
-// "gate[:REST/MOVING][:k=K][:v=V][:w=S][:off=R][:hold=S]" (MotionGatedPredictor; default
+// "gate[:REST/MOVING][:k=K][:v=V][:w=S][:off=R][:hold=S][:vmax=V]" (MotionGatedPredictor; default
 // experts kDefaultGateExperts, default parameters MotionGateConfig's; the noise is the source's,
 // or human-assembly's when none is given). An expert with parameters of its own goes in [...].
 std::unique_ptr<HandPredictor> makeGate(const std::string& name, const lstm::ModelFile* model,
@@ -149,7 +149,7 @@ std::unique_ptr<HandPredictor> makeGate(const std::string& name, const lstm::Mod
   const auto fail = [&](const std::string& what) -> std::unique_ptr<HandPredictor> {
     if (error) {
       *error = "predictor '" + name + "': " + what +
-               " (expected gate[:REST/MOVING][:k=K][:v=M/S][:w=S][:off=R][:hold=S], e.g. "
+               " (expected gate[:REST/MOVING][:k=K][:v=M/S][:w=S][:off=R][:hold=S][:vmax=V], e.g. "
                "gate:zero/kcv:k=4:v=0.05)";
     }
     return nullptr;
@@ -193,6 +193,8 @@ std::unique_ptr<HandPredictor> makeGate(const std::string& name, const lstm::Mod
       config.off_ratio = v;
     } else if (key == "hold") {
       config.hold_s = v;
+    } else if (key == "vmax") {
+      config.max_speed_mps = v;
     } else {
       return fail("unknown parameter '" + key + "'");
     }

@@ -130,6 +130,26 @@ TEST(MotionGatedPredictor, AGapReadsAsRest) {
   EXPECT_FALSE(gate.moving());
 }
 
+TEST(MotionGatedPredictor, ASpeedNoHandReachesDoesNotSwitch) {
+  MotionGateConfig c = noiseOnlyConfig(5.0);
+  c.max_speed_mps = 3.0;
+  auto gate = zeroOrCv(c);
+  // At rest, then three frames 0.45 m deeper (a depth jump: 6.75 m/s), then back.
+  for (int i = 0; i < 40; ++i) {
+    const double x = i >= 20 && i < 23 ? 0.75 : 0.3;
+    gate.observe(i * kStep, Eigen::Vector3d(x, 0.1, 0.8), true);
+    ASSERT_FALSE(gate.moving()) << i << " speed " << gate.speed();
+  }
+  // Without the cap the same input switches: the test can fail.
+  auto uncapped = zeroOrCv(noiseOnlyConfig(5.0));
+  int moving = 0;
+  for (int i = 0; i < 40; ++i) {
+    uncapped.observe(i * kStep, Eigen::Vector3d(i >= 20 && i < 23 ? 0.75 : 0.3, 0.1, 0.8), true);
+    moving += uncapped.moving();
+  }
+  EXPECT_GT(moving, 0);
+}
+
 TEST(PredictorFactory, BuildsGatesAndNamesWhatIsWrong) {
   std::string err;
   auto p = makePredictor("gate:zero/imm:k=3:v=0.1:w=0.3:off=0.5:hold=0.4", nullptr, &err);
@@ -172,6 +192,7 @@ TEST(PredictorFactory, BuildsGatesAndNamesWhatIsWrong) {
              {"gate:zero/kcv:off=0", "off must be in"},
              {"gate:zero/kcv:hold=nan", "is not key=<number>"},
              {"gate:zero/kcv:tau=1", "unknown parameter 'tau'"},
+             {"gate:zero/kcv:vmax=-1", "vmax must be in"},
              {"gate:zero/kcv:zero/cv", "one expert pair expected"},
              {"gate:zero/[select:zero/kcv:tau=-1]", "memory must be in"},
              {"gate:zero/lstm", "needs a weights file"}};
