@@ -140,6 +140,15 @@ void BM_PriorSelectCoveredByCvPredict(benchmark::State& state) {
 void BM_PriorSelectCoveredByCvCycle30Hz(benchmark::State& state) {
   cycle(state, kPriorSelect);
 }
+// The stationary/moving gate around the same selection (docs/prediction.md, "gate").
+constexpr const char* kGate =
+    "gate:zero/[select:zero/kcv/imm:tau=4:beta=5:prior_margin=0.1]:v=0:k=3:hold=1^cv";
+void BM_GateCoveredByCvPredict(benchmark::State& state) {
+  if (auto p = named(state, kGate)) run(state, *p);
+}
+void BM_GateCoveredByCvCycle30Hz(benchmark::State& state) {
+  cycle(state, kGate);
+}
 void BM_LstmCoveredByCvCycle30Hz(benchmark::State& state) {
   cycle(state, "lstm+cv");
 }
@@ -157,6 +166,8 @@ BENCHMARK(BM_SelectCoveredByCvCycle30Hz)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_LstmCoveredByCvCycle30Hz)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_PriorSelectCoveredByCvPredict)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_PriorSelectCoveredByCvCycle30Hz)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_GateCoveredByCvPredict)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_GateCoveredByCvCycle30Hz)->Unit(benchmark::kMicrosecond);
 }  // namespace
 
 BENCHMARK_MAIN();
