@@ -10,6 +10,7 @@
 #include "prediction/covering_predictor.hpp"
 #include "prediction/expert_selection_predictor.hpp"
 #include "prediction/lstm_predictor.hpp"
+#include "prediction/motion_gated_predictor.hpp"
 
 namespace hri::prediction {
 
@@ -124,6 +125,99 @@ std::unique_ptr<HandPredictor> makeSelection(const std::string& name, const lstm
   if (!bad.empty()) return fail(bad);
   return std::make_unique<ExpertSelectionPredictor>(name, std::move(list), config);
 }
+
+// Position of c in s at or after from, outside [...] (an expert with its own parameters, e.g.
+// gate:zero/[select:zero/kcv:tau=4]); npos if none.
+size_t findOutsideBrackets(const std::string& s, char c, size_t from) {
+  int depth = 0;
+  for (size_t i = 0; i < s.size(); ++i) {
+    if (s[i] == '[') ++depth;
+    if (s[i] == ']') --depth;
+    if (i >= from && depth == 0 && s[i] == c) return i;
+  }
+  return std::string::npos;
+}
+std::string unbracket(const std::string& s) {
+  return s.size() >= 2 && s.front() == '[' && s.back() == ']' ? s.substr(1, s.size() - 2) : s;
+}
+
+// "gate[:REST/MOVING][:k=K][:v=V][:w=S][:off=R][:hold=S][:vmax=V]" (MotionGatedPredictor; default
+// experts kDefaultGateExperts, default parameters MotionGateConfig's; the noise is the source's,
+// or human-assembly's when none is given). An expert with parameters of its own goes in [...].
+std::unique_ptr<HandPredictor> makeGate(const std::string& name, const lstm::ModelFile* model,
+                                        std::string* error, const PredictorOptions& options) {
+  const auto fail = [&](const std::string& what) -> std::unique_ptr<HandPredictor> {
+    if (error) {
+      *error = "predictor '" + name + "': " + what +
+               " (expected gate[:REST/MOVING][:k=K][:v=M/S][:w=S][:off=R][:hold=S][:vmax=V], e.g. "
+               "gate:zero/kcv:k=4:v=0.05)";
+    }
+    return nullptr;
+  };
+  std::string experts = kDefaultGateExperts;
+  MotionGateConfig config;
+  if (options.noise.sigma_m > 0.0 && options.noise.median_step_s > 0.0) {
+    config.sigma_m = options.noise.sigma_m;
+    config.step_s = options.noise.median_step_s;
+  } else {
+    config.sigma_m = kReferenceSigmaM;
+    config.step_s = kReferenceStepS;
+  }
+  size_t pos = findOutsideBrackets(name, ':', 0);
+  bool have_experts = false;
+  while (pos != std::string::npos) {
+    const size_t end = findOutsideBrackets(name, ':', pos + 1);
+    const std::string token =
+        name.substr(pos + 1, end == std::string::npos ? std::string::npos : end - pos - 1);
+    pos = end;
+    const size_t eq = findOutsideBrackets(token, '=', 0);
+    if (eq == std::string::npos) {
+      if (have_experts || token.empty()) return fail("one expert pair expected");
+      experts = token;
+      have_experts = true;
+      continue;
+    }
+    const std::string key = token.substr(0, eq), value = token.substr(eq + 1);
+    char* stop = nullptr;
+    const double v = std::strtod(value.c_str(), &stop);
+    if (value.empty() || stop != value.c_str() + value.size() || !std::isfinite(v)) {
+      return fail("'" + token + "' is not key=<number>");
+    }
+    if (key == "k") {
+      config.k_sigma = v;
+    } else if (key == "v") {
+      config.min_speed_mps = v;
+    } else if (key == "w") {
+      config.window_s = v;
+    } else if (key == "off") {
+      config.off_ratio = v;
+    } else if (key == "hold") {
+      config.hold_s = v;
+    } else if (key == "vmax") {
+      config.max_speed_mps = v;
+    } else {
+      return fail("unknown parameter '" + key + "'");
+    }
+  }
+  const size_t slash = findOutsideBrackets(experts, '/', 0);
+  if (slash == std::string::npos ||
+      findOutsideBrackets(experts, '/', slash + 1) != std::string::npos) {
+    return fail("two experts REST/MOVING expected");
+  }
+  const std::string rest_name = unbracket(experts.substr(0, slash)),
+                    moving_name = unbracket(experts.substr(slash + 1));
+  for (const std::string& e : {rest_name, moving_name}) {
+    if (e.empty() || e.rfind("gate", 0) == 0) return fail("expert '" + e + "'");
+  }
+  std::string sub_error;
+  auto rest = makePredictor(rest_name, model, &sub_error, options);
+  if (!rest) return fail(sub_error);
+  auto moving = makePredictor(moving_name, model, &sub_error, options);
+  if (!moving) return fail(sub_error);
+  const std::string bad = MotionGatedPredictor::check(config);
+  if (!bad.empty()) return fail(bad);
+  return std::make_unique<MotionGatedPredictor>(name, std::move(rest), std::move(moving), config);
+}
 }  // namespace
 
 double fitWindowScale(const SourceNoise& noise) {
@@ -161,6 +255,7 @@ std::unique_ptr<HandPredictor> makePredictor(const std::string& name, const lstm
   if (name == "select" || name.rfind("select:", 0) == 0) {
     return makeSelection(name, model, error, options);
   }
+  if (name == "gate" || name.rfind("gate:", 0) == 0) return makeGate(name, model, error, options);
   if (name == "lstm") {
     if (model == nullptr) {
       if (error) *error = "predictor 'lstm' needs a weights file";
@@ -216,6 +311,7 @@ std::unique_ptr<HandPredictor> makePredictor(const std::string& name, const lstm
   if (error) {
     *error = "unknown predictor '" + name +
              "' (expected lstm, cv, ca, kcv, imm, zero, reach, reach:<cap m>, select[:...], "
+             "gate[:...], "
              "<primary>+<secondary> or <primary>^<secondary>)";
   }
   return nullptr;
