@@ -4,6 +4,10 @@
 #include <cmath>
 #include <cstring>
 #include <limits>
+#include <type_traits>
+#ifdef __FMA__
+#include <immintrin.h>
+#endif
 
 namespace hri::qp {
 
@@ -142,6 +146,149 @@ inline void tinyUpperTSolve(const double* R, int ld, int q, double* b) {
     double s = b[k];
     for (int j = 0; j < k; ++j) s -= c[j] * b[j];
     b[k] = s / c[k];
+  }
+}
+
+// Vector compare results: lanes of all ones (true) or zeros, as 64-bit integers.
+typedef long long Mask4 __attribute__((vector_size(32)));
+
+// Vec4 by reference only (see Vec4 above).
+inline void load4(Vec4& v, const double* p) {
+  std::memcpy(&v, p, sizeof v);
+}
+inline void store4(double* p, const Vec4& v) {
+  std::memcpy(p, &v, sizeof v);
+}
+
+// acc + a·b rounded as the compiler rounds `acc += a * b` in a loop on this target: one fused
+// operation where the target has FMA (x86-64-v3), two roundings elsewhere. Written out where a
+// sum of products is unrolled: in a₀x₀ + a₁x₁ the compiler may fuse either product, and the tiny
+// scan must round as the axpy loops it replaces (one product at a time, in column order).
+inline double mulAdd(double a, double b, double acc) {
+#ifdef __FMA__
+  return std::fma(a, b, acc);
+#else
+  return acc + a * b;
+#endif
+}
+inline void mulAdd4(Vec4& acc, const Vec4& a, const Vec4& b) {
+#ifdef __FMA__
+  acc = reinterpret_cast<Vec4>(_mm256_fmadd_pd(
+      reinterpret_cast<__m256d>(a), reinterpret_cast<__m256d>(b), reinterpret_cast<__m256d>(acc)));
+#else
+  acc = acc + a * b;
+#endif
+}
+
+// Largest entry of v[0..m) above `floor` (NaN never is), else floor; `first` = the first index
+// holding it (-1 if none): what a loop `if (v[i] > best) best = v[i], first = i` finds.
+inline double firstMaxAbove(const double* v, int m, double floor, int& first) {
+  first = -1;
+  double top = floor;
+  for (int i = 0; i < m; ++i) {
+    if (v[i] > top) {
+      top = v[i];
+      first = i;
+    }
+  }
+  return top;
+}
+
+// The tiny scan (plane QP): scaled row values value = Ãx from the column-major copy acol (m rows,
+// N columns) and violation scores (score = violation when beyond the tolerance, else 0), four rows
+// at a time with the values in registers. Per row the same operations as one axpy per column
+// (a₀x₀, then + aⱼxⱼ in column order) and the same score formula as before, so the same bits.
+// Returns the largest score (0 if none is positive) and in `first` the first row holding it.
+template <int N>
+double tinyScanRows(const double* acol, int m, const double* x, const double* lo_s,
+                    const double* hi_s, const double* lo_t, const double* hi_t, double* value,
+                    double* score, int& first) {
+  Vec4 xb[N];
+  for (int j = 0; j < N; ++j) xb[j] = Vec4{x[j], x[j], x[j], x[j]};
+  const Vec4 zero = {};
+  const Vec4 four = {4.0, 4.0, 4.0, 4.0};
+  Vec4 mx = zero;
+  Vec4 at = {-1.0, -1.0, -1.0, -1.0};  // per lane: first row of its largest score
+  Vec4 row = {0.0, 1.0, 2.0, 3.0};
+  int i = 0;
+  for (; i + 4 <= m; i += 4) {
+    Vec4 a, val, lo, hi, lt, ht;
+    load4(a, acol + i);
+    val = a * xb[0];
+    for (int j = 1; j < N; ++j) {
+      load4(a, acol + j * m + i);
+      mulAdd4(val, a, xb[j]);
+    }
+    store4(value + i, val);
+    load4(lo, lo_s + i);
+    load4(hi, hi_s + i);
+    load4(lt, lo_t + i);
+    load4(ht, hi_t + i);
+    const Vec4 lv = lo - val;
+    const Vec4 hv = val - hi;
+    const Vec4 v = lv > hv ? lv : hv;
+    const Mask4 violated = (val < lt) | (val > ht);
+    const Vec4 sc = violated ? v : zero;
+    store4(score + i, sc);
+    const Mask4 better = sc > mx;
+    mx = better ? sc : mx;
+    at = better ? row : at;
+    row += four;
+  }
+  double top = 0.0;
+  first = -1;
+  for (int k = 0; k < 4; ++k) {
+    if (mx[k] > top || (mx[k] == top && top > 0.0 && at[k] < first)) {
+      top = mx[k];
+      first = static_cast<int>(at[k]);
+    }
+  }
+  for (; i < m; ++i) {  // later rows: only a strictly larger score moves `first`
+    double val = acol[i] * x[0];
+    for (int j = 1; j < N; ++j) val = mulAdd(acol[j * m + i], x[j], val);
+    value[i] = val;
+    const double lv = lo_s[i] - val;
+    const double hv = val - hi_s[i];
+    const double v = lv > hv ? lv : hv;
+    const bool violated = (val < lo_t[i]) | (val > hi_t[i]);
+    score[i] = violated ? v : 0.0;
+    if (score[i] > top) {
+      top = score[i];
+      first = i;
+    }
+  }
+  return top;
+}
+
+// Calls f(std::integral_constant<int, n>{}) for the tiny sizes n = 1..8, so that loops over the
+// variables have a compile-time trip count (the plane QP: n = 5).
+template <typename F>
+inline void withTinySize(int n, F&& f) {
+  switch (n) {
+    case 1:
+      f(std::integral_constant<int, 1>{});
+      break;
+    case 2:
+      f(std::integral_constant<int, 2>{});
+      break;
+    case 3:
+      f(std::integral_constant<int, 3>{});
+      break;
+    case 4:
+      f(std::integral_constant<int, 4>{});
+      break;
+    case 5:
+      f(std::integral_constant<int, 5>{});
+      break;
+    case 6:
+      f(std::integral_constant<int, 6>{});
+      break;
+    case 7:
+      f(std::integral_constant<int, 7>{});
+      break;
+    default:
+      f(std::integral_constant<int, 8>{});
+      break;
   }
 }
 
@@ -705,6 +852,45 @@ bool ActiveSetSolver::prepareRowsTiny(const QpView& p) {
   return true;
 }
 
+int ActiveSetSolver::bestRowTiny(const QpView& p, bool bland, double floor) {
+  // Every row's value and score in one branch-free pass (tinyScanRows); then the row with the
+  // largest score above floor among inactive rows (Bland: the first with a score above floor).
+  const int n = p.n;
+  const int m = p.m;
+  double* score = gap_.data();  // the tiny scan keeps no slack bounds
+  int first = -1;
+  double top = 0.0;
+  withTinySize(n, [&](auto N) {
+    top = tinyScanRows<decltype(N)::value>(acol_.data(), m, x_.data(), lo_s_.data(), hi_s_.data(),
+                                           lo_t_.data(), hi_t_.data(), ax_.data(), score, first);
+  });
+  // Working-set and implied rows do not compete. They sit on their bounds, so their score is 0
+  // unless rounding put one beyond the tolerance: then it is zeroed and the max taken again.
+  bool retake = false;
+  for (int k = 0; k < q_; ++k) {
+    const int i = active_[k].index - n;
+    if (i >= 0 && score[i] != 0.0) {
+      score[i] = 0.0;
+      retake = true;
+    }
+  }
+  for (int k = 0; k < implied_count_; ++k) {
+    const int i = implied_[k] - n;
+    if (i >= 0 && score[i] != 0.0) {
+      score[i] = 0.0;
+      retake = true;
+    }
+  }
+  if (bland) {
+    for (int i = 0; i < m; ++i) {
+      if (score[i] > floor) return i;
+    }
+    return -1;
+  }
+  if (retake) top = firstMaxAbove(score, m, 0.0, first);
+  return top > floor ? first : -1;
+}
+
 int ActiveSetSolver::mostViolated(const QpView& p, bool bland, ConstraintSide& side,
                                   double& violation) {
   const int n = p.n;
@@ -742,35 +928,10 @@ int ActiveSetSolver::mostViolated(const QpView& p, bool bland, ConstraintSide& s
         return -1;
       }
     }
-    const double* value = tinyRowValues(p);
-    const double* lo_s = lo_s_.data();
-    const double* hi_s = hi_s_.data();
-    const double* lo_t = lo_t_.data();
-    const double* hi_t = hi_t_.data();
-    // Violation beyond the tolerance (value outside [lo_t, hi_t]) or 0, in a loop without
-    // branches (it vectorises); then the largest among inactive rows.
-    double* score = gap_.data();  // the tiny scan keeps no slack bounds
-    for (int i = 0; i < m; ++i) {
-      const double val = value[i];
-      const double lv = lo_s[i] - val;
-      const double hv = val - hi_s[i];
-      const double v = lv > hv ? lv : hv;
-      const bool violated = (val < lo_t[i]) | (val > hi_t[i]);
-      score[i] = violated ? v : 0.0;
-    }
-    const ConstraintSide* row_side = side_of + n;
-    int row_best = -1;
-    double row_v = bland && best >= 0 ? kInf : best_v;
-    for (int i = 0; i < m; ++i) {
-      if (score[i] > row_v && row_side[i] == ConstraintSide::kInactive) {
-        row_v = score[i];
-        row_best = i;
-        if (bland) break;  // Bland's rule: the first violated row
-      }
-    }
+    const int row_best = bestRowTiny(p, bland, bland && best >= 0 ? kInf : best_v);
     if (row_best >= 0) {
-      take(n + row_best, row_v,
-           lo_s[row_best] - value[row_best] > 0.0 ? ConstraintSide::kLower : ConstraintSide::kUpper,
+      take(n + row_best, gap_[row_best],
+           lo_s_[row_best] - ax_[row_best] > 0.0 ? ConstraintSide::kLower : ConstraintSide::kUpper,
            p.lbA[row_best], p.ubA[row_best]);
     }
   } else if (m > 0) {
@@ -832,7 +993,7 @@ int ActiveSetSolver::mostViolated(const QpView& p, bool bland, ConstraintSide& s
   return best;
 }
 
-double ActiveSetSolver::maxViolation(const QpView& p, int& worst) {
+double ActiveSetSolver::maxViolation(const QpView& p, int& worst, bool values_current) {
   // Scaled violation of every constraint, active or not, at the current x_. A row whose slack
   // bound (gap_, see mostViolated) is positive is satisfied and needs no product: that bound is
   // a proof, |aᵀ(x - x_ref)| ≤ ‖a‖‖x - x_ref‖. Every other row is evaluated exactly.
@@ -852,8 +1013,24 @@ double ActiveSetSolver::maxViolation(const QpView& p, int& worst) {
     check(i, x_[i], p.lb ? p.lb[i] : -kInfinity, p.ub ? p.ub[i] : kInfinity);
   }
   if (p.m > 0 && tiny_ && prepareRows(p)) {
-    const double* value = tinyRowValues(p);
-    for (int i = 0; i < p.m; ++i) check(n + i, value[i], lo_s_[i], hi_s_[i]);
+    // The same check for every row without branches (it vectorises), into scratch; then the
+    // first row with the largest violation, as the strict-max loop above would pick it.
+    const int m = p.m;
+    const double* value = values_current ? ax_.data() : tinyRowValues(p);
+    const double* lo_s = lo_s_.data();
+    const double* hi_s = hi_s_.data();
+    double* v = gap_.data();  // the tiny scan keeps no slack bounds
+    for (int i = 0; i < m; ++i) {
+      const double lo = lo_s[i];
+      const double hi = hi_s[i];
+      const double tl = (lo - value[i]) / std::max(1.0, std::abs(lo));
+      const double th = (value[i] - hi) / std::max(1.0, std::abs(hi));
+      const double vl = lo > -kInfinity && 0.0 < tl ? tl : 0.0;
+      v[i] = hi < kInfinity && vl < th ? th : vl;
+    }
+    int first = -1;
+    worst_v = firstMaxAbove(v, m, worst_v, first);
+    if (first >= 0) worst = n + first;
   } else if (p.m > 0 && prepareRows(p)) {
     const double d = gaps_valid_ ? (x_.head(n) - x_ref_.head(n)).norm() : kInf;
     for (int i = 0; i < p.m; ++i) {
@@ -1283,7 +1460,7 @@ QpResult ActiveSetSolver::solveOnce(const QpView& p, const double* g, const Acti
     if (j < 0) {
       // Our own check of the result: every constraint, active ones included.
       int worst = -1;
-      double maxv = maxViolation(p, worst);
+      double maxv = maxViolation(p, worst, /*values_current=*/true);  // x of the last scan
       // Working constraints off their bounds by rounding (x = −L⁻ᵀ(v + QRy) loses digits when
       // H is ill-conditioned): a step of iterative refinement on the working set's equations.
       for (int k = 0; k < 2 && maxv > settings_.primal_tolerance; ++k) {

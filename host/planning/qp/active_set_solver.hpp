@@ -131,11 +131,15 @@ class ActiveSetSolver {
   // violation it proves, −Σ zᵢbᵢ.
   double storeRayCertificate(const QpView& p, int j, ConstraintSide side_j, double sigma);
   const double* tinyRowValues(const QpView& p);  // scaled A·x into ax_ (tiny_ only)
+  // Tiny path: scans every row at x_ (values into ax_, scores into gap_) and returns the inactive
+  // row with the largest score above floor (Bland: the first above floor), or -1.
+  [[gnu::noinline]] int bestRowTiny(const QpView& p, bool bland, double floor);
   // Most violated inactive constraint (scaled); returns index or -1 and its side and violation.
   // Rows whose slack bound says they cannot be violated at the current x are not evaluated.
   int mostViolated(const QpView& p, bool bland, ConstraintSide& side, double& violation);
-  // Exact scaled violation of every constraint (active ones included) at x_; recomputes A·x.
-  double maxViolation(const QpView& p, int& worst);
+  // Exact scaled violation of every constraint (active ones included) at x_; recomputes A·x
+  // unless values_current (tiny path: ax_ holds the last scan's values, taken at this x_).
+  double maxViolation(const QpView& p, int& worst, bool values_current = false);
 
   QpSettings settings_;
   int nmax_, mmax_;

@@ -137,6 +137,11 @@ BENCHMARK_CAPTURE(BM_MpcSolve, n140_warm_previous, 20, Mode::kWarmPrevious);
 BENCHMARK_CAPTURE(BM_MpcSolve, n140_warm_shifted, 20, Mode::kWarmShifted);
 BENCHMARK_CAPTURE(BM_MpcSolve, n140_cold, 20, Mode::kCold);
 BENCHMARK(BM_PlaneSolveCold);
+// Fixed iteration counts (no time-driven estimate): the same solves in every run, so callgrind's
+// instruction counts compare exactly between builds (docs/benchmarks.md, issue 16).
+BENCHMARK_CAPTURE(BM_MpcSolve, n70_warm_previous, 10, Mode::kWarmPrevious)->Iterations(300);
+BENCHMARK_CAPTURE(BM_MpcSolve, n140_warm_previous, 20, Mode::kWarmPrevious)->Iterations(150);
+BENCHMARK(BM_PlaneSolveCold)->Iterations(2560);
 
 }  // namespace
 
