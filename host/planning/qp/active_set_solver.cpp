@@ -113,39 +113,12 @@ inline double dotAndNorm2(const double* a, const double* b, int n, double& aa) {
 
 // Tiny sizes (n ≤ 8, the plane QP): plain loops on the column-major workspace (leading dimension
 // ld). Eigen's dynamic-size kernels cost more in call and blocking overhead than the arithmetic.
-// out = Qᵀw (Q: n × q)
-inline void tinyMulT(const double* Q, int ld, int n, int q, const double* w, double* out) {
-  for (int k = 0; k < q; ++k) {
-    const double* c = Q + k * ld;
-    double s = 0.0;
-    for (int i = 0; i < n; ++i) s += c[i] * w[i];
-    out[k] = s;
-  }
-}
-// w += sign·Q r
-inline void tinyMulAdd(const double* Q, int ld, int n, int q, const double* r, double sign,
-                       double* w) {
-  for (int k = 0; k < q; ++k) {
-    const double* c = Q + k * ld;
-    const double rk = sign * r[k];
-    for (int i = 0; i < n; ++i) w[i] += c[i] * rk;
-  }
-}
 // b ← R⁻¹b, R upper triangular q × q
 inline void tinyUpperSolve(const double* R, int ld, int q, double* b) {
   for (int k = q - 1; k >= 0; --k) {
     double s = b[k];
     for (int j = k + 1; j < q; ++j) s -= R[j * ld + k] * b[j];
     b[k] = s / R[k * ld + k];
-  }
-}
-// b ← R⁻ᵀb
-inline void tinyUpperTSolve(const double* R, int ld, int q, double* b) {
-  for (int k = 0; k < q; ++k) {
-    const double* c = R + k * ld;
-    double s = b[k];
-    for (int j = 0; j < k; ++j) s -= c[j] * b[j];
-    b[k] = s / c[k];
   }
 }
 
@@ -260,6 +233,69 @@ double tinyScanRows(const double* acol, int m, const double* x, const double* lo
   return top;
 }
 
+// Fixed-size kernels for the tiny path: N (the number of variables) is a compile-time constant,
+// so the loops over the variables unroll; the loops over the working set (q ≤ N) stay. Sums
+// of products are explicit mulAdd chains in index order (the order of the loops they replace).
+// Q, R, L⁻¹ are column-major with leading dimension ld.
+// Σᵢ aᵢbᵢ
+template <int N>
+inline double fixedDot(const double* a, const double* b) {
+  double s = 0.0;
+  for (int i = 0; i < N; ++i) s = mulAdd(a[i], b[i], s);
+  return s;
+}
+// out = Qᵀw (Q: N × q)
+template <int N>
+inline void fixedMulT(const double* Q, int ld, int q, const double* w, double* out) {
+  for (int k = 0; k < q; ++k) out[k] = fixedDot<N>(Q + k * ld, w);
+}
+// w += sign·Q r
+template <int N>
+inline void fixedMulAdd(const double* Q, int ld, int q, const double* r, double sign, double* w) {
+  for (int k = 0; k < q; ++k) {
+    const double* c = Q + k * ld;
+    const double rk = sign * r[k];
+    for (int i = 0; i < N; ++i) w[i] = mulAdd(c[i], rk, w[i]);
+  }
+}
+// out = L a, L lower triangular N × N (column by column)
+template <int N>
+inline void fixedLowerMul(const double* L, int ld, const double* a, double* out) {
+  for (int i = 0; i < N; ++i) out[i] = 0.0;
+  for (int j = 0; j < N; ++j) {
+    const double* c = L + j * ld;
+    for (int i = j; i < N; ++i) out[i] = mulAdd(c[i], a[j], out[i]);
+  }
+}
+// out = −Lᵀw, L lower triangular N × N
+template <int N>
+inline void fixedLowerTMulNeg(const double* L, int ld, const double* w, double* out) {
+  for (int j = 0; j < N; ++j) {
+    const double* c = L + j * ld;
+    double s = 0.0;
+    for (int i = j; i < N; ++i) s = mulAdd(c[i], w[i], s);
+    out[j] = -s;
+  }
+}
+// Classical Gram-Schmidt of m against Q (N × q) with one re-orthogonalisation when the norm drops
+// below 0.7 of ‖m‖: w = m − Q r, r = Qᵀm (+ the second pass; r2 is scratch). Returns ‖w‖ and ‖m‖.
+template <int N>
+inline double fixedGramSchmidt(const double* Q, int ld, int q, const double* m, double* r,
+                               double* w, double* r2, double& norm_m) {
+  norm_m = std::sqrt(fixedDot<N>(m, m));
+  fixedMulT<N>(Q, ld, q, m, r);
+  for (int i = 0; i < N; ++i) w[i] = m[i];
+  fixedMulAdd<N>(Q, ld, q, r, -1.0, w);
+  double norm_w = std::sqrt(fixedDot<N>(w, w));
+  if (norm_w < 0.7 * norm_m) {
+    fixedMulT<N>(Q, ld, q, w, r2);
+    fixedMulAdd<N>(Q, ld, q, r2, -1.0, w);
+    for (int k = 0; k < q; ++k) r[k] += r2[k];
+    norm_w = std::sqrt(fixedDot<N>(w, w));
+  }
+  return norm_w;
+}
+
 // Calls f(std::integral_constant<int, n>{}) for the tiny sizes n = 1..8, so that loops over the
 // variables have a compile-time trip count (the plane QP: n = 5).
 template <typename F>
@@ -361,7 +397,9 @@ ActiveSetSolver::ActiveSetSolver(int max_variables, int max_rows, QpSettings set
       side_of_(nmax_ + mmax_, ConstraintSide::kInactive),
       implied_(nmax_ + mmax_),
       cert_items_(nmax_ + 1),
-      cert_z_(nmax_ + 1) {
+      cert_z_(nmax_ + 1),
+      dual_rb_(nmax_),
+      dual_qv_(nmax_) {
   x_.setZero();
   y_.setZero();
 }
@@ -487,12 +525,9 @@ void ActiveSetSolver::mapNormal(const QpView& p, int idx) {
   // entries after its last nonzero drop columns. MPC rows of step k only involve u_0..u_{k-1}.
   if (tiny_) {  // mapped = L⁻¹a, column by column of L⁻¹
     const int ldl = static_cast<int>(Linv_.outerStride());
-    double* out = mapped_.data();
-    for (int i = 0; i < n; ++i) out[i] = 0.0;
-    for (int j = 0; j < n; ++j) {
-      const double* c = Linv_.data() + j * ldl;
-      for (int i = j; i < n; ++i) out[i] += c[i] * a[j];
-    }
+    withTinySize(n, [&](auto N) {
+      fixedLowerMul<decltype(N)::value>(Linv_.data(), ldl, a, mapped_.data());
+    });
     return;
   }
   int first = 0, last = n - 1;
@@ -512,23 +547,17 @@ bool ActiveSetSolver::appendActive(int idx, ConstraintSide side, double y0) {
   auto Qq = Q_.topLeftCorner(n, q);
   auto r = rhs_.head(q);
   auto w = work_n_.head(n);
-  const double norm_m = std::sqrt(dotN(mapped_.data(), mapped_.data(), n));
   // Classical Gram-Schmidt with one conditional re-orthogonalisation ("twice is enough").
   double norm_w;
+  double norm_m;
   if (tiny_) {
     const int ld = static_cast<int>(Q_.outerStride());
-    tinyMulT(Q_.data(), ld, n, q, mapped_.data(), r.data());
-    w = mapped_.head(n);
-    tinyMulAdd(Q_.data(), ld, n, q, r.data(), -1.0, w.data());
-    norm_w = std::sqrt(dotN(w.data(), w.data(), n));
-    if (norm_w < 0.7 * norm_m) {
-      double* r2 = coef_.data();
-      tinyMulT(Q_.data(), ld, n, q, w.data(), r2);
-      tinyMulAdd(Q_.data(), ld, n, q, r2, -1.0, w.data());
-      for (int k = 0; k < q; ++k) r[k] += r2[k];
-      norm_w = std::sqrt(dotN(w.data(), w.data(), n));
-    }
+    withTinySize(n, [&](auto N) {
+      norm_w = fixedGramSchmidt<decltype(N)::value>(Q_.data(), ld, q, mapped_.data(), r.data(),
+                                                    w.data(), coef_.data(), norm_m);
+    });
   } else {
+    norm_m = std::sqrt(dotN(mapped_.data(), mapped_.data(), n));
     r.noalias() = Qq.transpose() * mapped_.head(n);
     w = mapped_.head(n);
     w.noalias() -= Qq * r;
@@ -567,6 +596,7 @@ void ActiveSetSolver::removeActive(int k) {
   const int n = n_;
   const int q = q_;
   side_of_[active_[k].index] = ConstraintSide::kInactive;
+  dual_valid_ = std::min(dual_valid_, k);  // entries from k on change
   // Drop column k of R; the result is upper Hessenberg from k on. Givens rotations restore the
   // triangle and are applied to Q's columns so that Q R still equals the mapped normals.
   for (int c = k; c < q - 1; ++c) R_.col(c).head(c + 2) = R_.col(c + 1).head(c + 2);
@@ -610,6 +640,7 @@ void ActiveSetSolver::refactorize(const QpView& p) {
     side_of_[active_[k].index] = ConstraintSide::kInactive;
   }
   q_ = 0;
+  dual_valid_ = 0;
   for (int k = 0; k < q; ++k) {
     mapNormal(p, guess_copy_[k].index);
     appendActive(guess_copy_[k].index, guess_copy_[k].side, ystar_[k]);
@@ -621,22 +652,36 @@ void ActiveSetSolver::computeDualCandidate(const QpView& p) {
   const int n = n_;
   const int q = q_;
   auto ys = ystar_.head(q);
-  for (int k = 0; k < q; ++k) {
+  auto boundOf = [&](int k) {
     const ActiveConstraint& c = active_[k];
-    ys[k] =
-        bound(p, c.index,
-              c.side == ConstraintSide::kUpper ? ConstraintSide::kUpper : ConstraintSide::kLower);
-  }
+    return bound(
+        p, c.index,
+        c.side == ConstraintSide::kUpper ? ConstraintSide::kUpper : ConstraintSide::kLower);
+  };
   if (tiny_) {
+    // Entry k of R⁻ᵀb_W and of Qᵀv depends only on the first k+1 working constraints: entries
+    // before dual_valid_ are kept from the last call (an addition appends one, a removal at k
+    // recomputes from k), the same operations as a full forward substitution.
     const int ld = static_cast<int>(R_.outerStride());
-    tinyUpperTSolve(R_.data(), ld, q, ys.data());
-    double* t = coef_.data();
-    tinyMulT(Q_.data(), static_cast<int>(Q_.outerStride()), n, q, v_.data(), t);
-    for (int k = 0; k < q; ++k) ys[k] += t[k];
+    const int ldq = static_cast<int>(Q_.outerStride());
+    double* u = dual_rb_.data();
+    double* t = dual_qv_.data();
+    withTinySize(n, [&](auto N) {
+      for (int k = dual_valid_; k < q; ++k) {
+        const double* c = R_.data() + k * ld;
+        double s = boundOf(k);
+        for (int j = 0; j < k; ++j) s -= c[j] * u[j];
+        u[k] = s / c[k];
+        t[k] = fixedDot<decltype(N)::value>(Q_.data() + k * ldq, v_.data());
+      }
+    });
+    dual_valid_ = q;
+    for (int k = 0; k < q; ++k) ys[k] = u[k] + t[k];
     tinyUpperSolve(R_.data(), ld, q, ys.data());
     ys = -ys;
     return;
   }
+  for (int k = 0; k < q; ++k) ys[k] = boundOf(k);
   auto Rq = R_.topLeftCorner(q, q);
   Rq.triangularView<Eigen::Upper>().transpose().solveInPlace(ys);
   ys.noalias() += Q_.topLeftCorner(n, q).transpose() * v_.head(n);
@@ -658,14 +703,12 @@ void ActiveSetSolver::computePrimal(const double* /*g*/) {
     }
     double* w = work_n_.data();
     for (int i = 0; i < n; ++i) w[i] = v_[i];
-    tinyMulAdd(Q_.data(), static_cast<int>(Q_.outerStride()), n, q, t, 1.0, w);
+    const int ldq = static_cast<int>(Q_.outerStride());
     const int ldl = static_cast<int>(Linv_.outerStride());
-    for (int j = 0; j < n; ++j) {  // x = -L⁻ᵀ w: column j of L⁻¹ below the diagonal
-      const double* c = Linv_.data() + j * ldl;
-      double s = 0.0;
-      for (int i = j; i < n; ++i) s += c[i] * w[i];
-      x_[j] = -s;
-    }
+    withTinySize(n, [&](auto N) {
+      fixedMulAdd<decltype(N)::value>(Q_.data(), ldq, q, t, 1.0, w);
+      fixedLowerTMulNeg<decltype(N)::value>(Linv_.data(), ldl, w, x_.data());  // x = −L⁻ᵀw
+    });
     return;
   }
   auto t = coef_.head(q);
@@ -1369,7 +1412,14 @@ QpResult ActiveSetSolver::solveOnce(const QpView& p, const double* g, const Acti
   const int n = p.n;
   const int total = n + p.m;
   const int max_iter = settings_.max_iterations > 0 ? settings_.max_iterations : 5 * total + 100;
-  v_.head(n).noalias() = Linv_.topLeftCorner(n, n).triangularView<Eigen::Lower>() * VecMap(g, n);
+  if (tiny_) {
+    const int ldl = static_cast<int>(Linv_.outerStride());
+    withTinySize(
+        n, [&](auto N) { fixedLowerMul<decltype(N)::value>(Linv_.data(), ldl, g, v_.data()); });
+  } else {
+    v_.head(n).noalias() = Linv_.topLeftCorner(n, n).triangularView<Eigen::Lower>() * VecMap(g, n);
+  }
+  dual_valid_ = 0;    // new bounds and v: no entry of the dual candidate is kept
   scan_full_ = true;  // new data (or new g): no slack bound is known yet
   gaps_valid_ = false;
   implied_count_ = 0;  // side_of_ is reset below

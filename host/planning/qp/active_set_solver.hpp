@@ -199,6 +199,10 @@ class ActiveSetSolver {
   std::vector<ActiveConstraint> cert_items_;  // infeasibility certificate (cert_count_ entries)
   Eigen::VectorXd cert_z_;
   int cert_count_ = 0;
+  // Tiny path: R⁻ᵀb_W and Qᵀv of the first dual_valid_ working-set entries, kept between dual
+  // candidates (entry k depends only on entries 0..k).
+  Eigen::VectorXd dual_rb_, dual_qv_;
+  int dual_valid_ = 0;
 };
 
 }  // namespace hri::qp
