@@ -592,11 +592,63 @@ bool ActiveSetSolver::appendActive(int idx, ConstraintSide side, double y0) {
   return true;
 }
 
+template <int N>
+void ActiveSetSolver::removeActiveTiny(int k) {
+  // removeActive for N ≤ 8 variables: the same shift and rotations as plain loops on the column
+  // storage (Eigen's dynamic-size block copies cost more than the arithmetic here).
+  const int q = q_;
+  const int ldr = static_cast<int>(R_.outerStride());
+  const int ldq = static_cast<int>(Q_.outerStride());
+  double* R = R_.data();
+  double* Q = Q_.data();
+  for (int c = k; c < q - 1; ++c) {
+    for (int i = 0; i < c + 2; ++i) R[c * ldr + i] = R[(c + 1) * ldr + i];
+  }
+  for (int c = k; c < q - 1; ++c) {
+    const double a = R[c * ldr + c];
+    const double b = R[c * ldr + c + 1];
+    const double h = std::sqrt(a * a + b * b);  // norms of mapped normals: no overflow
+    if (h == 0.0) continue;
+    const double cs = a / h;
+    const double sn = b / h;
+    R[c * ldr + c] = h;
+    R[c * ldr + c + 1] = 0.0;
+    for (int j = c + 1; j < q - 1; ++j) {
+      const double t1 = R[j * ldr + c];
+      const double t2 = R[j * ldr + c + 1];
+      R[j * ldr + c] = cs * t1 + sn * t2;
+      R[j * ldr + c + 1] = -sn * t1 + cs * t2;
+    }
+    double* qc = Q + c * ldq;
+    double* qd = qc + ldq;
+    for (int i = 0; i < N; ++i) {
+      const double u = qc[i];
+      const double w = qd[i];
+      qc[i] = cs * u + sn * w;
+      qd[i] = cs * w - sn * u;
+    }
+  }
+  const int ldc = static_cast<int>(row_copy_.outerStride());
+  double* rows = row_copy_.data();
+  for (int c = k; c < q - 1; ++c) {
+    active_[c] = active_[c + 1];
+    y_[c] = y_[c + 1];
+    if (active_[c].index >= N) {
+      for (int i = 0; i < N; ++i) rows[c * ldc + i] = rows[(c + 1) * ldc + i];
+    }
+  }
+  --q_;
+}
+
 void ActiveSetSolver::removeActive(int k) {
   const int n = n_;
   const int q = q_;
   side_of_[active_[k].index] = ConstraintSide::kInactive;
   dual_valid_ = std::min(dual_valid_, k);  // entries from k on change
+  if (tiny_) {
+    withTinySize(n, [&](auto N) { removeActiveTiny<decltype(N)::value>(k); });
+    return;
+  }
   // Drop column k of R; the result is upper Hessenberg from k on. Givens rotations restore the
   // triangle and are applied to Q's columns so that Q R still equals the mapped normals.
   for (int c = k; c < q - 1; ++c) R_.col(c).head(c + 2) = R_.col(c + 1).head(c + 2);
@@ -869,28 +921,30 @@ bool ActiveSetSolver::dropDegenerateRows(int n) {
 }
 
 bool ActiveSetSolver::prepareRowsTiny(const QpView& p) {
-  // As prepareRow for every row, in loops over rows that vectorise: the column-major copy of A,
-  // the squared norms, scales and scaled bounds; rows with a zero or non-finite norm then go
-  // through prepareRow (which reports them).
-  const int n = p.n;
+  // As prepareRow for every row: the squared norms (one pass over the rows of A), the scales and
+  // scaled bounds (scaleRows, which reports zero and non-finite rows), then the column-major
+  // copy of the scaled rows (a second pass). Norms as a₀² then + aⱼ² in column order.
   const int m = p.m;
-  double* acol = acol_.data();
   double* nr2 = gap_.data();  // scratch: the tiny scan keeps no slack bounds
-  for (int j = 0; j < n; ++j) {
-    double* col = acol + j * m;
-    for (int i = 0; i < m; ++i) col[i] = p.A[i * n + j];
-  }
-  for (int i = 0; i < m; ++i) nr2[i] = acol[i] * acol[i];
-  for (int j = 1; j < n; ++j) {
-    const double* col = acol + j * m;
-    for (int i = 0; i < m; ++i) nr2[i] += col[i] * col[i];
-  }
+  withTinySize(p.n, [&](auto N) {
+    constexpr int kN = decltype(N)::value;
+    for (int i = 0; i < m; ++i) {
+      const double* a = p.A + static_cast<std::ptrdiff_t>(i) * kN;
+      double s = a[0] * a[0];
+      for (int j = 1; j < kN; ++j) s = mulAdd(a[j], a[j], s);
+      nr2[i] = s;
+    }
+  });
   if (!scaleRows(p, nr2)) return false;
   const double* scale = row_scale_.data();
-  for (int j = 0; j < n; ++j) {
-    double* col = acol + j * m;
-    for (int i = 0; i < m; ++i) col[i] *= scale[i];
-  }
+  double* acol = acol_.data();
+  withTinySize(p.n, [&](auto N) {
+    constexpr int kN = decltype(N)::value;
+    for (int i = 0; i < m; ++i) {
+      const double* a = p.A + static_cast<std::ptrdiff_t>(i) * kN;
+      for (int j = 0; j < kN; ++j) acol[j * m + i] = a[j] * scale[i];
+    }
+  });
   rows_ready_ = true;
   return true;
 }

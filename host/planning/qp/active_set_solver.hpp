@@ -111,6 +111,8 @@ class ActiveSetSolver {
   // mapped ≈ M_W p).
   bool appendActive(int idx, ConstraintSide side, double y0);
   void removeActive(int k);
+  template <int N>
+  void removeActiveTiny(int k);  // removeActive for N ≤ kTinyVariables variables
   void refactorize(const QpView& p);
   void computeDualCandidate(const QpView& p);  // ystar_ for the current working set
   void computePrimal(const double* g);         // x_ from y_
