@@ -24,6 +24,10 @@ hri_add_benchmark(qp_solver_bench SOURCES qp/active_set_solver_bench.cpp
 # Writes the example problems shipped in tests/data/qp (run by hand; see docs/qp.md).
 add_executable(qp_write_examples qp/write_examples.cpp)
 target_link_libraries(qp_write_examples PRIVATE hri_qp hri_qp_generators hri_warnings)
+# Dumps the bits of a fixed set of solves, to compare two builds of the solver (run by hand;
+# compare_result_dumps.py, docs/benchmarks.md issue 16).
+add_executable(qp_dump_results qp/dump_results.cpp)
+target_link_libraries(qp_dump_results PRIVATE hri_qp hri_qp_generators hri_warnings)
 
 hri_add_test(planning_test SOURCES behaviour_test.cpp separating_plane_test.cpp motion_planner_test.cpp
              LIBS hri_planning hri_allocation_counter)
