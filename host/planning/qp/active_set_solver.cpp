@@ -1016,8 +1016,9 @@ int ActiveSetSolver::mostViolated(const QpView& p, bool bland, ConstraintSide& s
     }
   }
   if (m > 0 && tiny_) {
-    // Few variables (the plane QP): every row, branch-free, from a column-major copy of the
-    // scaled rows (m-long axpys vectorise; per-row dot products of 5 entries do not).
+    // Few variables (the plane QP): every row, branch-free, four rows at a time from a
+    // column-major copy of the scaled rows (bestRowTiny; per-row dot products of 5 entries do not
+    // vectorise).
     if (!rows_ready_) {
       if (!prepareRows(p)) return -1;  // bad_row_ says what was wrong
       if (degenerate_rows_ > 0 && dropDegenerateRows(n)) {
