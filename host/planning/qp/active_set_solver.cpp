@@ -4,6 +4,10 @@
 #include <cmath>
 #include <cstring>
 #include <limits>
+#include <type_traits>
+#ifdef __FMA__
+#include <immintrin.h>
+#endif
 
 namespace hri::qp {
 
@@ -109,24 +113,6 @@ inline double dotAndNorm2(const double* a, const double* b, int n, double& aa) {
 
 // Tiny sizes (n ≤ 8, the plane QP): plain loops on the column-major workspace (leading dimension
 // ld). Eigen's dynamic-size kernels cost more in call and blocking overhead than the arithmetic.
-// out = Qᵀw (Q: n × q)
-inline void tinyMulT(const double* Q, int ld, int n, int q, const double* w, double* out) {
-  for (int k = 0; k < q; ++k) {
-    const double* c = Q + k * ld;
-    double s = 0.0;
-    for (int i = 0; i < n; ++i) s += c[i] * w[i];
-    out[k] = s;
-  }
-}
-// w += sign·Q r
-inline void tinyMulAdd(const double* Q, int ld, int n, int q, const double* r, double sign,
-                       double* w) {
-  for (int k = 0; k < q; ++k) {
-    const double* c = Q + k * ld;
-    const double rk = sign * r[k];
-    for (int i = 0; i < n; ++i) w[i] += c[i] * rk;
-  }
-}
 // b ← R⁻¹b, R upper triangular q × q
 inline void tinyUpperSolve(const double* R, int ld, int q, double* b) {
   for (int k = q - 1; k >= 0; --k) {
@@ -135,13 +121,210 @@ inline void tinyUpperSolve(const double* R, int ld, int q, double* b) {
     b[k] = s / R[k * ld + k];
   }
 }
-// b ← R⁻ᵀb
-inline void tinyUpperTSolve(const double* R, int ld, int q, double* b) {
+
+// Vector compare results: lanes of all ones (true) or zeros, as 64-bit integers.
+typedef long long Mask4 __attribute__((vector_size(32)));
+
+// Vec4 by reference only (see Vec4 above).
+inline void load4(Vec4& v, const double* p) {
+  std::memcpy(&v, p, sizeof v);
+}
+inline void store4(double* p, const Vec4& v) {
+  std::memcpy(p, &v, sizeof v);
+}
+
+// acc + a·b rounded as the compiler rounds `acc += a * b` in a loop on this target: one fused
+// operation where the target has FMA (x86-64-v3), two roundings elsewhere. Written out where a
+// sum of products is unrolled: in a₀x₀ + a₁x₁ the compiler may fuse either product, and the tiny
+// scan must round as the axpy loops it replaces (one product at a time, in column order).
+inline double mulAdd(double a, double b, double acc) {
+#ifdef __FMA__
+  return std::fma(a, b, acc);
+#else
+  return acc + a * b;
+#endif
+}
+inline void mulAdd4(Vec4& acc, const Vec4& a, const Vec4& b) {
+#ifdef __FMA__
+  acc = reinterpret_cast<Vec4>(_mm256_fmadd_pd(
+      reinterpret_cast<__m256d>(a), reinterpret_cast<__m256d>(b), reinterpret_cast<__m256d>(acc)));
+#else
+  acc = acc + a * b;
+#endif
+}
+
+// Largest entry of v[0..m) above `floor` (NaN never is), else floor; `first` = the first index
+// holding it (-1 if none): what a loop `if (v[i] > best) best = v[i], first = i` finds.
+inline double firstMaxAbove(const double* v, int m, double floor, int& first) {
+  first = -1;
+  double top = floor;
+  for (int i = 0; i < m; ++i) {
+    if (v[i] > top) {
+      top = v[i];
+      first = i;
+    }
+  }
+  return top;
+}
+
+// The tiny scan (plane QP): scaled row values value = Ãx from the column-major copy acol (m rows,
+// N columns) and violation scores (score = violation when beyond the tolerance, else 0), four rows
+// at a time with the values in registers. Per row the same operations as one axpy per column
+// (a₀x₀, then + aⱼxⱼ in column order) and the same score formula as before, so the same bits.
+// Returns the largest score (0 if none is positive) and in `first` the first row holding it.
+template <int N>
+double tinyScanRows(const double* acol, int m, const double* x, const double* lo_s,
+                    const double* hi_s, const double* lo_t, const double* hi_t, double* value,
+                    double* score, int& first) {
+  Vec4 xb[N];
+  for (int j = 0; j < N; ++j) xb[j] = Vec4{x[j], x[j], x[j], x[j]};
+  const Vec4 zero = {};
+  const Vec4 four = {4.0, 4.0, 4.0, 4.0};
+  Vec4 mx = zero;
+  Vec4 at = {-1.0, -1.0, -1.0, -1.0};  // per lane: first row of its largest score
+  Vec4 row = {0.0, 1.0, 2.0, 3.0};
+  int i = 0;
+  for (; i + 4 <= m; i += 4) {
+    Vec4 a, val, lo, hi, lt, ht;
+    load4(a, acol + i);
+    val = a * xb[0];
+    for (int j = 1; j < N; ++j) {
+      load4(a, acol + j * m + i);
+      mulAdd4(val, a, xb[j]);
+    }
+    store4(value + i, val);
+    load4(lo, lo_s + i);
+    load4(hi, hi_s + i);
+    load4(lt, lo_t + i);
+    load4(ht, hi_t + i);
+    const Vec4 lv = lo - val;
+    const Vec4 hv = val - hi;
+    const Vec4 v = lv > hv ? lv : hv;
+    const Mask4 violated = (val < lt) | (val > ht);
+    const Vec4 sc = violated ? v : zero;
+    store4(score + i, sc);
+    const Mask4 better = sc > mx;
+    mx = better ? sc : mx;
+    at = better ? row : at;
+    row += four;
+  }
+  double top = 0.0;
+  first = -1;
+  for (int k = 0; k < 4; ++k) {
+    if (mx[k] > top || (mx[k] == top && top > 0.0 && at[k] < first)) {
+      top = mx[k];
+      first = static_cast<int>(at[k]);
+    }
+  }
+  for (; i < m; ++i) {  // later rows: only a strictly larger score moves `first`
+    double val = acol[i] * x[0];
+    for (int j = 1; j < N; ++j) val = mulAdd(acol[j * m + i], x[j], val);
+    value[i] = val;
+    const double lv = lo_s[i] - val;
+    const double hv = val - hi_s[i];
+    const double v = lv > hv ? lv : hv;
+    const bool violated = (val < lo_t[i]) | (val > hi_t[i]);
+    score[i] = violated ? v : 0.0;
+    if (score[i] > top) {
+      top = score[i];
+      first = i;
+    }
+  }
+  return top;
+}
+
+// Fixed-size kernels for the tiny path: N (the number of variables) is a compile-time constant,
+// so the loops over the variables unroll; the loops over the working set (q ≤ N) stay. Sums
+// of products are explicit mulAdd chains in index order (the order of the loops they replace).
+// Q, R, L⁻¹ are column-major with leading dimension ld.
+// Σᵢ aᵢbᵢ
+template <int N>
+inline double fixedDot(const double* a, const double* b) {
+  double s = 0.0;
+  for (int i = 0; i < N; ++i) s = mulAdd(a[i], b[i], s);
+  return s;
+}
+// out = Qᵀw (Q: N × q)
+template <int N>
+inline void fixedMulT(const double* Q, int ld, int q, const double* w, double* out) {
+  for (int k = 0; k < q; ++k) out[k] = fixedDot<N>(Q + k * ld, w);
+}
+// w += sign·Q r
+template <int N>
+inline void fixedMulAdd(const double* Q, int ld, int q, const double* r, double sign, double* w) {
   for (int k = 0; k < q; ++k) {
-    const double* c = R + k * ld;
-    double s = b[k];
-    for (int j = 0; j < k; ++j) s -= c[j] * b[j];
-    b[k] = s / c[k];
+    const double* c = Q + k * ld;
+    const double rk = sign * r[k];
+    for (int i = 0; i < N; ++i) w[i] = mulAdd(c[i], rk, w[i]);
+  }
+}
+// out = L a, L lower triangular N × N (column by column)
+template <int N>
+inline void fixedLowerMul(const double* L, int ld, const double* a, double* out) {
+  for (int i = 0; i < N; ++i) out[i] = 0.0;
+  for (int j = 0; j < N; ++j) {
+    const double* c = L + j * ld;
+    for (int i = j; i < N; ++i) out[i] = mulAdd(c[i], a[j], out[i]);
+  }
+}
+// out = −Lᵀw, L lower triangular N × N
+template <int N>
+inline void fixedLowerTMulNeg(const double* L, int ld, const double* w, double* out) {
+  for (int j = 0; j < N; ++j) {
+    const double* c = L + j * ld;
+    double s = 0.0;
+    for (int i = j; i < N; ++i) s = mulAdd(c[i], w[i], s);
+    out[j] = -s;
+  }
+}
+// Classical Gram-Schmidt of m against Q (N × q) with one re-orthogonalisation when the norm drops
+// below 0.7 of ‖m‖: w = m − Q r, r = Qᵀm (+ the second pass; r2 is scratch). Returns ‖w‖ and ‖m‖.
+template <int N>
+inline double fixedGramSchmidt(const double* Q, int ld, int q, const double* m, double* r,
+                               double* w, double* r2, double& norm_m) {
+  norm_m = std::sqrt(fixedDot<N>(m, m));
+  fixedMulT<N>(Q, ld, q, m, r);
+  for (int i = 0; i < N; ++i) w[i] = m[i];
+  fixedMulAdd<N>(Q, ld, q, r, -1.0, w);
+  double norm_w = std::sqrt(fixedDot<N>(w, w));
+  if (norm_w < 0.7 * norm_m) {
+    fixedMulT<N>(Q, ld, q, w, r2);
+    fixedMulAdd<N>(Q, ld, q, r2, -1.0, w);
+    for (int k = 0; k < q; ++k) r[k] += r2[k];
+    norm_w = std::sqrt(fixedDot<N>(w, w));
+  }
+  return norm_w;
+}
+
+// Calls f(std::integral_constant<int, n>{}) for the tiny sizes n = 1..8, so that loops over the
+// variables have a compile-time trip count (the plane QP: n = 5).
+template <typename F>
+inline void withTinySize(int n, F&& f) {
+  switch (n) {
+    case 1:
+      f(std::integral_constant<int, 1>{});
+      break;
+    case 2:
+      f(std::integral_constant<int, 2>{});
+      break;
+    case 3:
+      f(std::integral_constant<int, 3>{});
+      break;
+    case 4:
+      f(std::integral_constant<int, 4>{});
+      break;
+    case 5:
+      f(std::integral_constant<int, 5>{});
+      break;
+    case 6:
+      f(std::integral_constant<int, 6>{});
+      break;
+    case 7:
+      f(std::integral_constant<int, 7>{});
+      break;
+    default:
+      f(std::integral_constant<int, 8>{});
+      break;
   }
 }
 
@@ -214,7 +397,9 @@ ActiveSetSolver::ActiveSetSolver(int max_variables, int max_rows, QpSettings set
       side_of_(nmax_ + mmax_, ConstraintSide::kInactive),
       implied_(nmax_ + mmax_),
       cert_items_(nmax_ + 1),
-      cert_z_(nmax_ + 1) {
+      cert_z_(nmax_ + 1),
+      dual_rb_(nmax_),
+      dual_qv_(nmax_) {
   x_.setZero();
   y_.setZero();
 }
@@ -340,12 +525,9 @@ void ActiveSetSolver::mapNormal(const QpView& p, int idx) {
   // entries after its last nonzero drop columns. MPC rows of step k only involve u_0..u_{k-1}.
   if (tiny_) {  // mapped = L⁻¹a, column by column of L⁻¹
     const int ldl = static_cast<int>(Linv_.outerStride());
-    double* out = mapped_.data();
-    for (int i = 0; i < n; ++i) out[i] = 0.0;
-    for (int j = 0; j < n; ++j) {
-      const double* c = Linv_.data() + j * ldl;
-      for (int i = j; i < n; ++i) out[i] += c[i] * a[j];
-    }
+    withTinySize(n, [&](auto N) {
+      fixedLowerMul<decltype(N)::value>(Linv_.data(), ldl, a, mapped_.data());
+    });
     return;
   }
   int first = 0, last = n - 1;
@@ -365,23 +547,17 @@ bool ActiveSetSolver::appendActive(int idx, ConstraintSide side, double y0) {
   auto Qq = Q_.topLeftCorner(n, q);
   auto r = rhs_.head(q);
   auto w = work_n_.head(n);
-  const double norm_m = std::sqrt(dotN(mapped_.data(), mapped_.data(), n));
   // Classical Gram-Schmidt with one conditional re-orthogonalisation ("twice is enough").
   double norm_w;
+  double norm_m;
   if (tiny_) {
     const int ld = static_cast<int>(Q_.outerStride());
-    tinyMulT(Q_.data(), ld, n, q, mapped_.data(), r.data());
-    w = mapped_.head(n);
-    tinyMulAdd(Q_.data(), ld, n, q, r.data(), -1.0, w.data());
-    norm_w = std::sqrt(dotN(w.data(), w.data(), n));
-    if (norm_w < 0.7 * norm_m) {
-      double* r2 = coef_.data();
-      tinyMulT(Q_.data(), ld, n, q, w.data(), r2);
-      tinyMulAdd(Q_.data(), ld, n, q, r2, -1.0, w.data());
-      for (int k = 0; k < q; ++k) r[k] += r2[k];
-      norm_w = std::sqrt(dotN(w.data(), w.data(), n));
-    }
+    withTinySize(n, [&](auto N) {
+      norm_w = fixedGramSchmidt<decltype(N)::value>(Q_.data(), ld, q, mapped_.data(), r.data(),
+                                                    w.data(), coef_.data(), norm_m);
+    });
   } else {
+    norm_m = std::sqrt(dotN(mapped_.data(), mapped_.data(), n));
     r.noalias() = Qq.transpose() * mapped_.head(n);
     w = mapped_.head(n);
     w.noalias() -= Qq * r;
@@ -416,10 +592,63 @@ bool ActiveSetSolver::appendActive(int idx, ConstraintSide side, double y0) {
   return true;
 }
 
+template <int N>
+void ActiveSetSolver::removeActiveTiny(int k) {
+  // removeActive for N ≤ 8 variables: the same shift and rotations as plain loops on the column
+  // storage (Eigen's dynamic-size block copies cost more than the arithmetic here).
+  const int q = q_;
+  const int ldr = static_cast<int>(R_.outerStride());
+  const int ldq = static_cast<int>(Q_.outerStride());
+  double* R = R_.data();
+  double* Q = Q_.data();
+  for (int c = k; c < q - 1; ++c) {
+    for (int i = 0; i < c + 2; ++i) R[c * ldr + i] = R[(c + 1) * ldr + i];
+  }
+  for (int c = k; c < q - 1; ++c) {
+    const double a = R[c * ldr + c];
+    const double b = R[c * ldr + c + 1];
+    const double h = std::sqrt(a * a + b * b);  // norms of mapped normals: no overflow
+    if (h == 0.0) continue;
+    const double cs = a / h;
+    const double sn = b / h;
+    R[c * ldr + c] = h;
+    R[c * ldr + c + 1] = 0.0;
+    for (int j = c + 1; j < q - 1; ++j) {
+      const double t1 = R[j * ldr + c];
+      const double t2 = R[j * ldr + c + 1];
+      R[j * ldr + c] = cs * t1 + sn * t2;
+      R[j * ldr + c + 1] = -sn * t1 + cs * t2;
+    }
+    double* qc = Q + c * ldq;
+    double* qd = qc + ldq;
+    for (int i = 0; i < N; ++i) {
+      const double u = qc[i];
+      const double w = qd[i];
+      qc[i] = cs * u + sn * w;
+      qd[i] = cs * w - sn * u;
+    }
+  }
+  const int ldc = static_cast<int>(row_copy_.outerStride());
+  double* rows = row_copy_.data();
+  for (int c = k; c < q - 1; ++c) {
+    active_[c] = active_[c + 1];
+    y_[c] = y_[c + 1];
+    if (active_[c].index >= N) {
+      for (int i = 0; i < N; ++i) rows[c * ldc + i] = rows[(c + 1) * ldc + i];
+    }
+  }
+  --q_;
+}
+
 void ActiveSetSolver::removeActive(int k) {
   const int n = n_;
   const int q = q_;
   side_of_[active_[k].index] = ConstraintSide::kInactive;
+  dual_valid_ = std::min(dual_valid_, k);  // entries from k on change
+  if (tiny_) {
+    withTinySize(n, [&](auto N) { removeActiveTiny<decltype(N)::value>(k); });
+    return;
+  }
   // Drop column k of R; the result is upper Hessenberg from k on. Givens rotations restore the
   // triangle and are applied to Q's columns so that Q R still equals the mapped normals.
   for (int c = k; c < q - 1; ++c) R_.col(c).head(c + 2) = R_.col(c + 1).head(c + 2);
@@ -463,6 +692,7 @@ void ActiveSetSolver::refactorize(const QpView& p) {
     side_of_[active_[k].index] = ConstraintSide::kInactive;
   }
   q_ = 0;
+  dual_valid_ = 0;
   for (int k = 0; k < q; ++k) {
     mapNormal(p, guess_copy_[k].index);
     appendActive(guess_copy_[k].index, guess_copy_[k].side, ystar_[k]);
@@ -474,22 +704,36 @@ void ActiveSetSolver::computeDualCandidate(const QpView& p) {
   const int n = n_;
   const int q = q_;
   auto ys = ystar_.head(q);
-  for (int k = 0; k < q; ++k) {
+  auto boundOf = [&](int k) {
     const ActiveConstraint& c = active_[k];
-    ys[k] =
-        bound(p, c.index,
-              c.side == ConstraintSide::kUpper ? ConstraintSide::kUpper : ConstraintSide::kLower);
-  }
+    return bound(
+        p, c.index,
+        c.side == ConstraintSide::kUpper ? ConstraintSide::kUpper : ConstraintSide::kLower);
+  };
   if (tiny_) {
+    // Entry k of R⁻ᵀb_W and of Qᵀv depends only on the first k+1 working constraints: entries
+    // before dual_valid_ are kept from the last call (an addition appends one, a removal at k
+    // recomputes from k), the same operations as a full forward substitution.
     const int ld = static_cast<int>(R_.outerStride());
-    tinyUpperTSolve(R_.data(), ld, q, ys.data());
-    double* t = coef_.data();
-    tinyMulT(Q_.data(), static_cast<int>(Q_.outerStride()), n, q, v_.data(), t);
-    for (int k = 0; k < q; ++k) ys[k] += t[k];
+    const int ldq = static_cast<int>(Q_.outerStride());
+    double* u = dual_rb_.data();
+    double* t = dual_qv_.data();
+    withTinySize(n, [&](auto N) {
+      for (int k = dual_valid_; k < q; ++k) {
+        const double* c = R_.data() + k * ld;
+        double s = boundOf(k);
+        for (int j = 0; j < k; ++j) s -= c[j] * u[j];
+        u[k] = s / c[k];
+        t[k] = fixedDot<decltype(N)::value>(Q_.data() + k * ldq, v_.data());
+      }
+    });
+    dual_valid_ = q;
+    for (int k = 0; k < q; ++k) ys[k] = u[k] + t[k];
     tinyUpperSolve(R_.data(), ld, q, ys.data());
     ys = -ys;
     return;
   }
+  for (int k = 0; k < q; ++k) ys[k] = boundOf(k);
   auto Rq = R_.topLeftCorner(q, q);
   Rq.triangularView<Eigen::Upper>().transpose().solveInPlace(ys);
   ys.noalias() += Q_.topLeftCorner(n, q).transpose() * v_.head(n);
@@ -511,14 +755,12 @@ void ActiveSetSolver::computePrimal(const double* /*g*/) {
     }
     double* w = work_n_.data();
     for (int i = 0; i < n; ++i) w[i] = v_[i];
-    tinyMulAdd(Q_.data(), static_cast<int>(Q_.outerStride()), n, q, t, 1.0, w);
+    const int ldq = static_cast<int>(Q_.outerStride());
     const int ldl = static_cast<int>(Linv_.outerStride());
-    for (int j = 0; j < n; ++j) {  // x = -L⁻ᵀ w: column j of L⁻¹ below the diagonal
-      const double* c = Linv_.data() + j * ldl;
-      double s = 0.0;
-      for (int i = j; i < n; ++i) s += c[i] * w[i];
-      x_[j] = -s;
-    }
+    withTinySize(n, [&](auto N) {
+      fixedMulAdd<decltype(N)::value>(Q_.data(), ldq, q, t, 1.0, w);
+      fixedLowerTMulNeg<decltype(N)::value>(Linv_.data(), ldl, w, x_.data());  // x = −L⁻ᵀw
+    });
     return;
   }
   auto t = coef_.head(q);
@@ -679,30 +921,71 @@ bool ActiveSetSolver::dropDegenerateRows(int n) {
 }
 
 bool ActiveSetSolver::prepareRowsTiny(const QpView& p) {
-  // As prepareRow for every row, in loops over rows that vectorise: the column-major copy of A,
-  // the squared norms, scales and scaled bounds; rows with a zero or non-finite norm then go
-  // through prepareRow (which reports them).
-  const int n = p.n;
+  // As prepareRow for every row: the squared norms (one pass over the rows of A), the scales and
+  // scaled bounds (scaleRows, which reports zero and non-finite rows), then the column-major
+  // copy of the scaled rows (a second pass). Norms as a₀² then + aⱼ² in column order.
   const int m = p.m;
-  double* acol = acol_.data();
   double* nr2 = gap_.data();  // scratch: the tiny scan keeps no slack bounds
-  for (int j = 0; j < n; ++j) {
-    double* col = acol + j * m;
-    for (int i = 0; i < m; ++i) col[i] = p.A[i * n + j];
-  }
-  for (int i = 0; i < m; ++i) nr2[i] = acol[i] * acol[i];
-  for (int j = 1; j < n; ++j) {
-    const double* col = acol + j * m;
-    for (int i = 0; i < m; ++i) nr2[i] += col[i] * col[i];
-  }
+  withTinySize(p.n, [&](auto N) {
+    constexpr int kN = decltype(N)::value;
+    for (int i = 0; i < m; ++i) {
+      const double* a = p.A + static_cast<std::ptrdiff_t>(i) * kN;
+      double s = a[0] * a[0];
+      for (int j = 1; j < kN; ++j) s = mulAdd(a[j], a[j], s);
+      nr2[i] = s;
+    }
+  });
   if (!scaleRows(p, nr2)) return false;
   const double* scale = row_scale_.data();
-  for (int j = 0; j < n; ++j) {
-    double* col = acol + j * m;
-    for (int i = 0; i < m; ++i) col[i] *= scale[i];
-  }
+  double* acol = acol_.data();
+  withTinySize(p.n, [&](auto N) {
+    constexpr int kN = decltype(N)::value;
+    for (int i = 0; i < m; ++i) {
+      const double* a = p.A + static_cast<std::ptrdiff_t>(i) * kN;
+      for (int j = 0; j < kN; ++j) acol[j * m + i] = a[j] * scale[i];
+    }
+  });
   rows_ready_ = true;
   return true;
+}
+
+int ActiveSetSolver::bestRowTiny(const QpView& p, bool bland, double floor) {
+  // Every row's value and score in one branch-free pass (tinyScanRows); then the row with the
+  // largest score above floor among inactive rows (Bland: the first with a score above floor).
+  const int n = p.n;
+  const int m = p.m;
+  double* score = gap_.data();  // the tiny scan keeps no slack bounds
+  int first = -1;
+  double top = 0.0;
+  withTinySize(n, [&](auto N) {
+    top = tinyScanRows<decltype(N)::value>(acol_.data(), m, x_.data(), lo_s_.data(), hi_s_.data(),
+                                           lo_t_.data(), hi_t_.data(), ax_.data(), score, first);
+  });
+  // Working-set and implied rows do not compete. They sit on their bounds, so their score is 0
+  // unless rounding put one beyond the tolerance: then it is zeroed and the max taken again.
+  bool retake = false;
+  for (int k = 0; k < q_; ++k) {
+    const int i = active_[k].index - n;
+    if (i >= 0 && score[i] != 0.0) {
+      score[i] = 0.0;
+      retake = true;
+    }
+  }
+  for (int k = 0; k < implied_count_; ++k) {
+    const int i = implied_[k] - n;
+    if (i >= 0 && score[i] != 0.0) {
+      score[i] = 0.0;
+      retake = true;
+    }
+  }
+  if (bland) {
+    for (int i = 0; i < m; ++i) {
+      if (score[i] > floor) return i;
+    }
+    return -1;
+  }
+  if (retake) top = firstMaxAbove(score, m, 0.0, first);
+  return top > floor ? first : -1;
 }
 
 int ActiveSetSolver::mostViolated(const QpView& p, bool bland, ConstraintSide& side,
@@ -733,8 +1016,9 @@ int ActiveSetSolver::mostViolated(const QpView& p, bool bland, ConstraintSide& s
     }
   }
   if (m > 0 && tiny_) {
-    // Few variables (the plane QP): every row, branch-free, from a column-major copy of the
-    // scaled rows (m-long axpys vectorise; per-row dot products of 5 entries do not).
+    // Few variables (the plane QP): every row, branch-free, four rows at a time from a
+    // column-major copy of the scaled rows (bestRowTiny; per-row dot products of 5 entries do not
+    // vectorise).
     if (!rows_ready_) {
       if (!prepareRows(p)) return -1;  // bad_row_ says what was wrong
       if (degenerate_rows_ > 0 && dropDegenerateRows(n)) {
@@ -742,35 +1026,10 @@ int ActiveSetSolver::mostViolated(const QpView& p, bool bland, ConstraintSide& s
         return -1;
       }
     }
-    const double* value = tinyRowValues(p);
-    const double* lo_s = lo_s_.data();
-    const double* hi_s = hi_s_.data();
-    const double* lo_t = lo_t_.data();
-    const double* hi_t = hi_t_.data();
-    // Violation beyond the tolerance (value outside [lo_t, hi_t]) or 0, in a loop without
-    // branches (it vectorises); then the largest among inactive rows.
-    double* score = gap_.data();  // the tiny scan keeps no slack bounds
-    for (int i = 0; i < m; ++i) {
-      const double val = value[i];
-      const double lv = lo_s[i] - val;
-      const double hv = val - hi_s[i];
-      const double v = lv > hv ? lv : hv;
-      const bool violated = (val < lo_t[i]) | (val > hi_t[i]);
-      score[i] = violated ? v : 0.0;
-    }
-    const ConstraintSide* row_side = side_of + n;
-    int row_best = -1;
-    double row_v = bland && best >= 0 ? kInf : best_v;
-    for (int i = 0; i < m; ++i) {
-      if (score[i] > row_v && row_side[i] == ConstraintSide::kInactive) {
-        row_v = score[i];
-        row_best = i;
-        if (bland) break;  // Bland's rule: the first violated row
-      }
-    }
+    const int row_best = bestRowTiny(p, bland, bland && best >= 0 ? kInf : best_v);
     if (row_best >= 0) {
-      take(n + row_best, row_v,
-           lo_s[row_best] - value[row_best] > 0.0 ? ConstraintSide::kLower : ConstraintSide::kUpper,
+      take(n + row_best, gap_[row_best],
+           lo_s_[row_best] - ax_[row_best] > 0.0 ? ConstraintSide::kLower : ConstraintSide::kUpper,
            p.lbA[row_best], p.ubA[row_best]);
     }
   } else if (m > 0) {
@@ -832,7 +1091,7 @@ int ActiveSetSolver::mostViolated(const QpView& p, bool bland, ConstraintSide& s
   return best;
 }
 
-double ActiveSetSolver::maxViolation(const QpView& p, int& worst) {
+double ActiveSetSolver::maxViolation(const QpView& p, int& worst, bool values_current) {
   // Scaled violation of every constraint, active or not, at the current x_. A row whose slack
   // bound (gap_, see mostViolated) is positive is satisfied and needs no product: that bound is
   // a proof, |aᵀ(x - x_ref)| ≤ ‖a‖‖x - x_ref‖. Every other row is evaluated exactly.
@@ -852,8 +1111,24 @@ double ActiveSetSolver::maxViolation(const QpView& p, int& worst) {
     check(i, x_[i], p.lb ? p.lb[i] : -kInfinity, p.ub ? p.ub[i] : kInfinity);
   }
   if (p.m > 0 && tiny_ && prepareRows(p)) {
-    const double* value = tinyRowValues(p);
-    for (int i = 0; i < p.m; ++i) check(n + i, value[i], lo_s_[i], hi_s_[i]);
+    // The same check for every row without branches (it vectorises), into scratch; then the
+    // first row with the largest violation, as the strict-max loop above would pick it.
+    const int m = p.m;
+    const double* value = values_current ? ax_.data() : tinyRowValues(p);
+    const double* lo_s = lo_s_.data();
+    const double* hi_s = hi_s_.data();
+    double* v = gap_.data();  // the tiny scan keeps no slack bounds
+    for (int i = 0; i < m; ++i) {
+      const double lo = lo_s[i];
+      const double hi = hi_s[i];
+      const double tl = (lo - value[i]) / std::max(1.0, std::abs(lo));
+      const double th = (value[i] - hi) / std::max(1.0, std::abs(hi));
+      const double vl = lo > -kInfinity && 0.0 < tl ? tl : 0.0;
+      v[i] = hi < kInfinity && vl < th ? th : vl;
+    }
+    int first = -1;
+    worst_v = firstMaxAbove(v, m, worst_v, first);
+    if (first >= 0) worst = n + first;
   } else if (p.m > 0 && prepareRows(p)) {
     const double d = gaps_valid_ ? (x_.head(n) - x_ref_.head(n)).norm() : kInf;
     for (int i = 0; i < p.m; ++i) {
@@ -1192,7 +1467,14 @@ QpResult ActiveSetSolver::solveOnce(const QpView& p, const double* g, const Acti
   const int n = p.n;
   const int total = n + p.m;
   const int max_iter = settings_.max_iterations > 0 ? settings_.max_iterations : 5 * total + 100;
-  v_.head(n).noalias() = Linv_.topLeftCorner(n, n).triangularView<Eigen::Lower>() * VecMap(g, n);
+  if (tiny_) {
+    const int ldl = static_cast<int>(Linv_.outerStride());
+    withTinySize(
+        n, [&](auto N) { fixedLowerMul<decltype(N)::value>(Linv_.data(), ldl, g, v_.data()); });
+  } else {
+    v_.head(n).noalias() = Linv_.topLeftCorner(n, n).triangularView<Eigen::Lower>() * VecMap(g, n);
+  }
+  dual_valid_ = 0;    // new bounds and v: no entry of the dual candidate is kept
   scan_full_ = true;  // new data (or new g): no slack bound is known yet
   gaps_valid_ = false;
   implied_count_ = 0;  // side_of_ is reset below
@@ -1283,7 +1565,7 @@ QpResult ActiveSetSolver::solveOnce(const QpView& p, const double* g, const Acti
     if (j < 0) {
       // Our own check of the result: every constraint, active ones included.
       int worst = -1;
-      double maxv = maxViolation(p, worst);
+      double maxv = maxViolation(p, worst, /*values_current=*/true);  // x of the last scan
       // Working constraints off their bounds by rounding (x = −L⁻ᵀ(v + QRy) loses digits when
       // H is ill-conditioned): a step of iterative refinement on the working set's equations.
       for (int k = 0; k < 2 && maxv > settings_.primal_tolerance; ++k) {

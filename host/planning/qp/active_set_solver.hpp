@@ -111,6 +111,8 @@ class ActiveSetSolver {
   // mapped ≈ M_W p).
   bool appendActive(int idx, ConstraintSide side, double y0);
   void removeActive(int k);
+  template <int N>
+  void removeActiveTiny(int k);  // removeActive for N ≤ kTinyVariables variables
   void refactorize(const QpView& p);
   void computeDualCandidate(const QpView& p);  // ystar_ for the current working set
   void computePrimal(const double* g);         // x_ from y_
@@ -131,11 +133,15 @@ class ActiveSetSolver {
   // violation it proves, −Σ zᵢbᵢ.
   double storeRayCertificate(const QpView& p, int j, ConstraintSide side_j, double sigma);
   const double* tinyRowValues(const QpView& p);  // scaled A·x into ax_ (tiny_ only)
+  // Tiny path: scans every row at x_ (values into ax_, scores into gap_) and returns the inactive
+  // row with the largest score above floor (Bland: the first above floor), or -1.
+  [[gnu::noinline]] int bestRowTiny(const QpView& p, bool bland, double floor);
   // Most violated inactive constraint (scaled); returns index or -1 and its side and violation.
   // Rows whose slack bound says they cannot be violated at the current x are not evaluated.
   int mostViolated(const QpView& p, bool bland, ConstraintSide& side, double& violation);
-  // Exact scaled violation of every constraint (active ones included) at x_; recomputes A·x.
-  double maxViolation(const QpView& p, int& worst);
+  // Exact scaled violation of every constraint (active ones included) at x_; recomputes A·x
+  // unless values_current (tiny path: ax_ holds the last scan's values, taken at this x_).
+  double maxViolation(const QpView& p, int& worst, bool values_current = false);
 
   QpSettings settings_;
   int nmax_, mmax_;
@@ -195,6 +201,10 @@ class ActiveSetSolver {
   std::vector<ActiveConstraint> cert_items_;  // infeasibility certificate (cert_count_ entries)
   Eigen::VectorXd cert_z_;
   int cert_count_ = 0;
+  // Tiny path: R⁻ᵀb_W and Qᵀv of the first dual_valid_ working-set entries, kept between dual
+  // candidates (entry k depends only on entries 0..k).
+  Eigen::VectorXd dual_rb_, dual_qv_;
+  int dual_valid_ = 0;
 };
 
 }  // namespace hri::qp
