@@ -56,6 +56,7 @@ add_subdirectory(firmware)
 # hil/ (CAN buses, simulated drives, loopback harness) needs an OS: not on bare-metal targets.
 if(NOT CMAKE_SYSTEM_NAME STREQUAL "Generic")
   add_subdirectory(host/cli)  # the hosted programs' flag helpers, hil/'s included
+  add_subdirectory(host/candump)  # candump logs: hri run --log and hil/'s loopback bus
   add_subdirectory(hil)
 endif()
 if(HRI_BUILD_HOST)

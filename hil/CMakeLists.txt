@@ -4,7 +4,7 @@
 # the project ("hil/bus/...", "hil/armsim/...", "hil/harness/...").
 add_library(hri_loopback_bus STATIC bus/loopback_bus.cpp)
 target_include_directories(hri_loopback_bus PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(hri_loopback_bus PUBLIC hri_transport hri_protocol PRIVATE hri_warnings)
+target_link_libraries(hri_loopback_bus PUBLIC hri_transport hri_candump hri_protocol PRIVATE hri_warnings)
 
 # Simulated CiA 402 drives.
 add_library(hri_armsim STATIC

@@ -19,6 +19,10 @@ add_library(hri_heap_canary STATIC support/heap_canary.cpp)
 target_link_libraries(hri_heap_canary PRIVATE hri_warnings)
 hri_add_heap_symbol_check(hri_core_libs_no_heap_symbols MODE undefined
   FILES $<TARGET_FILE:hri_protocol> $<TARGET_FILE:hri_executor_core>)
+if(TARGET hri_transport)  # common/transport: heap-free since the candump logs left it
+  hri_add_heap_symbol_check(hri_transport_no_heap_symbols MODE undefined
+    FILES $<TARGET_FILE:hri_transport>)
+endif()
 hri_add_heap_symbol_check(hri_heap_check_catches_canary MODE undefined
   FILES $<TARGET_FILE:hri_heap_canary>)
 # Passes only on the check's own finding (not on any failure, e.g. a missing script).
@@ -109,6 +113,9 @@ if(HRI_BUILD_HOST)
 endif()
 add_subdirectory(common)
 add_subdirectory(firmware)
+if(TARGET hri_candump AND TARGET hri_loopback_bus)  # every hosted build, the cross ones too
+  add_subdirectory(host/candump)
+endif()
 if(HRI_BUILD_FUZZERS)
   add_subdirectory(fuzz)
 endif()

@@ -1,9 +1,8 @@
 # transport/: frames and plans on a CAN bus, shared by the executor's Linux port (firmware/ports)
-# and the host (host/link): the CanBus interface, SocketCAN, candump logs and the host end of the
-# plan protocol (HostPlanLink). Include root: <hri/transport/...>. CanBus, SocketCanBus and
-# HostPlanLink use no heap (hri-executor links no allocator); the candump text helpers do
-# (std::string) and are for host programs and tests. Needs an OS: not built bare-metal.
-add_library(hri_transport STATIC src/can_bus.cpp src/candump_log.cpp src/host_plan_link.cpp)
+# and the host (host/link): the CanBus interface, SocketCAN and the host end of the plan protocol
+# (HostPlanLink). Include root: <hri/transport/...>. No heap (tests/: no allocator symbols in the
+# library); the candump text logs are host/candump. Needs an OS: not built bare-metal.
+add_library(hri_transport STATIC src/can_bus.cpp src/host_plan_link.cpp)
 if(CMAKE_SYSTEM_NAME STREQUAL "Linux")
   target_sources(hri_transport PRIVATE src/socketcan_bus.cpp)
 endif()

@@ -11,7 +11,7 @@
 #include <vector>
 
 #include <hri/transport/can_bus.hpp>
-#include <hri/transport/candump_log.hpp>
+#include "candump/candump_log.hpp"
 
 namespace hri::bus {
 

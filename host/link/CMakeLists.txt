@@ -8,5 +8,5 @@ add_library(hri_link STATIC
   mpc_plan_source.cpp
   run_metrics.cpp)
 target_link_libraries(hri_link PUBLIC hri_host_includes hri_pipeline hri_hands hri_planning hri_prediction
-                               hri_robot hri_transport
+                               hri_robot hri_transport hri_candump
                                PRIVATE nlohmann_json::nlohmann_json hri_data_dir hri_warnings)

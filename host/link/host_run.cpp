@@ -9,10 +9,10 @@
 
 #include <nlohmann/json.hpp>
 
-#include <hri/transport/candump_log.hpp>
 #include <hri/transport/host_plan_link.hpp>
-#include <hri/transport/logging_bus.hpp>
 #include <hri/transport/socketcan_bus.hpp>
+#include "candump/candump_log.hpp"
+#include "candump/logging_bus.hpp"
 #include "link/absolute_ticker.hpp"
 #include "link/host_session.hpp"
 #include "pipeline/percentile.hpp"

@@ -4,7 +4,7 @@
 #include <cstdint>
 
 #include <hri/transport/can_bus.hpp>
-#include <hri/transport/candump_log.hpp>
+#include "candump/candump_log.hpp"
 
 namespace hri::bus {
 

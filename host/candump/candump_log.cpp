@@ -1,4 +1,4 @@
-#include <hri/transport/candump_log.hpp>
+#include "candump/candump_log.hpp"
 
 #include <cinttypes>
 #include <cstring>
