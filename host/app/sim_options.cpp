@@ -56,6 +56,12 @@ void addSimOptions(CLI::App& cli, SimOptions& o) {
   cli.add_option("--human", o.human,
                  "what the planner avoids: hand (one sphere, the paper) or arm (hand, forearm, "
                  "upper arm; docs/human.md)");
+  cli.add_option("--true-arm", o.true_arm,
+                 "the person's arm: auto (a human-assembly replay with all 18 columns moves the "
+                 "recorded arm, anything else the pose model) | pose-model (always the pose "
+                 "model on the hand path; docs/human.md)")
+      ->check(CLI::IsMember({"auto", "pose-model"}))
+      ->capture_default_str();
   addTriggerOption(cli, o.trigger);
 }
 
@@ -118,6 +124,7 @@ bool makeSimConfig(const SimOptions& o, sim::SimConfig& cfg, std::string& error)
   cfg.trigger = o.trigger;
   if (!pipeline::validHumanModel(o.human, error)) return false;
   cfg.human = o.human;
+  cfg.recorded_arm = o.true_arm != "pose-model";
   return true;
 }
 
@@ -180,6 +187,8 @@ void printSummary(const sim::SimReport& r) {
                          ms + n(f.contacts_at_rest)});
     }
     all.push_back({"arm: samples beyond reach", n(r.arm_samples_out_of_reach)});
+    all.push_back({"arm: source / frames with implausible segments",
+                   r.human_arm_source + ms + std::to_string(r.arm_segment_gated_frames)});
   }
   std::size_t width = 0;
   for (const auto& row : all) width = std::max(width, row.first.size());

@@ -23,9 +23,10 @@ struct SimOptions {
   std::string plant = "ideal";  // the arm port: ideal | mujoco
   double executor_rate_hz = 250;
   std::string drive_feedforward = "model";  // --plant mujoco: none | command | model
-  double host_stops_at = -1;               // s; < 0: the host runs to the end
+  double host_stops_at = -1;                // s; < 0: the host runs to the end
   pipeline::PlanTrigger trigger = pipeline::defaultPipelineConfig().trigger;
-  std::string human = "hand";  // what the planner avoids: hand (the paper) | arm
+  std::string human = "hand";     // what the planner avoids: hand (the paper) | arm
+  std::string true_arm = "auto";  // the person: auto (recorded if the replay has it) | pose-model
 };
 
 // Decimals of each kind of number, the same in the summary and in the Experiment 1 table.

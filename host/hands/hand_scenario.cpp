@@ -8,7 +8,7 @@
 #include <sstream>
 
 #include "config/data_dir.hpp"
-#include "hands/replay_speed_gate.hpp"
+#include "hands/ha_replay.hpp"
 #include "hands/vr_replay.hpp"
 
 namespace hri::hands {
@@ -68,7 +68,8 @@ void moveTo(std::vector<Waypoint>& w, const Eigen::Vector3d& to, double speed, d
 // Human-assembly rows: 6+ numbers, right wrist at columns 3..5 (camera frame, z = depth); a CSV
 // with header t,x,y,z is read as robot-frame positions.
 bool loadReplay(const std::string& path, const Workspace& ws, std::vector<double>& t,
-                std::vector<Eigen::Vector3d>& p, std::size_t& gated, std::string& error) {
+                std::vector<Eigen::Vector3d>& p, std::size_t& gated, HumanAssemblySource& source,
+                std::string& error) {
   std::ifstream in(path);
   if (!in) {
     error = path + ": cannot open file";
@@ -80,6 +81,7 @@ bool loadReplay(const std::string& path, const Workspace& ws, std::vector<double
   std::vector<double> cam_t;
   int lineno = 0;
   int frame = 0;
+  int columns = 0;
   while (std::getline(in, line)) {
     ++lineno;
     if (line.empty()) continue;
@@ -127,9 +129,15 @@ bool loadReplay(const std::string& path, const Workspace& ws, std::vector<double
     if (csv) {
       t.push_back(v[0]);
       p.emplace_back(v[1], v[2], v[3]);
-    } else if (std::isfinite(v[3]) && std::isfinite(v[4]) && std::isfinite(v[5])) {
-      cam_t.push_back(static_cast<double>(frame) / 15.0);  // a lost frame leaves a gap in time
-      cam.emplace_back(v[3], v[4], v[5]);
+    } else {
+      columns =
+          frame == 0 ? static_cast<int>(v.size()) : std::min(columns, static_cast<int>(v.size()));
+      const int w = kRightWristColumn;
+      if (std::isfinite(v[w]) && std::isfinite(v[w + 1]) && std::isfinite(v[w + 2])) {
+        // A lost frame leaves a gap in time.
+        cam_t.push_back(static_cast<double>(frame) / kHumanAssemblyRateHz);
+        cam.emplace_back(v[w], v[w + 1], v[w + 2]);
+      }
     }
     ++frame;
   }
@@ -144,36 +152,23 @@ bool loadReplay(const std::string& path, const Workspace& ws, std::vector<double
     error = path + ": fewer than 2 samples";
     return false;
   }
-  // Camera frame -> robot frame (docs/simulation.md): the camera faces the robot from the
-  // person's side, so depth runs along -x, image right along -y, image down along -z. The trial's
-  // mean is placed 0.25 m in front of the middle of the robot's path, 5 cm above it; 15 Hz.
   // The recording is raw camera data: single frames jump by up to 0.28 m (depth from the surface
   // behind the wrist, i.e. > 4 m/s and back). Those are the camera's errors, not the hand's
-  // motion, so the simulated hand follows the centred per-axis median of 5 frames, which removes
-  // jumps of up to 2 frames; the simulator adds its own camera noise to what the predictor sees.
-  const std::vector<Eigen::Vector3d> raw = cam;
-  for (std::size_t i = 0; i < raw.size(); ++i) {
-    const std::size_t lo = i < 2 ? 0 : i - 2, hi = std::min(raw.size() - 1, i + 2);
-    for (int a = 0; a < 3; ++a) {
-      double w[5];
-      std::size_t n = 0;
-      for (std::size_t j = lo; j <= hi; ++j) w[n++] = raw[j][a];
-      std::nth_element(w, w + n / 2, w + n);
-      cam[i][a] = w[n / 2];
-    }
-  }
-  // Longer jumps survive the median (Task5/Human2/trial2: 0.47 m for 3-4 frames, 7 m/s): what
-  // no hand can do is gated and interpolated over (hands/replay_speed_gate.hpp).
-  gated = gateImplausibleSpeeds(cam_t, cam);
-  Eigen::Vector3d mean = Eigen::Vector3d::Zero();
-  for (const auto& c : cam) mean += c;
-  mean /= static_cast<double>(cam.size());
-  const Eigen::Vector3d anchor = ws.middle + Eigen::Vector3d(0.25, 0.0, 0.05);
+  // motion: the simulated hand follows the cleaned wrist (hands/ha_replay.hpp); the simulator
+  // adds its own camera noise to what the predictor sees.
+  gated = cleanRecordedKeypoint(cam_t, cam);
+  RecordingPlacement place;
+  for (const auto& c : cam) place.camera_mean += c;
+  place.camera_mean /= static_cast<double>(cam.size());
+  place.anchor = ws.middle + Eigen::Vector3d(0.25, 0.0, 0.05);
   for (std::size_t i = 0; i < cam.size(); ++i) {
-    const Eigen::Vector3d d = cam[i] - mean;
     t.push_back(cam_t[i] - cam_t.front());
-    p.push_back(anchor + Eigen::Vector3d(-d.z(), -d.x(), -d.y()));
+    p.push_back(place.toRobot(cam[i]));
   }
+  source.path = path;
+  source.columns = columns;
+  source.placement = place;
+  source.frame0_t = -cam_t.front();
   return true;
 }
 
@@ -268,12 +263,16 @@ std::unique_ptr<HandScenario> makeScenario(const std::string& name, const Worksp
   std::vector<double> t;
   std::vector<Eigen::Vector3d> p;
   std::size_t gated = 0;
-  if (!loadReplay(path, ws, t, p, gated, error)) return nullptr;
+  HumanAssemblySource source;
+  if (!loadReplay(path, ws, t, p, gated, source, error)) return nullptr;
   if (randomise) {  // start somewhere else in the recording
     const double shift = pick(0.0, 0.0, std::max(0.0, t.back() - 10.0));
     for (double& ti : t) ti -= shift;
+    source.frame0_t -= shift;
   }
-  return std::make_unique<ReplayHand>(name, std::move(t), std::move(p), gated);
+  auto hand = std::make_unique<ReplayHand>(name, std::move(t), std::move(p), gated);
+  if (!source.path.empty()) hand->setHumanAssemblySource(std::move(source));
+  return hand;
 }
 
 }  // namespace hri::hands

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "hands/ha_replay.hpp"
 #include "robot/robot_kinematics.hpp"
 
 namespace hri::hands {
@@ -61,12 +62,19 @@ class ReplayHand : public HandScenario {
   std::string name() const override { return name_; }
   std::size_t gatedSamples() const override { return gated_; }
   double duration() const { return t_.empty() ? 0.0 : t_.back(); }
+  // A human-assembly replay: where it came from (a recorded arm replays its other keypoints
+  // with the same placement and time base); null for CSV and VR replays.
+  const HumanAssemblySource* humanAssemblySource() const {
+    return ha_.path.empty() ? nullptr : &ha_;
+  }
+  void setHumanAssemblySource(HumanAssemblySource s) { ha_ = std::move(s); }
 
  private:
   std::string name_;
   std::vector<double> t_;
   std::vector<Eigen::Vector3d> p_;
   std::size_t gated_;
+  HumanAssemblySource ha_;
 };
 
 // Names accepted by makeScenario (besides "replay:<file>").

@@ -241,8 +241,10 @@ struct SimRun {
     rep.plant = cfg.plant;
     rep.drive_feedforward = plant::toString(cfg.drive_feedforward);
     rep.human = cfg.human;
-    true_arm.init(hand.truth.get(), cfg);
+    if (!true_arm.init(hand.truth.get(), cfg, rep.error)) return false;
     rep.shoulder_walks = true_arm.walksAlong();
+    rep.human_arm_source = true_arm.source();
+    rep.arm_segment_gated_frames = true_arm.segmentGatedFrames();
     if (!openArm(cfg, true_arm.motion(), arm, rep.error)) return false;
     state.q = cfg.task.poses[0];
     if (!arm.port->reset(state, rep.error)) return false;

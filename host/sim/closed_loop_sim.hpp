@@ -31,6 +31,9 @@ inline constexpr const char* kExperiment1Predictor = kDefaultPredictor;
 // radius) and what only the simulator has: its clock, the simulated camera, the log.
 struct SimConfig : pipeline::PipelineConfig {
   double duration_s = 20.0;
+  // The person of a human-assembly replay with every keypoint: the recorded arm (true) or the
+  // pose model on its hand path (false; sim::TrueArm).
+  bool recorded_arm = true;
   double substep_s = 0.01;  // metrics and logging resolution
   // The camera runs this long before the arm's first plan (as on a real cell, where perception
   // is up before motion starts): a hand already in the scene at t = 0 has a history to forecast
@@ -121,11 +124,14 @@ struct SimReport {
   double max_speed_after_last_plan_end = 0;  // rad/s, measured, max over joints, from then on
   // Last time after that end at which some joint still moved >= 0.01 rad/s (0: at rest from it).
   double settle_after_last_plan_end_s = 0;
-  // The true arm (human/: the pose model on the hand's path, shoulder per placeShoulder), measured
-  // in every run whatever the planner avoids; index = human::ArmPart.
+  // The true arm (sim::TrueArm: the recorded arm of a full human-assembly replay, else the pose
+  // model on the hand's path, shoulder per placeShoulder), measured in every run whatever the
+  // planner avoids; index = human::ArmPart.
   std::string human = "hand";  // what the planner avoided
   bool has_arm = false;
   bool shoulder_walks = false;
+  std::string human_arm_source;              // "recorded", "pose-model" ("" without a true arm)
+  std::size_t arm_segment_gated_frames = 0;  // recorded arm: frames with implausible segments
   std::array<pipeline::PartFigures, human::kArmParts> parts{};
   int arm_samples = 0, arm_samples_out_of_reach = 0;
   std::vector<LogRow> log;

@@ -55,6 +55,8 @@ nlohmann::json reportJson(const SimReport& r) {
     j["arm_regions"] = regions;
     j["arm_samples_out_of_reach"] = r.arm_samples_out_of_reach;
     j["shoulder_walks_along"] = r.shoulder_walks;
+    j["human_arm_source"] = r.human_arm_source;
+    j["arm_segment_gated_frames"] = r.arm_segment_gated_frames;
   }
   j["mpc"] = {{"median_ms", r.mpc_median_ms},
               {"p99_ms", r.mpc_p99_ms},

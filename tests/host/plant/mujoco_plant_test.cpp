@@ -254,6 +254,26 @@ TEST(MujocoPlant, AYieldingPersonPushesTheArmWithBoundedForce) {
   EXPECT_EQ(offset[1], 0.0);
 }
 
+TEST(MujocoPlant, AFullHumanAssemblyReplayIsTheRecordedPerson) {
+  // The physics plant's person is the recorded right arm (tests/data/human-assembly-arm).
+  sim::SimConfig cfg = sim::defaultSimConfig();
+  cfg.plant = "mujoco";
+  cfg.human = "arm";
+  cfg.duration_s = 3.5;
+  cfg.seed = 1;
+  const sim::SimReport r = sim::runSimulation(
+      cfg, "replay:" HRI_SOURCE_DIR
+           "/tests/data/human-assembly-arm/task1_human2_trial1_lines801-860.txt");
+  ASSERT_TRUE(r.error.empty()) << r.error;
+  ASSERT_TRUE(r.plant_figures.has_value());
+  EXPECT_EQ(r.human_arm_source, "recorded");
+  EXPECT_EQ(r.plant_figures->physics_steps, 3500);
+  EXPECT_EQ(r.plant_figures->contacts_while_moving, 0);
+  EXPECT_EQ(r.iso_ts_15066_violations, 0);
+  // The person's parts follow the recording (free, they lag it by millimetres).
+  EXPECT_LT(r.plant_figures->max_human_offset_m, 0.05);
+}
+
 TEST(MujocoPlant, ClosedLoopOnPhysicsCompletesMovesWithoutContactWhileMoving) {
   sim::SimConfig cfg = sim::defaultSimConfig();
   cfg.plant = "mujoco";

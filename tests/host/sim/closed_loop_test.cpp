@@ -2,6 +2,7 @@
 // 1.5 m/s) for all four behaviours: no collision while moving, no limit violation, every plan ends
 // at rest. The long campaign (≥ 1000 runs per behaviour) is `hri campaign`, see docs/results.md.
 #include "sim/closed_loop_sim.hpp"
+#include "sim/sim_output.hpp"
 
 #include <gtest/gtest.h>
 
@@ -155,6 +156,29 @@ TEST(ClosedLoop, HumanArmObservesTheElbowAndShoulderAndMeasuresEveryPart) {
   }
   EXPECT_NE(arm.avoidance_cycles, hand.avoidance_cycles);  // the limbs are in the obstacle
   for (const pipeline::PartFigures& p : arm.parts) EXPECT_EQ(p.collisions_while_moving, 0);
+}
+
+TEST(ClosedLoop, AFullHumanAssemblyReplayMovesTheRecordedArm) {
+  // 18 columns (tests/data/human-assembly-arm): the true arm is the recording's; the repo's
+  // 6-column copy keeps the pose model.
+  SimConfig cfg = defaultSimConfig();
+  cfg.duration_s = 3.5;
+  cfg.seed = 1;
+  cfg.human = "arm";
+  const SimReport rec =
+      runSimulation(cfg, "replay:" HRI_SOURCE_DIR
+                         "/tests/data/human-assembly-arm/task1_human2_trial1_lines801-860.txt");
+  const SimReport pose = runSimulation(cfg, "replay");
+  ASSERT_TRUE(rec.error.empty() && pose.error.empty()) << rec.error << pose.error;
+  EXPECT_EQ(rec.human_arm_source, "recorded");
+  EXPECT_EQ(pose.human_arm_source, "pose-model");
+  ASSERT_TRUE(rec.has_arm);
+  EXPECT_GT(rec.arm_samples, 0);
+  EXPECT_EQ(rec.arm_samples_out_of_reach, 0);  // a recorded arm is where it is
+  EXPECT_EQ(rec.arm_segment_gated_frames, 0u);
+  for (const pipeline::PartFigures& p : rec.parts) EXPECT_TRUE(std::isfinite(p.min_clearance_m));
+  EXPECT_EQ(reportJson(rec)["human_arm_source"], "recorded");
+  EXPECT_EQ(reportJson(pose)["human_arm_source"], "pose-model");
 }
 
 TEST(ClosedLoop, BadInputIsReportedNotRun) {
