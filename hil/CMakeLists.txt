@@ -13,6 +13,21 @@ add_library(hri_armsim STATIC
 target_include_directories(hri_armsim PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(hri_armsim PUBLIC hri_transport hri_protocol hri_common PRIVATE hri_warnings)
 
+# The drives' joints moved by the MuJoCo Panda (hri-armsim --plant mujoco): needs host/plant, so
+# only in trees that build the host and where MuJoCo is found (not the cross trees). host/ is
+# added after hil/: the target hri_plant is linked by name and resolved at generation.
+set(HRI_ARMSIM_MUJOCO OFF)
+if(HRI_BUILD_HOST)
+  find_path(HRI_MUJOCO_INCLUDE_DIR mujoco/mujoco.h)
+  find_library(HRI_MUJOCO_LIBRARY mujoco)
+  if(HRI_MUJOCO_INCLUDE_DIR AND HRI_MUJOCO_LIBRARY)
+    set(HRI_ARMSIM_MUJOCO ON)
+    add_library(hri_armsim_mujoco STATIC armsim/mujoco_joint_dynamics.cpp)
+    target_link_libraries(hri_armsim_mujoco PUBLIC hri_armsim hri_plant PRIVATE hri_warnings)
+    target_compile_definitions(hri_armsim_mujoco PUBLIC HRI_ARMSIM_HAS_MUJOCO=1)
+  endif()
+endif()
+
 # In-process closed loop: a PlanSource (the scripted planner here) + the host plan link
 # (common/transport) + executor + simulated drives on loopback buses.
 add_library(hri_loopback_harness STATIC
@@ -38,6 +53,9 @@ endif()
 if(CMAKE_SYSTEM_NAME STREQUAL "Linux")
   add_library(hri_armsim_app STATIC armsim/armsim_app.cpp)
   target_link_libraries(hri_armsim_app PUBLIC hri_armsim PRIVATE hri_cli hri_warnings)
+  if(HRI_ARMSIM_MUJOCO)
+    target_link_libraries(hri_armsim_app PUBLIC hri_armsim_mujoco)
+  endif()
   add_executable(hri-armsim armsim/main.cpp)
   target_link_libraries(hri-armsim PRIVATE hri_armsim_app hri_cli hri_warnings)
 endif()

@@ -13,6 +13,9 @@
 #include <hri/transport/socketcan_bus.hpp>
 
 #include "hil/armsim/simulated_arm.hpp"
+#ifdef HRI_ARMSIM_HAS_MUJOCO
+#include "hil/armsim/mujoco_joint_dynamics.hpp"
+#endif
 #include "cli/parse_flags.hpp"
 #include "cli/range_validator.hpp"
 
@@ -61,7 +64,22 @@ int runArmsimMain(int argc, char** argv) {
       ->check(hri::cli::inRange(-10.0, 10.0));
   app.add_option("--rt-priority", rt_priority, "SCHED_FIFO priority (0: normal scheduling)")
       ->check(hri::cli::inRange(0, 99));
+  std::string plant_name = "ideal", feedforward_name = "model";
+  app.add_option("--plant", plant_name,
+                 "what moves the joints: ideal (each drive's servo model) or mujoco (the Panda "
+                 "in MuJoCo behind the drives' velocity loops)")
+      ->check(CLI::IsMember({"ideal", "mujoco"}));
+  app.add_option("--drive-feedforward", feedforward_name,
+                 "with --plant mujoco: the velocity loops' acceleration feed-forward "
+                 "(none|command|model)")
+      ->check(CLI::IsMember({"none", "command", "model"}));
   if (auto code = hri::cli::parseOrExit(app, argc, argv)) return *code;
+#ifndef HRI_ARMSIM_HAS_MUJOCO
+  if (plant_name == "mujoco") {
+    std::fprintf(stderr, "hri-armsim: --plant mujoco: this build has no MuJoCo\n");
+    return 2;
+  }
+#endif
   bus::SocketCanBus bus;
   std::string error;
   if (!bus.open(ifname, false, &error)) {
@@ -78,15 +96,29 @@ int runArmsimMain(int argc, char** argv) {
   ArmModel model;
   model.joints = joints;
   for (int j = 0; j < kNumJoints; ++j) model.q0[j] = q0[j];
+  JointDynamics* dynamics = nullptr;
+#ifdef HRI_ARMSIM_HAS_MUJOCO
+  MujocoJointDynamics mujoco;
+  if (plant_name == "mujoco") {
+    plant::DrivenArmConfig pc;
+    plant::parseDriveFeedforward(feedforward_name, pc.acceleration_feedforward);
+    if (!mujoco.init(pc, model.q0, error)) {
+      std::fprintf(stderr, "hri-armsim: --plant mujoco: %s\n", error.c_str());
+      return 2;
+    }
+    dynamics = &mujoco;
+  }
+#endif
   SimulatedArm arm;
   const std::uint64_t start = nowUs();
-  arm.init(model, bus, start);
+  arm.init(model, bus, start, dynamics);
   const auto poll_us = static_cast<std::int64_t>(1e6 / rate_hz);
   bool faulted = false, silenced = false;
   std::uint64_t last_moving_us = 0;
   std::signal(SIGTERM, onStopSignal);
   std::signal(SIGINT, onStopSignal);
-  std::printf("hri-armsim: %d drives on %s\n", arm.joints(), ifname.c_str());
+  std::printf("hri-armsim: %d drives on %s, plant %s\n", arm.joints(), ifname.c_str(),
+              plant_name.c_str());
   std::fflush(stdout);
   while (g_stop == 0) {
     const std::uint64_t now = nowUs();

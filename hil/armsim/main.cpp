@@ -1,5 +1,5 @@
-#include "hil/armsim/armsim_app.hpp"
 #include "cli/guarded_main.hpp"
+#include "hil/armsim/armsim_app.hpp"
 
 int main(int argc, char** argv) {
   return hri::cli::guardedMain("hri-armsim",

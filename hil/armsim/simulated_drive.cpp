@@ -72,6 +72,7 @@ void SimulatedDrive::onFrame(const protocol::CanFrame& f, DriveTxQueue& out) {
   }
   if (!canopen::isSync(f)) return;
   ++syncs_;
+  const double target_before = target_;
   if (rx_pending_) {
     rx_pending_ = false;
     const bool edge = (rx_controlword_ & 0x80) && !(last_controlword_ & 0x80);
@@ -88,6 +89,9 @@ void SimulatedDrive::onFrame(const protocol::CanFrame& f, DriveTxQueue& out) {
     last_controlword_ = rx_controlword_;
     target_ = rx_target_ * protocol::kVelocityLsb;  // CSV: applied at SYNC
   }
+  // The target's slope between SYNCs: the acceleration a drive feeds forward (physics joints).
+  sync_slope_ = since_sync_s_ > 0 ? (target_ - target_before) / since_sync_s_ : 0.0;
+  since_sync_s_ = 0;
   if (pending_emcy_ != 0) {
     canopen::Emcy e;
     e.error_code = pending_emcy_;
@@ -121,37 +125,66 @@ void SimulatedDrive::tick(std::uint64_t now_us, DriveTxQueue& out) {
   }
 }
 
+bool SimulatedDrive::servoTarget(double h, double& ref, double& ref_accel) {
+  since_sync_s_ += h;
+  ref = 0;
+  ref_accel = 0;
+  switch (state_) {
+    case DriveState::kOperationEnabled:
+      ref = target_;
+      ref_accel = sync_slope_;
+      break;
+    case DriveState::kQuickStopActive:
+    case DriveState::kFaultReactionActive: {
+      const double dv = m_.quick_stop_decel * h;
+      const double before = ramp_ref_;
+      ramp_ref_ = std::fabs(ramp_ref_) <= dv ? 0.0 : ramp_ref_ - std::copysign(dv, ramp_ref_);
+      ref = ramp_ref_;
+      ref_accel = (ramp_ref_ - before) / h;
+      if (ramp_ref_ == 0.0 && std::fabs(qd_) < m_.standstill_velocity) {
+        state_ = state_ == DriveState::kQuickStopActive ? DriveState::kSwitchOnDisabled
+                                                        : DriveState::kFault;
+      }
+      break;
+    }
+    default:
+      return false;  // power stage off, holding brake closed
+  }
+  if (std::fabs(ref) > m_.max_velocity) {
+    ref = std::copysign(m_.max_velocity, ref);
+    ref_accel = 0;
+  }
+  return true;
+}
+
+void SimulatedDrive::checkHardStops() {
+  if (q_ < m_.q_min || q_ > m_.q_max) {
+    q_ = std::fmax(m_.q_min, std::fmin(m_.q_max, q_));
+    qd_ = accel_ = 0;
+    fault_cause_ = true;
+    enterFault(0x7320, nullptr);  // position error
+  }
+}
+
+void SimulatedDrive::setMeasured(double q, double qd) {
+  q_ = q;
+  qd_ = qd;
+  if (q_ < m_.q_min || q_ > m_.q_max) {  // the physics joint is not clamped here: it ramps down
+    fault_cause_ = true;
+    enterFault(0x7320, nullptr);
+  }
+}
+
 void SimulatedDrive::advance(double dt_s) {
   double left = dt_s;
   while (left > 1e-12) {
     const double h = left < m_.substep_s ? left : m_.substep_s;
     left -= h;
-    double ref = 0;
-    bool servo = true;
-    switch (state_) {
-      case DriveState::kOperationEnabled:
-        ref = target_;
-        break;
-      case DriveState::kQuickStopActive:
-      case DriveState::kFaultReactionActive: {
-        const double dv = m_.quick_stop_decel * h;
-        ramp_ref_ = std::fabs(ramp_ref_) <= dv ? 0.0 : ramp_ref_ - std::copysign(dv, ramp_ref_);
-        ref = ramp_ref_;
-        if (ramp_ref_ == 0.0 && std::fabs(qd_) < 1e-3) {
-          state_ = state_ == DriveState::kQuickStopActive ? DriveState::kSwitchOnDisabled
-                                                          : DriveState::kFault;
-        }
-        break;
-      }
-      default:
-        servo = false;
-        break;  // power stage off, holding brake closed
-    }
-    if (!servo) {
+    double ref = 0, ref_accel = 0;
+    if (!servoTarget(h, ref, ref_accel)) {
       qd_ = accel_ = integral_ = 0;
       continue;
     }
-    ref = std::fmax(-m_.max_velocity, std::fmin(m_.max_velocity, ref));
     const double e = ref - qd_;
     double a_cmd = m_.kp * e + m_.ki * integral_;
     if (std::fabs(a_cmd) < m_.max_accel) {
@@ -162,12 +195,7 @@ void SimulatedDrive::advance(double dt_s) {
     accel_ += (a_cmd - accel_) * (h / (m_.motor_lag_s + h));
     qd_ += accel_ * h;
     q_ += qd_ * h;
-    if (q_ < m_.q_min || q_ > m_.q_max) {
-      q_ = std::fmax(m_.q_min, std::fmin(m_.q_max, q_));
-      qd_ = accel_ = 0;
-      fault_cause_ = true;
-      enterFault(0x7320, nullptr);  // position error
-    }
+    checkHardStops();
   }
 }
 

@@ -27,7 +27,7 @@ ClosedLoop::ClosedLoop(const ClosedLoopConfig& config, PlanSource& source)
   host_bus_.setTime(now_);
   arm_bus_.setTime(now_);
   node_.init(cfg_.node, now_);
-  arm_.init(cfg_.arm, arm_side_, now_);
+  arm_.init(cfg_.arm, arm_side_, now_, cfg_.dynamics);
 }
 
 void ClosedLoop::hostCycle() {

@@ -29,6 +29,9 @@ struct ClosedLoopConfig {
   HostPlanLinkConfig link{};
   firmware::ExecutorNodeConfig node{};
   armsim::ArmModel arm{};
+  // What moves the joints: null = the drives' own servo (ideal); else e.g. the MuJoCo Panda
+  // (armsim::MujocoJointDynamics), at arm.q0 and at rest, owned by the caller.
+  armsim::JointDynamics* dynamics = nullptr;
   std::string log_path;            // candump log of both buses, empty: none
   std::int64_t log_epoch_us = -1;  // stamp of the first logged frame; < 0: the wall clock
 };

@@ -9,7 +9,8 @@ find_path(HRI_MUJOCO_INCLUDE_DIR mujoco/mujoco.h REQUIRED)
 find_library(HRI_MUJOCO_LIBRARY mujoco REQUIRED)
 find_package(OpenCV 4 REQUIRED COMPONENTS core imgcodecs videoio)
 find_library(HRI_EGL_LIBRARY EGL REQUIRED)  # offscreen pictures (plant_video.cpp)
-add_library(hri_plant STATIC drive_velocity_loop.cpp human_geometry.cpp mujoco_plant.cpp
+add_library(hri_plant STATIC drive_velocity_loop.cpp human_geometry.cpp mujoco_driven_arm.cpp
+                             mujoco_plant.cpp panda_scene.cpp
                              plant_video.cpp yielding_human.cpp)
 target_link_libraries(hri_plant PUBLIC hri_arm hri_hands hri_human hri_safety hri_executor_core hri_common Eigen3::Eigen
                                 PRIVATE ${HRI_MUJOCO_LIBRARY} ${HRI_EGL_LIBRARY} opencv_core opencv_imgcodecs

@@ -1,5 +1,6 @@
 #include "plant/mujoco_plant.hpp"
 
+#include "plant/panda_scene.hpp"
 #include "plant/plant_video.hpp"
 
 #include <mujoco/mujoco.h>
@@ -19,8 +20,6 @@ namespace hri::plant {
 
 namespace {
 
-constexpr const char* kHumanMarker = "<!-- hri:human -->";
-constexpr const char* kSceneName = "hri_panda_scene.xml";
 constexpr double kAbsentZ = -10.0;  // a part not in the scene is parked far below the floor
 
 // The person's parts (robot geoms: contype 1 / conaffinity 2; human: 2 / 1, so only robot-human
@@ -64,8 +63,7 @@ void quatFromZ(const Eigen::Vector3d& u, double q[4]) {
 struct MujocoPlant::Impl {
   mjModel* m = nullptr;
   mjData* d = nullptr;
-  std::array<int, kPlantJoints> qadr{}, dadr{}, act{};
-  std::vector<int> robot_bodies;                     // body ids of the robot's moving links
+  scene::ArmIndex arm;                               // joints, motors, moving links
   std::vector<int> geom_robot;                       // per geom: index in robot_bodies, or -1
   std::vector<int> geom_part;                        // per geom: human part index, or -1
   std::vector<int> part_mocap;                       // per part: mocap id (kinematic person)
@@ -74,8 +72,8 @@ struct MujocoPlant::Impl {
   std::vector<Eigen::Vector3d> part_pos, part_vel;  // the scripted (target) pose's centre, speed
   std::vector<Eigen::Quaterniond> part_quat;
   std::vector<char> part_present;
-  std::vector<double> jac;            // 3 x nv
-  std::vector<double> accel, torque;  // nv each: the model feed-forward's M(q) * qdd
+  std::vector<double> jac;  // 3 x nv
+  scene::FeedforwardScratch ff;
   // Velocities at the start of the physics step, before its contact forces act: the speeds "at
   // first touch" are the pre-impact ones (the step's own contact impulse is the person's push).
   std::vector<double> qvel_before;
@@ -112,38 +110,10 @@ bool MujocoPlant::init(const PlantConfig& config, const HumanGeometry* human, st
   m_ = std::make_unique<Impl>();
   const std::string path =
       cfg_.model_path.empty() ? config::dataPath(config::kPandaMjcfFile) : cfg_.model_path;
-  std::ifstream in(path);
-  if (!in) {
-    error = "cannot read the MuJoCo model '" + path + "'";
-    return false;
-  }
-  std::stringstream buf;
-  buf << in.rdbuf();
-  std::string xml = buf.str();
-  const std::size_t at = xml.find(kHumanMarker);
-  if (at == std::string::npos) {
-    error = path + ": no '" + kHumanMarker + "' marker in the worldbody";
-    return false;
-  }
-  xml.replace(at, std::strlen(kHumanMarker), humanBodiesXml(human, cfg_.kinematic_human));
-  auto vfs = std::make_unique<mjVFS>();
-  mj_defaultVFS(vfs.get());
-  if (mj_makeEmptyFileVFS(vfs.get(), kSceneName, static_cast<int>(xml.size())) != 0) {
-    error = "cannot place the scene in MuJoCo's virtual file system";
-    return false;
-  }
-  const int f = mj_findFileVFS(vfs.get(), kSceneName);
-  std::memcpy(vfs->filedata[f], xml.data(), xml.size());
-  char err[1000] = "";
-  m_->m = mj_loadXML(kSceneName, vfs.get(), err, sizeof(err));
-  mj_deleteVFS(vfs.get());
-  if (m_->m == nullptr) {
-    error = path + ": " + err;
-    return false;
-  }
-  m_->scene_xml = xml;
+  m_->m = scene::load(path, humanBodiesXml(human, cfg_.kinematic_human), cfg_.physics_dt_s,
+                      m_->scene_xml, error);
+  if (m_->m == nullptr) return false;
   mjModel* m = m_->m;
-  m->opt.timestep = cfg_.physics_dt_s;
   m_->d = mj_makeData(m);
   dt_us_ = static_cast<std::uint64_t>(std::llround(cfg_.physics_dt_s * 1e6));
   exec_period_us_ = static_cast<std::uint64_t>(std::llround(1e6 / cfg_.executor_rate_hz));
@@ -151,28 +121,15 @@ bool MujocoPlant::init(const PlantConfig& config, const HumanGeometry* human, st
     error = "physics timestep must be a whole number of microseconds";
     return false;
   }
-  for (int j = 0; j < kPlantJoints; ++j) {
-    const std::string jn = "panda_joint" + std::to_string(j + 1);
-    const std::string an = "panda_motor" + std::to_string(j + 1);
-    const int jid = mj_name2id(m, mjOBJ_JOINT, jn.c_str());
-    const int aid = mj_name2id(m, mjOBJ_ACTUATOR, an.c_str());
-    if (jid < 0 || aid < 0) {
-      error = path + ": no joint '" + jn + "' or motor '" + an + "'";
-      return false;
-    }
-    m_->qadr[j] = m->jnt_qposadr[jid];
-    m_->dadr[j] = m->jnt_dofadr[jid];
-    m_->act[j] = aid;
-    m_->robot_bodies.push_back(m->jnt_bodyid[jid]);
-  }
-  const int hand = mj_name2id(m, mjOBJ_BODY, "panda_hand");
-  if (hand >= 0) m_->robot_bodies.push_back(hand);
+  if (!scene::indexArm(m, path, m_->arm, error)) return false;
   const int nparts = human ? human->partCount() : 0;
   m_->geom_robot.assign(m->ngeom, -1);
   m_->geom_part.assign(m->ngeom, -1);
   for (int g = 0; g < m->ngeom; ++g) {
-    const auto it = std::find(m_->robot_bodies.begin(), m_->robot_bodies.end(), m->geom_bodyid[g]);
-    if (it != m_->robot_bodies.end()) m_->geom_robot[g] = int(it - m_->robot_bodies.begin());
+    const auto it =
+        std::find(m_->arm.robot_bodies.begin(), m_->arm.robot_bodies.end(), m->geom_bodyid[g]);
+    if (it != m_->arm.robot_bodies.end())
+      m_->geom_robot[g] = int(it - m_->arm.robot_bodies.begin());
   }
   for (int i = 0; i < nparts; ++i) {
     m_->parts.push_back(human->shape(i));
@@ -190,10 +147,9 @@ bool MujocoPlant::init(const PlantConfig& config, const HumanGeometry* human, st
   m_->part_present.assign(nparts, 0);
   m_->part_vel.assign(nparts, Eigen::Vector3d::Zero());
   m_->jac.assign(3 * m->nv, 0.0);
-  m_->accel.assign(m->nv, 0.0);
+  m_->ff.init(m);
   m_->qvel_before.assign(m->nv, 0.0);
-  m_->torque.assign(m->nv, 0.0);
-  const std::size_t slots = m_->robot_bodies.size() * std::max(nparts, 1);
+  const std::size_t slots = m_->arm.robot_bodies.size() * std::max(nparts, 1);
   m_->open.assign(slots, ContactEvent{});
   m_->is_open.assign(slots, 0);
   m_->touched.assign(slots, 0);
@@ -214,15 +170,15 @@ bool MujocoPlant::reset(const planning::JointState& s, std::string& error) {
   }
   mj_resetData(m, d);
   for (int j = 0; j < kPlantJoints; ++j) {
-    d->qpos[m_->qadr[j]] = s.q[j];
-    d->qvel[m_->dadr[j]] = s.qd[j];
+    d->qpos[m_->arm.qadr[j]] = s.q[j];
+    d->qvel[m_->arm.dadr[j]] = s.qd[j];
   }
   t_us_ = 0;
   next_exec_us_ = 0;
   next_plan_id_ = 1;
   fig_ = PlantFigures{};
   double moving_mass = 0;
-  for (int b : m_->robot_bodies) moving_mass += m->body_mass[b];
+  for (int b : m_->arm.robot_bodies) moving_mass += m->body_mass[b];
   fig_.robot_effective_mass_kg = safety::robotEffectiveMass(moving_mass, 0.0);
   std::fill(m_->is_open.begin(), m_->is_open.end(), 0);
   reference_valid_ = false;
@@ -237,25 +193,15 @@ bool MujocoPlant::reset(const planning::JointState& s, std::string& error) {
   poseHuman(0.0);
   std::fill(m_->part_vel.begin(), m_->part_vel.end(), Eigen::Vector3d::Zero());
   mj_forward(m, d);
-  // Drive tuning from the arm's inertia at the start pose (as a drive's auto-tuning would):
-  // velocity bandwidth w, kp = M_jj w, PI zero at w/4.
-  std::vector<mjtNum> M(m->nv * m->nv);
-  mj_fullM(m, M.data(), d->qM);
-  const double w = cfg_.drive_bandwidth_rad_s;
-  for (int j = 0; j < kPlantJoints; ++j) {
-    const int k = m_->dadr[j];
-    tuned_inertia_[j] = M[k * m->nv + k];
-    const double kp = tuned_inertia_[j] * w;
-    drives_[j].init({kp, kp * w / 4.0, torqueLimit(j)});
-  }
+  scene::tuneDrives(m, d, m_->arm, cfg_.drive_bandwidth_rad_s, tuned_inertia_, drives_);
   return true;
 }
 
 planning::JointState MujocoPlant::read(double /*t*/) {
   planning::JointState s;
   for (int j = 0; j < kPlantJoints; ++j) {
-    s.q[j] = m_->d->qpos[m_->qadr[j]];
-    s.qd[j] = m_->d->qvel[m_->dadr[j]];
+    s.q[j] = m_->d->qpos[m_->arm.qadr[j]];
+    s.qd[j] = m_->d->qvel[m_->arm.dadr[j]];
   }
   return s;
 }
@@ -314,35 +260,15 @@ void MujocoPlant::physicsStep() {
   }
   poseHuman(time());
   mj_step1(m, d);  // kinematics, contacts, bias forces at this instant
-  JointVector tau_g = JointVector::Zero();
-  if (cfg_.gravity_feedforward) {
-    // Gravity compensation: -sum_b J_com,b^T m_b g over the robot's moving bodies.
-    const int nv = m->nv;
-    for (const int b : m_->robot_bodies) {  // the person's bodies have no robot dofs
-      mj_jacBodyCom(m, d, m_->jac.data(), nullptr, b);
-      for (int j = 0; j < kPlantJoints; ++j) {
-        const int k = m_->dadr[j];
-        double t = 0;
-        for (int r = 0; r < 3; ++r) t -= m_->jac[r * nv + k] * m->opt.gravity[r];
-        tau_g[j] += t * m->body_mass[b];
-      }
-    }
-  }
-  JointVector tau_ff = tau_g;
-  if (cfg_.acceleration_feedforward == DriveFeedforward::kCommand) {
-    tau_ff += tuned_inertia_.cwiseProduct(qdd_command_);
-  } else if (cfg_.acceleration_feedforward == DriveFeedforward::kModel) {
-    std::fill(m_->accel.begin(), m_->accel.end(), 0.0);
-    for (int j = 0; j < kPlantJoints; ++j) m_->accel[m_->dadr[j]] = qdd_command_[j];
-    mj_mulM(m, d, m_->torque.data(), m_->accel.data());  // M(q) at this step (mj_step1)
-    for (int j = 0; j < kPlantJoints; ++j) tau_ff[j] += m_->torque[m_->dadr[j]];
-  }
+  const JointVector tau_ff =
+      scene::feedforwardTorque(m, d, m_->arm, cfg_.gravity_feedforward,
+                               cfg_.acceleration_feedforward, tuned_inertia_, qdd_command_, m_->ff);
   bool any_saturated = false;
   for (int j = 0; j < kPlantJoints; ++j) {
     bool sat = false;
     tau_[j] = drives_[j].step(qd_command_[j], s.qd[j], tau_ff[j], cfg_.physics_dt_s, &sat);
     any_saturated |= sat;
-    d->ctrl[m_->act[j]] = tau_[j];
+    d->ctrl[m_->arm.act[j]] = tau_[j];
   }
   fig_.torque_saturated_steps += any_saturated;
   driveHuman();
@@ -441,7 +367,7 @@ void MujocoPlant::recordContacts() {
     const int slot = robot * nparts + part;
     m_->step_force[slot] += std::fabs(f[0]);
     // The robot's material point at the contact, and the person's part there.
-    mj_jac(m, d, m_->jac.data(), nullptr, c.pos, m_->robot_bodies[robot]);
+    mj_jac(m, d, m_->jac.data(), nullptr, c.pos, m_->arm.robot_bodies[robot]);
     Eigen::Vector3d v_robot = Eigen::Vector3d::Zero();         // after the step (the event's max)
     Eigen::Vector3d v_robot_before = Eigen::Vector3d::Zero();  // before its contact force
     for (int r = 0; r < 3; ++r) {
@@ -453,7 +379,7 @@ void MujocoPlant::recordContacts() {
     Eigen::Vector3d v_plan = Eigen::Vector3d::Zero();  // the same point moved by the plan's qd
     for (int r = 0; r < 3; ++r) {
       for (int j = 0; j < kPlantJoints; ++j) {
-        v_plan[r] += m_->jac[r * m->nv + m_->dadr[j]] * reference_qd_[j];
+        v_plan[r] += m_->jac[r * m->nv + m_->arm.dadr[j]] * reference_qd_[j];
       }
     }
     const Eigen::Vector3d n(c.frame[0], c.frame[1], c.frame[2]);  // from geom1 to geom2
@@ -473,7 +399,7 @@ void MujocoPlant::recordContacts() {
       m_->is_open[slot] = 1;
       e = ContactEvent{};
       e.t_start_s = t;
-      e.robot_link = mj_id2name(m, mjOBJ_BODY, m_->robot_bodies[robot]);
+      e.robot_link = mj_id2name(m, mjOBJ_BODY, m_->arm.robot_bodies[robot]);
       e.human_part = m_->parts[part].part;
       e.region = m_->parts[part].region;
       e.normal_speed_at_touch_mps = closing;
@@ -565,7 +491,7 @@ Eigen::Vector3d MujocoPlant::tcpPosition() const {
 }
 
 double MujocoPlant::torqueLimit(int joint) const {
-  return m_->m->actuator_ctrlrange[2 * m_->act[joint] + 1];
+  return m_->m->actuator_ctrlrange[2 * m_->arm.act[joint] + 1];
 }
 
 }  // namespace hri::plant

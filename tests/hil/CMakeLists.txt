@@ -5,3 +5,8 @@ hri_add_test(hri_armsim_test SOURCES armsim/simulated_drive_test.cpp LIBS hri_ar
 hri_add_test(hri_closed_loop_test
   SOURCES harness/closed_loop_test.cpp
   LIBS hri_loopback_harness hri_allocation_counter)
+# hri-armsim --plant mujoco (only where MuJoCo is found: hil/CMakeLists.txt).
+if(TARGET hri_armsim_mujoco)
+  hri_add_test(hri_armsim_mujoco_test SOURCES armsim/mujoco_drives_test.cpp
+               LIBS hri_armsim_mujoco hri_loopback_harness)
+endif()
