@@ -10,3 +10,7 @@ if(TARGET hri_armsim_mujoco)
   hri_add_test(hri_armsim_mujoco_test SOURCES armsim/mujoco_drives_test.cpp
                LIBS hri_armsim_mujoco hri_loopback_harness)
 endif()
+if(TARGET hri_armsim_mujoco)
+  hri_add_benchmark(hri_closed_loop_plant_bench SOURCES harness/closed_loop_plant_bench.cpp
+                    LIBS hri_armsim_mujoco hri_loopback_harness)
+endif()
