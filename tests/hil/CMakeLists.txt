@@ -8,9 +8,9 @@ hri_add_test(hri_closed_loop_test
 # hri-armsim --plant mujoco (only where MuJoCo is found: hil/CMakeLists.txt).
 if(TARGET hri_armsim_mujoco)
   hri_add_test(hri_armsim_mujoco_test SOURCES armsim/mujoco_drives_test.cpp
-               LIBS hri_armsim_mujoco hri_loopback_harness)
+               LIBS hri_armsim_mujoco hri_loopback_harness hri_allocation_counter)
 endif()
 if(TARGET hri_armsim_mujoco)
   hri_add_benchmark(hri_closed_loop_plant_bench SOURCES harness/closed_loop_plant_bench.cpp
-                    LIBS hri_armsim_mujoco hri_loopback_harness)
+                    LIBS hri_armsim_mujoco hri_loopback_harness hri_allocation_counter)
 endif()

@@ -12,6 +12,7 @@
 #include "hil/bus/loopback_bus.hpp"
 #include "hil/harness/closed_loop.hpp"
 #include "hil/harness/scripted_planner.hpp"
+#include "support/allocation_counter.hpp"
 
 namespace hri::armsim {
 namespace {
@@ -172,6 +173,22 @@ TEST_F(MujocoDrives, DriveFaultRampsTheMujocoJointToRest) {
   EXPECT_EQ(physics.velocities()[1], 0.0);
   // The others were not told to stop (that is the executor's job): they still hold 0.
   EXPECT_EQ(arm.drive(0).state(), DriveState::kOperationEnabled);
+}
+
+// The physics step is on the drives' cycle (hri-armsim polls at up to 20 kHz): no heap there.
+TEST_F(MujocoDrives, TheDrivesCycleOnPhysicsAllocatesNothing) {
+  start(home());
+  enable();
+  JointVector target = JointVector::Zero();
+  target[5] = 0.2;
+  std::size_t allocations = 0;
+  for (int i = 0; i < 250; ++i) {
+    hri::test::ScopedAllocationCounter counter;
+    cycle(canopen::kCwEnableOperation, target);
+    allocations += counter.count().allocations;
+  }
+  EXPECT_EQ(allocations, 0u);
+  EXPECT_NEAR(physics.velocities()[5], 0.2, 5e-3);  // it did move
 }
 
 }  // namespace
