@@ -155,6 +155,30 @@ TEST_F(DriveTest, ResetCommunicationBootsAgainWithABootUpMessage) {
   EXPECT_EQ(drive.nmt(), canopen::NmtState::kPreOperational);
 }
 
+// What a physics joint behind the drive is given (SimulatedArm with a JointDynamics): the target
+// and its slope between SYNCs (the acceleration feed-forward), the ramp's slope while stopping.
+TEST_F(DriveTest, ServoTargetIsTheSyncTargetWithItsSlopeThenTheQuickStopRamp) {
+  enable();
+  cycle(canopen::kCwEnableOperation, 0.0, 0.004);
+  cycle(canopen::kCwEnableOperation, 0.4, 0.004);  // +0.4 rad/s in one 4 ms SYNC period
+  double ref = 0, accel = 0;
+  ASSERT_TRUE(drive.servoTarget(0.001, ref, accel));
+  EXPECT_DOUBLE_EQ(ref, 0.4);
+  EXPECT_NEAR(accel, 0.4 / 0.004, 1e-6);
+  for (int i = 0; i < 300; ++i) cycle(canopen::kCwEnableOperation, 0.4);
+  ASSERT_TRUE(drive.servoTarget(0.001, ref, accel));
+  EXPECT_EQ(accel, 0.0);  // constant target
+  cycle(canopen::kCwQuickStop, 0.4);
+  ASSERT_EQ(drive.state(), DriveState::kQuickStopActive);
+  const double before = ref;
+  ASSERT_TRUE(drive.servoTarget(0.001, ref, accel));
+  EXPECT_LT(ref, before);
+  EXPECT_NEAR(accel, -DriveModel{}.quick_stop_decel, 1e-9);
+  for (int i = 0; i < 100; ++i) cycle(canopen::kCwQuickStop, 0.0);
+  ASSERT_EQ(drive.state(), DriveState::kSwitchOnDisabled);
+  EXPECT_FALSE(drive.servoTarget(0.001, ref, accel));  // power stage off: brake
+}
+
 TEST_F(DriveTest, SilentDriveSendsNothingButStillObeys) {
   enable();
   drive.setSilent(true);

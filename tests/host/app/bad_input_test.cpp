@@ -147,6 +147,9 @@ TEST(BadInput, NanIsRefusedByEveryNumericFlag) {
     expectBadInput({HRI_ARMSIM, "--bus vcan-none " + flag + " nan", flag});
   }
   expectBadInput({HRI_ARMSIM, "--bus vcan-none --q0 nan 0 0 0 0 0 0", "--q0"});
+  expectBadInput({HRI_ARMSIM, "--bus vcan-none --plant physics", "--plant"});
+  expectBadInput({HRI_ARMSIM, "--bus vcan-none --plant mujoco --drive-feedforward pd",
+                  "--drive-feedforward"});
 #endif
 #ifdef HRI_EXECUTOR
   for (const std::string flag : {"--rate", "--duration", "--rt-priority"}) {
