@@ -34,9 +34,9 @@ JointVector reachingForward() {
 
 class MujocoDrives : public ::testing::Test {
  protected:
-  void start(const JointVector& q0) {
+  void start(const JointVector& q0, const plant::DrivenArmConfig& config = {}) {
     std::string error;
-    ASSERT_TRUE(physics.init(plant::DrivenArmConfig{}, q0, error)) << error;
+    ASSERT_TRUE(physics.init(config, q0, error)) << error;
     ArmModel model;
     model.q0 = q0;
     arm.init(model, arm_side, now, &physics);
@@ -137,6 +137,23 @@ TEST_F(MujocoDrives, HoldAgainstGravityAtZeroTarget) {
   std::printf("[ figures  ] holding at zero target for 1 s: max drift %.2e rad\n", drift);
   EXPECT_LT(drift, 2e-3);
   EXPECT_GT(physics.arm().torques().cwiseAbs().maxCoeff(), 5.0);  // it is holding a real load
+}
+
+// The bound above is not loose: without the gravity feed-forward the PI loops let the arm sag
+// until their integrators carry the load.
+TEST_F(MujocoDrives, WithoutGravityFeedforwardTheSameHoldSags) {
+  plant::DrivenArmConfig config;
+  config.gravity_feedforward = false;
+  start(reachingForward(), config);
+  enable();
+  const JointVector q_start = physics.positions();
+  double drift = 0;
+  for (int i = 0; i < 250; ++i) {
+    cycle(canopen::kCwEnableOperation, JointVector::Zero());
+    drift = std::fmax(drift, (physics.positions() - q_start).cwiseAbs().maxCoeff());
+  }
+  std::printf("[ figures  ] holding without gravity feed-forward: max drift %.2e rad\n", drift);
+  EXPECT_GT(drift, 2e-3);
 }
 
 TEST_F(MujocoDrives, QuickStopBringsTheMujocoJointToRestAndTheBrakeHoldsIt) {
