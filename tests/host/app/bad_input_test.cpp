@@ -148,8 +148,8 @@ TEST(BadInput, NanIsRefusedByEveryNumericFlag) {
   }
   expectBadInput({HRI_ARMSIM, "--bus vcan-none --q0 nan 0 0 0 0 0 0", "--q0"});
   expectBadInput({HRI_ARMSIM, "--bus vcan-none --plant physics", "--plant"});
-  expectBadInput({HRI_ARMSIM, "--bus vcan-none --plant mujoco --drive-feedforward pd",
-                  "--drive-feedforward"});
+  expectBadInput(
+      {HRI_ARMSIM, "--bus vcan-none --plant mujoco --drive-feedforward pd", "--drive-feedforward"});
 #endif
 #ifdef HRI_EXECUTOR
   for (const std::string flag : {"--rate", "--duration", "--rt-priority"}) {
