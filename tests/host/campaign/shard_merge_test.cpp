@@ -6,6 +6,7 @@
 #include <fstream>
 
 #include "sim/campaign/campaign_report.hpp"
+#include "sim/campaign/campaign_runs.hpp"
 #include "sim/campaign/shard_files.hpp"
 
 namespace hri::campaign {
@@ -147,6 +148,25 @@ TEST(ShardMerge, RefusesIncompleteDoubledOrForeignShards) {
 TEST(CampaignReport, TimingIsTheOnlyPartLeftOut) {
   nlohmann::json j = {{"a", 1}, {"timing", 2}, {"b", {{"timing", {1, 2}}, {"c", 3}}}};
   EXPECT_EQ(withoutTiming(j).dump(), R"({"a":1,"b":{"c":3}})");
+}
+
+// The drives' feed-forward travels with the spec (shards run the same plant), a spec written
+// before it existed ran PI-only drives, and an unknown value is refused on load.
+TEST(CampaignSpec, DriveFeedforwardRoundTripsDefaultsForOldSpecsAndIsChecked) {
+  CampaignSpec s = smallSpec();
+  s.drive_feedforward = "command";
+  CampaignSpec back;
+  std::string error;
+  ASSERT_TRUE(specFromJson(specJson(s), back, error)) << error;
+  EXPECT_EQ(back.drive_feedforward, "command");
+  nlohmann::json old = specJson(s);
+  old.erase("drive_feedforward");
+  ASSERT_TRUE(specFromJson(old, back, error)) << error;
+  EXPECT_EQ(back.drive_feedforward, "none");
+  nlohmann::json bad = specJson(s);
+  bad["drive_feedforward"] = "fast";
+  EXPECT_FALSE(specFromJson(bad, back, error));
+  EXPECT_NE(error.find("drive_feedforward 'fast'"), std::string::npos) << error;
 }
 
 }  // namespace
