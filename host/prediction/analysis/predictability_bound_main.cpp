@@ -162,7 +162,8 @@ static int runMain(int argc, char** argv) {
                  "instants at least this far apart (s; 0: every sample; 90 Hz VR data needs "
                  "e.g. 0.2 for the brute-force kNN)")
       ->check(hri::cli::inRange(0.0, 10.0));
-  cli.add_option("--rate", rate, "assumed sampling rate (Hz)")->check(hri::cli::inRange(1.0, 240.0));
+  cli.add_option("--rate", rate, "assumed sampling rate (Hz)")
+      ->check(hri::cli::inRange(1.0, 240.0));
   cli.add_option("--horizon-s", horizon, "horizon (multiple of 0.1 s)")
       ->check(hri::cli::inRange(0.1, 2.0));
   cli.add_option("--train-person", train_person, "person(s) to fit on (comma list)");

@@ -10,11 +10,11 @@
 #include <map>
 #include <sstream>
 
-#include "config/data_dir.hpp"
 #include "cli/guarded_main.hpp"
 #include "cli/output_paths.hpp"
 #include "cli/parse_flags.hpp"
 #include "cli/range_validator.hpp"
+#include "config/data_dir.hpp"
 #include "prediction/baseline_predictors.hpp"
 #include "prediction/lstm_predictor.hpp"
 #include "prediction/lstm_weights_file.hpp"
