@@ -1,10 +1,25 @@
 #include "hands/ha_replay.hpp"
 
 #include <algorithm>
+#include <cstdlib>
+#include <sstream>
 
 #include "hands/replay_speed_gate.hpp"
 
 namespace hri::hands {
+
+bool parseRecordingRow(std::string line, std::vector<double>& v) {
+  std::replace(line.begin(), line.end(), ',', ' ');
+  std::istringstream ss(line);
+  v.clear();
+  std::string token;
+  while (ss >> token) {
+    char* end = nullptr;  // strtod also reads "nan"
+    v.push_back(std::strtod(token.c_str(), &end));
+    if (end != token.c_str() + token.size()) return false;
+  }
+  return true;
+}
 
 std::size_t cleanRecordedKeypoint(const std::vector<double>& t, std::vector<Eigen::Vector3d>& p) {
   const std::vector<Eigen::Vector3d> raw = p;

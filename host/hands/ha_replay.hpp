@@ -19,6 +19,10 @@ inline constexpr int kRightElbowColumn = 9;
 inline constexpr int kRightShoulderColumn = 15;
 inline constexpr int kFullArmColumns = 18;
 
+// One row of a recording: numbers separated by spaces or commas into `v` (cleared first); "nan"
+// is a number (the recordings mark a lost detection that way). false if a token is not a number.
+bool parseRecordingRow(std::string line, std::vector<double>& v);
+
 // Cleans one keypoint's samples p (camera frame, at times t) in place: the centred per-axis
 // median of 5 frames (removes jumps of up to 2 frames: depth read from the surface behind the
 // joint), then the speed gate (hands/replay_speed_gate.hpp). Returns the samples the gate

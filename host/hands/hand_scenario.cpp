@@ -5,7 +5,6 @@
 #include <cstdlib>
 #include <fstream>
 #include <random>
-#include <sstream>
 
 #include "config/data_dir.hpp"
 #include "hands/ha_replay.hpp"
@@ -89,17 +88,8 @@ bool loadReplay(const std::string& path, const Workspace& ws, std::vector<double
       csv = true;
       continue;
     }
-    std::replace(line.begin(), line.end(), ',', ' ');
-    std::istringstream ss(line);
     std::vector<double> v;
-    std::string token;
-    bool numbers = true;
-    while (numbers && ss >> token) {
-      // strtod also reads "nan": the recordings mark a lost detection that way.
-      char* end = nullptr;
-      v.push_back(std::strtod(token.c_str(), &end));
-      numbers = end == token.c_str() + token.size();
-    }
+    const bool numbers = parseRecordingRow(line, v);  // "nan": a lost detection
     if (!numbers || (csv ? v.size() != 4 : v.size() < 6)) {
       error = path + ": line " + std::to_string(lineno) + ": expected " +
               (csv ? "4 numbers t,x,y,z" : "at least 6 numbers (left and right wrist xyz)");

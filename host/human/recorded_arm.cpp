@@ -2,9 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdlib>
 #include <fstream>
-#include <sstream>
 
 namespace hri::human {
 
@@ -57,16 +55,8 @@ bool RecordedArm::load(const hands::HumanAssemblySource& source, const BodyDimen
   while (std::getline(in, line)) {
     ++lineno;
     if (line.empty()) continue;
-    std::replace(line.begin(), line.end(), ',', ' ');
-    std::istringstream ss(line);
     std::vector<double> v;
-    std::string token;
-    bool numbers = true;
-    while (numbers && ss >> token) {
-      char* end = nullptr;  // strtod reads "nan": a lost keypoint
-      v.push_back(std::strtod(token.c_str(), &end));
-      numbers = end == token.c_str() + token.size();
-    }
+    const bool numbers = hands::parseRecordingRow(line, v);  // "nan": a lost keypoint
     if (!numbers || static_cast<int>(v.size()) < hands::kFullArmColumns) {
       error = source.path + ": line " + std::to_string(lineno) + ": expected " +
               std::to_string(hands::kFullArmColumns) +
